@@ -1,0 +1,30 @@
+# aloft: belief-space planning autonomy for a UAV. See README.md for the layout.
+cmake_minimum_required(VERSION 3.25)
+project(aloft VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ALOFT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ALOFT_BUILD_BENCHMARKS "Build aloft-microbench (Google Benchmark)" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+include(cmake/AloftCompilerFlags.cmake)
+include(cmake/AloftDependencies.cmake)
+
+enable_testing()
+
+add_subdirectory(lcmtypes)
+add_subdirectory(lib)
+add_subdirectory(tools)
+add_subdirectory(tests)

@@ -1,0 +1,18 @@
+# Every dependency is a Debian package, installed by `tools/aloft setup`; nothing is downloaded.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fcl REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Debian ships LCM with pkg-config files only.
+pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+find_program(LCM_GEN lcm-gen REQUIRED)
+find_package(Java COMPONENTS Development REQUIRED)
+find_file(LCM_JAR lcm.jar PATHS /usr/share/java REQUIRED)
+if(ALOFT_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()

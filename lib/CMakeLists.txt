@@ -1,0 +1,12 @@
+# libaloft: the pure, single-threaded core. Each part's folder adds its sources to `aloft`.
+add_library(aloft STATIC)
+target_include_directories(aloft PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(aloft
+  PUBLIC Eigen3::Eigen
+  PRIVATE aloft_options fcl yaml-cpp)
+target_compile_features(aloft PUBLIC cxx_std_20)
+
+add_subdirectory(core)
+add_subdirectory(geometry)
+add_subdirectory(world)
+add_subdirectory(sim)

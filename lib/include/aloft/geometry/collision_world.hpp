@@ -1,0 +1,37 @@
+// CollisionWorld: the `no_fly` obstacles as FCL collision objects (polygons extruded into prisms),
+// for the path planner and flight checks. Built once per mission, then immutable; the queries are
+// const and safe to call from any thread.
+#pragma once
+
+#include "aloft/geometry/polygon.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace aloft {
+
+class CollisionWorld {
+ public:
+  CollisionWorld();  // empty: everything is free
+  explicit CollisionWorld(std::vector<Polygon> no_fly);
+  ~CollisionWorld();
+  CollisionWorld(CollisionWorld&&) noexcept;
+  CollisionWorld& operator=(CollisionWorld&&) noexcept;
+
+  // Outside every no-fly polygon (the boundary counts as inside: not free).
+  bool is_free(const Vec2& p) const;
+  // Distance from p to the nearest no-fly obstacle; 0 inside one; +infinity when there are none.
+  double clearance(const Vec2& p) const;
+  // Every point of segment ab lies farther than margin_m from every no-fly obstacle
+  // (margin_m = 0: the segment touches no obstacle).
+  bool is_segment_free(const Vec2& a, const Vec2& b, double margin_m) const;
+
+  const std::vector<Polygon>& polygons() const { return polygons_; }
+
+ private:
+  struct Impl;
+  std::vector<Polygon> polygons_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace aloft

@@ -1,0 +1,1 @@
+# The truth simulator; sources are added here.

@@ -1,0 +1,2 @@
+target_sources(aloft PRIVATE
+  road_network.cpp)

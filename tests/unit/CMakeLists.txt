@@ -1,0 +1,13 @@
+# One GoogleTest binary per *_test.cpp, named after the file; tests sit beside their subject's name
+# (belief_filter_test.cpp tests lib/belief/filter.*).
+include(GoogleTest)
+file(GLOB ALOFT_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(source IN LISTS ALOFT_UNIT_TEST_SOURCES)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE aloft aloft_options GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    ALOFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ALOFT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endforeach()

@@ -1,0 +1,4 @@
+add_subdirectory(sim)
+if(ALOFT_BUILD_BENCHMARKS)
+  add_subdirectory(microbench)
+endif()

@@ -1,0 +1,1 @@
+# aloft-microbench (Google Benchmark).

@@ -1,0 +1,1 @@
+# aloft-sim; see tools/sim/.
