@@ -1,3 +1,3 @@
-target_sources(aloft PRIVATE
-  polygon.cpp
-  line_of_sight.cpp)
+# Every .cpp of lib/geometry belongs to libaloft.
+file(GLOB ALOFT_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+target_sources(aloft PRIVATE ${ALOFT_GEOMETRY_SOURCES})
