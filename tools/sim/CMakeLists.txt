@@ -1,1 +1,40 @@
-# aloft-sim; see tools/sim/.
+# aloft-sim: the simulator process. main.cpp picks a mode; each mode is a source of its own.
+add_executable(aloft-sim main.cpp check_command.cpp)
+target_link_libraries(aloft-sim PRIVATE aloft aloft_options CLI11::CLI11)
+set_target_properties(aloft-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/sim)
+
+# --check accepts every shipped scenario and rejects a bad one with its located message.
+file(GLOB ALOFT_SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/scenarios/*.yaml)
+foreach(scenario IN LISTS ALOFT_SHIPPED_SCENARIOS)
+  get_filename_component(name ${scenario} NAME_WE)
+  add_test(NAME aloft_sim_check_${name} COMMAND aloft-sim --check ${scenario})
+  set_tests_properties(aloft_sim_check_${name} PROPERTIES LABELS tool)
+endforeach()
+
+set(bad_scenario ${PROJECT_SOURCE_DIR}/tests/data/scenarios/bad_misspelt_key.yaml)
+add_test(NAME aloft_sim_check_bad_file
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> -DFILE=${bad_scenario}
+          -DEXPECTED_EXIT=2
+          "-DEXPECTED_STDERR=bad_misspelt_key.yaml:9: agents\\[0\\]\\.cost_radus: unknown key 'cost_radus' \\(did you mean 'cost_radius'\\?\\)"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+add_test(NAME aloft_sim_check_missing_file
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> -DFILE=/nonexistent/none.yaml
+          -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=none.yaml: cannot open: no such file"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+add_test(NAME aloft_sim_check_directory
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> -DFILE=${PROJECT_SOURCE_DIR}/config
+          -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=config: cannot read: is a directory"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+add_test(NAME aloft_sim_check_dev_null
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> -DFILE=/dev/null
+          -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=/dev/null:1: the file is empty"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+add_test(NAME aloft_sim_check_binary_file
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> -DFILE=$<TARGET_FILE:aloft-sim>
+          -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=aloft-sim"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+add_test(NAME aloft_sim_help COMMAND aloft-sim --help)
+set_tests_properties(aloft_sim_help PROPERTIES PASS_REGULAR_EXPRESSION "--check FILE")
+set_tests_properties(aloft_sim_check_bad_file aloft_sim_check_missing_file
+  aloft_sim_check_directory aloft_sim_check_dev_null aloft_sim_check_binary_file aloft_sim_help
+  PROPERTIES LABELS tool)

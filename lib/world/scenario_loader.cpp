@@ -1,0 +1,723 @@
+// The YAML side of the scenario loader (MODEL.md §11): types, keys and references, with lines.
+// The semantic checks (ranges, geometry, containment) are validate_scenario's; this file runs them
+// on what it parsed and puts the lines back on their key paths.
+#include "aloft/world/scenario_loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+
+namespace aloft {
+namespace {
+
+// A scenario is a few kilobytes; the limits keep a hostile file from costing minutes.
+constexpr std::size_t kMaxFileBytes = 1 << 20;
+constexpr std::size_t kMaxPolygonVertices = 1000;
+constexpr std::size_t kMaxTotalVertices = 20000;
+
+using Keys = std::span<const std::string_view>;
+
+template <typename... Names>
+constexpr std::array<std::string_view, sizeof...(Names)> key_list(Names... names) {
+  return {std::string_view(names)...};
+}
+
+constexpr auto kTopKeys = key_list("aloft_scenario", "name",   "seed",      "duration_s",
+                           "world",          "agent",  "costs",     "sensor",
+                           "obstacles",      "finish_areas", "roads", "agents");
+constexpr auto kTopRequired = key_list("aloft_scenario", "name", "world", "agent");
+constexpr auto kBoxKeys = key_list("min", "max");
+constexpr auto kVehicleKeys = key_list("start", "speed", "camera_range", "camera_fov_deg");
+constexpr auto kVehicleRequired = key_list("start");
+constexpr auto kCostKeys = key_list("time_per_s");
+constexpr auto kSensorKeys = key_list("rate_hz", "p_max", "alpha", "epsilon", "beta", "gamma");
+constexpr auto kObstacleKeys = key_list("polygon", "no_fly", "blocks_sight");
+constexpr auto kObstacleRequired = key_list("polygon");
+constexpr auto kFinishKeys = key_list("min", "max", "reward");
+constexpr auto kRoadKeys = key_list("nodes", "links");
+constexpr auto kDangerOnlyKeys = key_list("c_max", "cost_radius");
+constexpr auto kTargetOnlyKeys = key_list("reward", "classification_radius", "lambda_max");
+constexpr auto kAgentKeys = key_list("id",     "kind",        "motion",      "max_speed",
+                             "accel_sigma", "c_max", "cost_radius", "reward",
+                             "classification_radius", "lambda_max", "prior", "truth");
+constexpr auto kAgentRequired = key_list("id", "kind", "motion", "prior", "truth");
+constexpr auto kPriorKeys = key_list("mean", "sigma");
+constexpr auto kPriorRequired = key_list("mean");
+constexpr auto kTruthKeys = key_list("position", "velocity");
+constexpr auto kTruthRequired = key_list("position");
+
+int line_of(const YAML::Node& node) {
+  const int line = node.Mark().line;
+  return line >= 0 ? line + 1 : 0;
+}
+
+std::string child(const std::string& path, std::string_view key) {
+  return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+
+std::string indexed(const std::string& path, std::size_t index) {
+  return path + "[" + std::to_string(index) + "]";
+}
+
+// Levenshtein distance, for "did you mean" on misspelt keys.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
+      diagonal = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
+    }
+  }
+  return row[b.size()];
+}
+
+std::string unknown_key_reason(const std::string& key, Keys known) {
+  std::string reason = "unknown key '" + key + "'";
+  std::string_view best;
+  std::size_t best_distance = 3;
+  for (std::string_view candidate : known) {
+    const std::size_t distance = edit_distance(key, candidate);
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = candidate;
+    }
+  }
+  if (!best.empty()) reason += " (did you mean '" + std::string(best) + "'?)";
+  return reason;
+}
+
+bool contains_key(Keys keys, std::string_view key) {
+  return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+// What a node is, for "expected X, got Y" messages.
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined:
+      return "nothing";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Scalar: {
+      std::string text = node.Scalar();
+      if (text.size() > 40) text = text.substr(0, 37) + "...";
+      return "'" + text + "'";
+    }
+  }
+  return "an unknown node";
+}
+
+// YAML 1.2 core-schema floats, plus ints; out-of-range values become ±inf so that the
+// finiteness check reports them.
+std::optional<double> parse_number(std::string_view text) {
+  if (text == ".inf" || text == ".Inf" || text == ".INF" || text == "+.inf" || text == "+.Inf" ||
+      text == "+.INF")
+    return std::numeric_limits<double>::infinity();
+  if (text == "-.inf" || text == "-.Inf" || text == "-.INF")
+    return -std::numeric_limits<double>::infinity();
+  if (text == ".nan" || text == ".NaN" || text == ".NAN") return std::numeric_limits<double>::quiet_NaN();
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  // from_chars would also take "inf" and "nan", which YAML spells differently.
+  for (char c : text) {
+    if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == 'e' ||
+          c == 'E' || c == '+'))
+      return std::nullopt;
+  }
+  double value = 0.0;
+  const auto [end, status] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (end != text.data() + text.size() || text.empty()) return std::nullopt;
+  if (status == std::errc::result_out_of_range) {
+    const bool negative = text.front() == '-';
+    const std::size_t exponent = text.find_first_of("eE");
+    const bool tiny = exponent != std::string_view::npos && exponent + 1 < text.size() &&
+                      text[exponent + 1] == '-';
+    if (tiny) return negative ? -0.0 : 0.0;
+    return negative ? -std::numeric_limits<double>::infinity()
+                    : std::numeric_limits<double>::infinity();
+  }
+  if (status != std::errc()) return std::nullopt;
+  return value;
+}
+
+// Where a value sits in the file: its node, its key path, and the line to name (the value's,
+// or its key's when the value is empty and so has no position of its own).
+struct Entry {
+  YAML::Node value;
+  std::string path;
+  int key_line = 0;
+  int line() const {
+    const int value_line = value.IsNull() ? 0 : line_of(value);
+    return value_line > 0 ? value_line : key_line;
+  }
+};
+
+// The known keys of one map, by name.
+using Fields = std::map<std::string, Entry, std::less<>>;
+
+class YamlScenarioReader {
+ public:
+  explicit YamlScenarioReader(std::string file_name) : file_(std::move(file_name)) {}
+
+  ScenarioLoadResult read(const std::string& text) {
+    try {
+      read_document(text);
+    } catch (const std::exception& exception) {
+      // yaml-cpp throws only while parsing, which read_document catches; this is the net under
+      // bad_alloc and anything unforeseen, so a bad file never takes the caller down.
+      error(0, "", std::string("internal error while reading: ") + exception.what());
+    }
+    ScenarioLoadResult result;
+    std::stable_sort(errors_.begin(), errors_.end(),
+                     [](const ScenarioError& a, const ScenarioError& b) { return a.line < b.line; });
+    result.errors = std::move(errors_);
+    if (result.errors.empty()) result.scenario = std::move(scenario_);
+    return result;
+  }
+
+ private:
+  void error(int line, std::string path, std::string reason) {
+    errors_.push_back({file_, line, std::move(path), std::move(reason)});
+  }
+
+  void remember(const std::string& path, int line) { lines_.emplace(path, line); }
+
+  void read_document(const std::string& text) {
+    std::vector<YAML::Node> documents;
+    try {
+      documents = YAML::LoadAll(text);
+    } catch (const YAML::Exception& exception) {
+      error(exception.mark.line >= 0 ? exception.mark.line + 1 : 0, "",
+            "invalid YAML: " + exception.msg);
+      return;
+    }
+    if (documents.empty() || documents.front().IsNull()) {
+      error(1, "", "the file is empty: a scenario needs at least aloft_scenario, name, world and agent");
+      return;
+    }
+    if (documents.size() > 1) {
+      error(line_of(documents[1]), "", "a scenario file holds one YAML document, found " +
+                                           std::to_string(documents.size()));
+    }
+    const YAML::Node& root = documents.front();
+    if (!root.IsMap()) {
+      error(line_of(root), "", "the top level must be a map of keys, got " + describe(root));
+      return;
+    }
+    read_top_level({root, "", line_of(root)});
+    add_semantic_errors();
+  }
+
+  // ---- maps and scalars ----
+
+  // The known keys of the map at `where`; reports non-maps, unknown, duplicate and missing keys.
+  std::optional<Fields> fields(const Entry& where, Keys known, Keys required = {}) {
+    remember(where.path, where.key_line);
+    if (!where.value.IsMap()) {
+      fail(where, "expected a map of keys, got " + describe(where.value));
+      return std::nullopt;
+    }
+    Fields found;
+    for (auto it = where.value.begin(); it != where.value.end(); ++it) {
+      const YAML::Node key = it->first;
+      const int key_line = line_of(key) > 0 ? line_of(key) : where.line();
+      if (!key.IsScalar()) {
+        error(key_line, where.path, "a key must be a plain name, got " + describe(key));
+        continue;
+      }
+      const std::string name = key.Scalar();
+      const std::string path = child(where.path, name);
+      if (auto first = found.find(name); first != found.end()) {
+        error(key_line, path, "duplicate key '" + name + "' (first at line " +
+                                  std::to_string(first->second.key_line) + ")");
+        continue;
+      }
+      if (!contains_key(known, name)) {
+        error(key_line, path, unknown_key_reason(name, known));
+        continue;
+      }
+      found.emplace(name, Entry{it->second, path, key_line});
+      remember(path, key_line);
+    }
+    for (std::string_view name : required) {
+      if (found.find(name) == found.end())
+        error(where.line(), child(where.path, name), "missing required key '" + std::string(name) + "'");
+    }
+    return found;
+  }
+
+  void fail(const Entry& entry, std::string reason) {
+    error(entry.line(), entry.path, std::move(reason));
+  }
+
+  static const Entry* find(const Fields& fields, std::string_view key) {
+    const auto it = fields.find(key);
+    return it == fields.end() ? nullptr : &it->second;
+  }
+
+  // A plain (unquoted) scalar's text; quoted ones are strings, never numbers or booleans.
+  std::optional<std::string> plain_scalar(const Entry& entry, std::string_view expected) {
+    if (!entry.value.IsScalar() || entry.value.Tag() == "!") {
+      fail(entry, "expected " + std::string(expected) + ", got " +
+                      (entry.value.IsScalar() ? "the string " : "") + describe(entry.value));
+      return std::nullopt;
+    }
+    return entry.value.Scalar();
+  }
+
+  bool read_number(const Entry& entry, double& out) {
+    const auto text = plain_scalar(entry, "a number");
+    if (!text) return false;
+    const auto value = parse_number(*text);
+    if (!value) {
+      fail(entry, "expected a number, got " + describe(entry.value));
+      return false;
+    }
+    out = *value;
+    return true;
+  }
+
+  void read_number(const Fields& fields, std::string_view key, double& out) {
+    if (const Entry* entry = find(fields, key)) read_number(*entry, out);
+  }
+
+  bool read_bool(const Entry& entry, bool& out) {
+    const auto text = plain_scalar(entry, "true or false");
+    if (!text) return false;
+    if (*text == "true" || *text == "True" || *text == "TRUE") out = true;
+    else if (*text == "false" || *text == "False" || *text == "FALSE") out = false;
+    else {
+      fail(entry, "expected true or false, got " + describe(entry.value));
+      return false;
+    }
+    return true;
+  }
+
+  bool read_string(const Entry& entry, std::string& out) {
+    if (!entry.value.IsScalar()) {
+      fail(entry, "expected a string, got " + describe(entry.value));
+      return false;
+    }
+    out = entry.value.Scalar();
+    return true;
+  }
+
+  template <typename Integer>
+  bool read_integer(const Entry& entry, Integer& out) {
+    const auto text = plain_scalar(entry, "an integer");
+    if (!text) return false;
+    const auto [end, status] = std::from_chars(text->data(), text->data() + text->size(), out);
+    if (status != std::errc() || end != text->data() + text->size() || text->empty()) {
+      fail(entry, std::string("expected an integer") +
+                      (std::is_signed_v<Integer> ? "" : " >= 0") + ", got " + describe(entry.value));
+      return false;
+    }
+    return true;
+  }
+
+  // A list of exactly two numbers; the element paths are path[0] and path[1].
+  bool read_point(const Entry& entry, Vec2& out) {
+    remember(entry.path, entry.key_line);
+    if (!entry.value.IsSequence() || entry.value.size() != 2) {
+      fail(entry, "expected a point [x, y] of 2 numbers, got " +
+                      (entry.value.IsSequence() ? "a list of " + std::to_string(entry.value.size())
+                                                : describe(entry.value)));
+      return false;
+    }
+    bool ok = true;
+    for (std::size_t i = 0; i < 2; ++i) {
+      const YAML::Node element = entry.value[i];
+      ok = read_number(item(entry, i, element), out[static_cast<Eigen::Index>(i)]) && ok;
+    }
+    return ok;
+  }
+
+  void read_point(const Fields& fields, std::string_view key, Vec2& out) {
+    if (const Entry* entry = find(fields, key)) read_point(*entry, out);
+  }
+
+  Entry item(const Entry& list, std::size_t index, const YAML::Node& node) {
+    const int line = line_of(node) > 0 ? line_of(node) : list.line();
+    Entry entry{node, indexed(list.path, index), line};
+    remember(entry.path, line);
+    return entry;
+  }
+
+  // The items of a list, as entries.
+  std::optional<std::vector<Entry>> items(const Entry& list) {
+    if (!list.value.IsSequence()) {
+      fail(list, "expected a list, got " + describe(list.value));
+      return std::nullopt;
+    }
+    std::vector<Entry> entries;
+    std::size_t index = 0;
+    for (const YAML::Node& node : list.value) entries.push_back(item(list, index++, node));
+    return entries;
+  }
+
+  // ---- the scenario's parts ----
+
+  void read_top_level(const Entry& root) {
+    const auto top = fields(root, kTopKeys, kTopRequired);
+    if (!top) return;
+    Mission& mission = scenario_.mission;
+    if (const Entry* version = find(*top, "aloft_scenario")) read_version(*version);
+    if (const Entry* name = find(*top, "name")) read_string(*name, mission.name);
+    if (const Entry* seed = find(*top, "seed")) read_integer(*seed, scenario_.seed);
+    read_number(*top, "duration_s", mission.duration_s);
+    if (const Entry* world = find(*top, "world")) read_world(*world);
+    if (const Entry* agent = find(*top, "agent")) read_vehicle(*agent);
+    if (const Entry* costs = find(*top, "costs")) {
+      if (const auto f = fields(*costs, kCostKeys)) read_number(*f, "time_per_s", mission.time_cost_per_s);
+    }
+    if (const Entry* sensor = find(*top, "sensor")) read_sensor(*sensor);
+    if (const Entry* obstacles = find(*top, "obstacles")) read_obstacles(*obstacles);
+    if (const Entry* finish = find(*top, "finish_areas")) read_finish_areas(*finish);
+    if (const Entry* roads = find(*top, "roads")) read_roads(*roads);
+    if (const Entry* agents = find(*top, "agents")) read_agents(*agents);
+  }
+
+  void read_version(const Entry& entry) {
+    int version = 0;
+    if (!read_integer(entry, version)) return;
+    if (version != kScenarioFormatVersion)
+      fail(entry, "unsupported format version " + std::to_string(version) +
+                      " (this build reads version " + std::to_string(kScenarioFormatVersion) + ")");
+  }
+
+  bool read_box(const Entry& entry, Box& box, Keys keys) {
+    const std::size_t errors_before = errors_.size();
+    if (const auto f = fields(entry, keys, kBoxKeys)) {
+      read_point(*f, "min", box.min);
+      read_point(*f, "max", box.max);
+    }
+    return errors_.size() == errors_before;
+  }
+
+  void read_world(const Entry& entry) {
+    if (!read_box(entry, scenario_.mission.bounds, kBoxKeys)) {
+      // Its error is reported; a NaN world tells validate_scenario not to test every point
+      // against a world the file did not mean.
+      scenario_.mission.bounds.min.setConstant(std::numeric_limits<double>::quiet_NaN());
+    }
+  }
+
+  void read_vehicle(const Entry& entry) {
+    const auto f = fields(entry, kVehicleKeys, kVehicleRequired);
+    if (!f) return;
+    VehicleSpec& vehicle = scenario_.mission.vehicle;
+    read_point(*f, "start", vehicle.start);
+    read_number(*f, "speed", vehicle.speed_mps);
+    read_number(*f, "camera_range", vehicle.camera_range_m);
+    double fov_deg = vehicle.camera_fov_rad * 180.0 / std::numbers::pi;
+    read_number(*f, "camera_fov_deg", fov_deg);
+    vehicle.camera_fov_rad = fov_deg * std::numbers::pi / 180.0;
+  }
+
+  void read_sensor(const Entry& entry) {
+    const auto f = fields(entry, kSensorKeys);
+    if (!f) return;
+    SensorSpec& sensor = scenario_.mission.sensor;
+    read_number(*f, "rate_hz", sensor.rate_hz);
+    read_number(*f, "p_max", sensor.p_max);
+    read_number(*f, "alpha", sensor.alpha_per_m);
+    read_number(*f, "epsilon", sensor.epsilon);
+    read_number(*f, "beta", sensor.beta);
+    read_number(*f, "gamma", sensor.gamma);
+  }
+
+  void read_obstacles(const Entry& entry) {
+    const auto list = items(entry);
+    if (!list) return;
+    for (const Entry& obstacle_entry : *list) {
+      Obstacle obstacle;
+      if (const auto f = fields(obstacle_entry, kObstacleKeys, kObstacleRequired)) {
+        if (const Entry* polygon = find(*f, "polygon")) obstacle.polygon = read_polygon(*polygon);
+        if (const Entry* no_fly = find(*f, "no_fly")) read_bool(*no_fly, obstacle.no_fly);
+        if (const Entry* blocks = find(*f, "blocks_sight")) read_bool(*blocks, obstacle.blocks_sight);
+      }
+      scenario_.mission.obstacles.push_back(std::move(obstacle));
+    }
+  }
+
+  Polygon read_polygon(const Entry& entry) {
+    const auto list = items(entry);
+    if (!list) return {};
+    if (list->size() > kMaxPolygonVertices) {
+      fail(entry, "a polygon may have at most " + std::to_string(kMaxPolygonVertices) +
+                      " vertices, got " + std::to_string(list->size()));
+      return {};
+    }
+    total_vertices_ += list->size();
+    if (total_vertices_ > kMaxTotalVertices) {
+      fail(entry, "the obstacles have more than " + std::to_string(kMaxTotalVertices) +
+                      " vertices in all");
+      return {};
+    }
+    std::vector<Vec2> vertices(list->size(), Vec2::Zero());
+    bool ok = true;
+    for (std::size_t i = 0; i < list->size(); ++i) ok = read_point((*list)[i], vertices[i]) && ok;
+    return ok ? Polygon(std::move(vertices)) : Polygon();
+  }
+
+  void read_finish_areas(const Entry& entry) {
+    const auto list = items(entry);
+    if (!list) return;
+    for (const Entry& finish_entry : *list) {
+      FinishArea finish;
+      if (const auto f = fields(finish_entry, kFinishKeys, kFinishKeys)) {
+        read_point(*f, "min", finish.area.min);
+        read_point(*f, "max", finish.area.max);
+        read_number(*f, "reward", finish.reward);
+      }
+      scenario_.mission.finish_areas.push_back(finish);
+    }
+  }
+
+  void read_roads(const Entry& entry) {
+    const auto f = fields(entry, kRoadKeys);
+    if (!f) return;
+    std::vector<std::string> names;
+    std::vector<Vec2> positions;
+    std::map<std::string, int, std::less<>> index_of;
+    if (const Entry* nodes = find(*f, "nodes")) read_road_nodes(*nodes, names, positions, index_of);
+    std::vector<std::pair<int, int>> links;
+    if (const Entry* link_list = find(*f, "links")) read_road_links(*link_list, index_of, links);
+    scenario_.mission.roads = RoadNetwork(std::move(names), std::move(positions), std::move(links));
+  }
+
+  void read_road_nodes(const Entry& entry, std::vector<std::string>& names,
+                       std::vector<Vec2>& positions, std::map<std::string, int, std::less<>>& index_of) {
+    remember(entry.path, entry.key_line);
+    if (!entry.value.IsMap()) {
+      fail(entry, "expected a map of node names to points, got " + describe(entry.value));
+      return;
+    }
+    for (auto it = entry.value.begin(); it != entry.value.end(); ++it) {
+      const int key_line = line_of(it->first) > 0 ? line_of(it->first) : entry.line();
+      if (!it->first.IsScalar() || it->first.Scalar().empty()) {
+        error(key_line, entry.path, "a road node name must be a non-empty name, got " +
+                                        describe(it->first));
+        continue;
+      }
+      const std::string name = it->first.Scalar();
+      const Entry node{it->second, child(entry.path, name), key_line};
+      if (const auto first = index_of.find(name); first != index_of.end()) {
+        error(key_line, node.path, "duplicate road node name '" + name + "'");
+        continue;
+      }
+      Vec2 position = Vec2::Zero();
+      // A node whose point is broken keeps its name, so links to it are not also reported.
+      if (!read_point(node, position)) position.setConstant(std::numeric_limits<double>::quiet_NaN());
+      index_of.emplace(name, static_cast<int>(names.size()));
+      names.push_back(name);
+      positions.push_back(position);
+    }
+  }
+
+  void read_road_links(const Entry& entry, const std::map<std::string, int, std::less<>>& index_of,
+                       std::vector<std::pair<int, int>>& links) {
+    const auto list = items(entry);
+    if (!list) return;
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const Entry& link = (*list)[i];
+      if (!link.value.IsSequence() || link.value.size() != 2) {
+        fail(link, "expected a link [node, node], got " +
+                       (link.value.IsSequence() ? "a list of " + std::to_string(link.value.size())
+                                                : describe(link.value)));
+        continue;
+      }
+      int ends[2] = {-1, -1};
+      for (std::size_t j = 0; j < 2; ++j) {
+        const Entry end = item(link, j, link.value[j]);
+        std::string name;
+        if (!end.value.IsScalar()) {
+          fail(end, "expected a road node name, got " + describe(end.value));
+          continue;
+        }
+        name = end.value.Scalar();
+        if (const auto found = index_of.find(name); found != index_of.end()) ends[j] = found->second;
+        else fail(end, "unknown road node '" + name + "'");
+      }
+      if (ends[0] < 0 || ends[1] < 0) continue;
+      link_file_index_.push_back(i);
+      links.emplace_back(ends[0], ends[1]);
+    }
+  }
+
+  void read_agents(const Entry& entry) {
+    const auto list = items(entry);
+    if (!list) return;
+    for (const Entry& agent_entry : *list) {
+      AgentSpec agent;
+      AgentTruth truth;
+      read_agent(agent_entry, agent, truth);
+      scenario_.mission.agents.push_back(std::move(agent));
+      scenario_.truth.push_back(truth);
+    }
+  }
+
+  void read_agent(const Entry& entry, AgentSpec& agent, AgentTruth& truth) {
+    const auto f = fields(entry, kAgentKeys, kAgentRequired);
+    if (!f) return;
+    if (const Entry* id = find(*f, "id")) read_string(*id, agent.id);
+    std::optional<AgentKind> kind;
+    if (const Entry* kind_entry = find(*f, "kind")) kind = read_kind(*kind_entry);
+    if (kind) agent.kind = *kind;
+    if (const Entry* motion = find(*f, "motion")) read_motion(*motion, agent.motion);
+    if (agent.kind == AgentKind::target) agent.max_speed_mps = 2.0;  // MODEL.md §2
+    read_number(*f, "max_speed", agent.max_speed_mps);
+    read_number(*f, "accel_sigma", agent.accel_sigma);
+    read_number(*f, "c_max", agent.c_max_per_s);
+    read_number(*f, "cost_radius", agent.cost_radius_m);
+    read_number(*f, "reward", agent.reward);
+    read_number(*f, "classification_radius", agent.classification_radius_m);
+    read_number(*f, "lambda_max", agent.lambda_max_per_s);
+    if (kind) reject_other_kinds_keys(*f, entry.path, *kind);
+    if (const Entry* prior = find(*f, "prior")) {
+      if (const auto p = fields(*prior, kPriorKeys, kPriorRequired)) {
+        read_point(*p, "mean", agent.prior.mean);
+        read_number(*p, "sigma", agent.prior.sigma_m);
+      }
+    }
+    if (const Entry* truth_entry = find(*f, "truth")) {
+      if (const auto t = fields(*truth_entry, kTruthKeys, kTruthRequired)) {
+        read_point(*t, "position", truth.position);
+        read_point(*t, "velocity", truth.velocity);
+      }
+    }
+  }
+
+  std::optional<AgentKind> read_kind(const Entry& entry) {
+    std::string text;
+    if (!read_string(entry, text)) return std::nullopt;
+    if (text == "danger") return AgentKind::danger;
+    if (text == "target") return AgentKind::target;
+    fail(entry, "expected 'danger' or 'target', got " + describe(entry.value));
+    return std::nullopt;
+  }
+
+  void read_motion(const Entry& entry, MotionKind& motion) {
+    std::string text;
+    if (!read_string(entry, text)) return;
+    if (text == "free") motion = MotionKind::free;
+    else if (text == "road") motion = MotionKind::road;
+    else fail(entry, "expected 'free' or 'road', got " + describe(entry.value));
+  }
+
+  void reject_other_kinds_keys(const Fields& f, const std::string& path, AgentKind kind) {
+    const Keys forbidden = kind == AgentKind::danger ? Keys(kTargetOnlyKeys) : Keys(kDangerOnlyKeys);
+    const char* own = kind == AgentKind::danger ? "a danger" : "a target";
+    const char* other = kind == AgentKind::danger ? "targets" : "dangers";
+    for (std::string_view key : forbidden) {
+      if (const Entry* entry = find(f, key))
+        error(entry->key_line, entry->path,
+              "'" + std::string(key) + "' applies to " + other + " only, and " + path + " is " + own);
+    }
+  }
+
+  // ---- semantic checks, with lines ----
+
+  // validate_scenario numbers the links it saw; a link dropped for an unknown node shifts them.
+  std::string file_path_of(std::string path) const {
+    static constexpr std::string_view kLinks = "roads.links[";
+    if (path.compare(0, kLinks.size(), kLinks) != 0) return path;
+    const std::size_t close = path.find(']', kLinks.size());
+    std::size_t index = 0;
+    const auto [end, status] = std::from_chars(path.data() + kLinks.size(), path.data() + close, index);
+    if (status != std::errc() || index >= link_file_index_.size()) return path;
+    return std::string(kLinks) + std::to_string(link_file_index_[index]) + path.substr(close);
+  }
+
+  // The line of a key path, or of its nearest recorded parent.
+  int line_of_path(std::string path) const {
+    while (!path.empty()) {
+      if (const auto it = lines_.find(path); it != lines_.end()) return it->second;
+      const std::size_t cut = path.find_last_of(".[");
+      path = cut == std::string::npos ? "" : path.substr(0, cut);
+    }
+    return 1;
+  }
+
+  static bool nested(const std::string& outer, const std::string& inner) {
+    if (inner.compare(0, outer.size(), outer) != 0) return false;
+    return inner.size() == outer.size() || inner[outer.size()] == '.' || inner[outer.size()] == '[';
+  }
+
+  // A semantic error on a value whose reading already failed would report one mistake twice.
+  bool already_reported(const std::string& path) const {
+    return std::any_of(errors_.begin(), errors_.end(), [&](const ScenarioError& e) {
+      return !e.key_path.empty() && (nested(e.key_path, path) || nested(path, e.key_path));
+    });
+  }
+
+  void add_semantic_errors() {
+    std::vector<ScenarioError> semantic = validate_scenario(scenario_);
+    std::vector<ScenarioError> located;
+    for (ScenarioError& problem : semantic) {
+      problem.key_path = file_path_of(std::move(problem.key_path));
+      if (already_reported(problem.key_path)) continue;
+      problem.file = file_;
+      problem.line = line_of_path(problem.key_path);
+      located.push_back(std::move(problem));
+    }
+    errors_.insert(errors_.end(), located.begin(), located.end());
+  }
+
+  std::string file_;
+  Scenario scenario_;
+  std::vector<ScenarioError> errors_;
+  std::map<std::string, int, std::less<>> lines_;
+  std::vector<std::size_t> link_file_index_;
+  std::size_t total_vertices_ = 0;
+};
+
+}  // namespace
+
+ScenarioLoadResult parse_scenario(const std::string& yaml_text, const std::string& file_name) {
+  return YamlScenarioReader(file_name).read(yaml_text);
+}
+
+ScenarioLoadResult load_scenario_file(const std::string& path) {
+  const auto fail = [&](std::string reason) {
+    ScenarioLoadResult result;
+    result.errors.push_back({path, 0, "", std::move(reason)});
+    return result;
+  };
+  std::error_code code;
+  const auto status = std::filesystem::status(path, code);
+  if (code || !std::filesystem::exists(status)) return fail("cannot open: no such file");
+  if (std::filesystem::is_directory(status)) return fail("cannot read: is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return fail("cannot open: permission denied or unreadable");
+  // Read at most one byte past the limit, so /dev/zero and giant files cost 1 MiB, not forever.
+  std::string text(kMaxFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) return fail("cannot read: I/O error");
+  if (text.size() > kMaxFileBytes)
+    return fail("the file is larger than " + std::to_string(kMaxFileBytes >> 20) +
+                " MiB; a scenario is a few kilobytes");
+  return parse_scenario(text, path);
+}
+
+}  // namespace aloft
