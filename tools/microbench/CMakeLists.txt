@@ -1,1 +1,8 @@
-# aloft-microbench (Google Benchmark).
+# aloft-microbench (Google Benchmark): one bm_<part>.cpp per part of libaloft, globbed, so a part
+# adds its benchmarks by adding a file. bench_worlds.* holds the shared random-world fixtures.
+file(GLOB ALOFT_MICROBENCH_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/bm_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+add_executable(aloft-microbench ${ALOFT_MICROBENCH_SOURCES})
+target_link_libraries(aloft-microbench PRIVATE aloft aloft_options benchmark::benchmark_main)
+set_target_properties(aloft-microbench PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/microbench)
