@@ -1,0 +1,75 @@
+// ParticleFilter: the SIR particle filter of one external agent (MODEL.md §4). It owns its particles
+// and a scratch set for resampling (both sized once, so a tick never allocates) and borrows the
+// agent's motion model, whose mission data must outlive it. It owns nothing random: every draw
+// comes from the Rng passed to each call. Single-threaded: the estimator's thread drives it; other
+// threads read copies (BeliefSnapshot).
+//
+// A tick is predict → update → resample_if_degenerate, the Estimator's order.
+#pragma once
+
+#include "aloft/belief/agent_motion.hpp"
+#include "aloft/belief/particle_set.hpp"
+#include "aloft/core/random.hpp"
+#include "aloft/geometry/line_of_sight.hpp"
+#include "aloft/world/camera.hpp"
+#include "aloft/world/observation_model.hpp"
+#include "aloft/world/scenario.hpp"
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace aloft {
+
+struct FilterOptions {
+  std::size_t particles = 500;  // per agent, the paper's figure
+  // Resample when the effective sample size falls below this fraction of the particle count.
+  double resample_fraction = 0.5;
+  // Free priors: Gaussian draws that land outside the bounds or in a no_fly polygon are redrawn at
+  // most this many times; then the particle takes the valid point nearest the prior mean.
+  int max_prior_redraws = 32;
+};
+
+class ParticleFilter {
+ public:
+  // Initialised from agent.prior (MODEL.md §4): positions N(mean, σ² I) with σ = prior.sigma_m.
+  //  - Free agents: invalid draws are redrawn (see FilterOptions). Velocity starts at zero: the
+  //    prior says nothing of it, the truth of a scenario starts at rest by default, and the random
+  //    walk spreads the velocities by σ_a √t within the first seconds.
+  //  - Road agents: each draw is projected onto the roads (project_onto_roads, speed 0); since the
+  //    prior gives no heading, the direction is +1 or −1 with probability 1/2 each.
+  // Throws std::invalid_argument naming the agent for a non-finite prior, σ < 0, zero particles
+  // or a resample fraction outside [0, 1].
+  ParticleFilter(const AgentSpec& agent, const AgentMotion& motion, const FilterOptions& options,
+                 Rng& rng);
+
+  void predict(double dt_s, Rng& rng);
+  // Weighs with the tick's detection of this agent (nothing: not detected) and renormalises.
+  // Returns false when the observation contradicted every particle (weights reset uniform).
+  bool update(const ObservationModel& model, const Camera& camera, const SightBlockers& blockers,
+              const std::optional<Vec2>& detection);
+  // Systematic resampling when the effective sample size is below resample_fraction · N; returns
+  // whether it resampled.
+  bool resample_if_degenerate(Rng& rng);
+  // Systematic resampling now: one uniform draw, one O(N) pass, weights 1/N afterwards.
+  void resample(Rng& rng);
+
+  const ParticleSet& particles() const { return particles_; }
+  const AgentSpec& agent() const { return agent_; }
+  double effective_sample_size() const { return effective_sample_size_; }
+
+ private:
+  void initialise_free(Rng& rng);
+  void initialise_road(Rng& rng);
+  Vec2 nearest_valid_to_prior_mean() const;
+
+  AgentSpec agent_;
+  AgentMotion motion_;
+  FilterOptions options_;
+  ParticleSet particles_;
+  ParticleSet scratch_;                 // resampling target, swapped with particles_
+  std::vector<std::size_t> indices_;    // resampling picks
+  double effective_sample_size_ = 0.0;  // of the current weights
+};
+
+}  // namespace aloft
