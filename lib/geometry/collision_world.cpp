@@ -10,26 +10,25 @@
 namespace aloft {
 namespace {
 
-// Prisms span z in [-kHalfHeight_m, kHalfHeight_m] and every query sits at z = 0. A query shape
-// taller than the prism only pokes through a cap above the polygon's own footprint, i.e. where the
-// 2D distance is already below its radius, so the 3D answers equal the 2D ones outside polygons.
+// Each polygon becomes the walls of a prism over it, z in [-kHalfHeight_m, kHalfHeight_m], and
+// every query sits at z = 0. The caps are left out on purpose: for a point or capsule at z = 0
+// outside the polygon, the nearest point of the solid prism is on a wall at z = 0, so the 2D
+// distance is the distance to the walls; inside (where the walls alone would say "far") is decided
+// exactly before FCL is asked. Without caps the BVH holds half the triangles: clearance runs
+// about 1.5x faster (docs/benchmarks.md).
 constexpr double kHalfHeight_m = 1.0;
 
 using Mesh = fcl::BVHModel<fcl::OBBRSSd>;
 
-// Adds the prism over `polygon` to `mesh`: two caps from the ear-clipping triangulation and two
-// triangles per edge for the walls.
-void add_prism(const Polygon& polygon, Mesh& mesh) {
+// Two triangles per edge: (bottom i, bottom i+1, top i+1) and (bottom i, top i+1, top i).
+void add_walls(const Polygon& polygon, Mesh& mesh) {
   const std::size_t n = polygon.size();
   std::vector<fcl::Vector3d> points;
   points.reserve(2 * n);
   for (const Vec2& v : polygon.vertices()) points.emplace_back(v.x(), v.y(), -kHalfHeight_m);
   for (const Vec2& v : polygon.vertices()) points.emplace_back(v.x(), v.y(), kHalfHeight_m);
   std::vector<fcl::Triangle> triangles;
-  for (const auto& [i, j, k] : polygon.triangulate()) {
-    triangles.emplace_back(i, k, j);
-    triangles.emplace_back(n + i, n + j, n + k);
-  }
+  triangles.reserve(2 * n);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t next = (i + 1) % n;
     triangles.emplace_back(i, next, n + next);
@@ -60,7 +59,7 @@ fcl::Transform3d point_pose(const Vec2& p) {
 
 }  // namespace
 
-// One BVH over every prism: a single traversal culls far obstacles for each query.
+// One BVH over every polygon's walls: a single traversal culls far obstacles for each query.
 struct CollisionWorld::Impl {
   Mesh mesh;
   fcl::Transform3d identity = fcl::Transform3d::Identity();
@@ -77,7 +76,7 @@ CollisionWorld::CollisionWorld(std::vector<Polygon> no_fly) : polygons_(std::mov
   if (polygons_.empty()) return;
   impl_ = std::make_unique<Impl>();
   impl_->mesh.beginModel();
-  for (const Polygon& polygon : polygons_) add_prism(polygon, impl_->mesh);
+  for (const Polygon& polygon : polygons_) add_walls(polygon, impl_->mesh);
   impl_->mesh.endModel();
   impl_->mesh.computeLocalAABB();
 }
@@ -108,8 +107,8 @@ bool CollisionWorld::is_segment_free(const Vec2& a, const Vec2& b, double margin
     throw std::invalid_argument("CollisionWorld::is_segment_free: margin_m must be finite and >= 0, got " +
                                 std::to_string(margin_m));
   if (!impl_) return true;
-  // The mesh is only the prisms' surface: a segment wholly inside a polygon touches no triangle,
-  // so an endpoint inside is decided here (it also settles segments that end on a boundary).
+  // The mesh is only walls: a segment wholly inside a polygon touches no triangle, so an endpoint
+  // inside is decided here (it also settles segments that end on a boundary).
   if (!is_free(a) || !is_free(b)) return false;
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;

@@ -5,8 +5,12 @@
 
 #include "aloft/geometry/collision_world.hpp"
 #include "aloft/geometry/line_of_sight.hpp"
+#include "aloft/geometry/segment.hpp"
 
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <limits>
 
 namespace aloft::bench {
 namespace {
@@ -112,6 +116,58 @@ void BM_IsFree(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(queries));
 }
 BENCHMARK(BM_IsFree);
+
+// Reference figures for the choice of FCL: the same queries computed exactly in 2D by brute force
+// over every edge (no culling), as the unit tests' cross-check does.
+double exact_clearance(const std::vector<Polygon>& polygons, const Vec2& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Polygon& polygon : polygons) best = std::min(best, polygon.distance(p));
+  return best;
+}
+
+bool exact_segment_free(const std::vector<Polygon>& polygons, const Vec2& a, const Vec2& b,
+                        double margin_m) {
+  for (const Polygon& polygon : polygons) {
+    if (polygon.contains(a) || polygon.contains(b)) return false;
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+      if (distance_segment_to_segment(a, b, polygon.vertex(i), polygon.edge_end(i)) <= margin_m)
+        return false;
+    }
+  }
+  return true;
+}
+
+void BM_ClearanceExact2D(benchmark::State& state) {
+  const Fixture& f = fixture();
+  double sum_m = 0.0;
+  std::size_t queries = 0;
+  for (auto _ : state) {
+    for (int w = 0; w < kWorlds; ++w) {
+      for (const Vec2& p : f.points[w]) sum_m += exact_clearance(f.worlds[w], p);
+    }
+    queries += kWorlds * 2 * kQueriesPerWorld;
+    benchmark::DoNotOptimize(sum_m);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(queries));
+}
+BENCHMARK(BM_ClearanceExact2D);
+
+void BM_SegmentFreeExact2D(benchmark::State& state) {
+  const Fixture& f = fixture();
+  std::size_t free = 0, queries = 0;
+  for (auto _ : state) {
+    for (int w = 0; w < kWorlds; ++w) {
+      const std::vector<Vec2>& p = f.points[w];
+      for (std::size_t q = 0; q < kQueriesPerWorld; ++q)
+        free += exact_segment_free(f.worlds[w], p[2 * q], p[2 * q + 1], 2.0);
+    }
+    queries += kWorlds * kQueriesPerWorld;
+    benchmark::DoNotOptimize(free);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(queries));
+  state.counters["free_fraction"] = static_cast<double>(free) / static_cast<double>(queries);
+}
+BENCHMARK(BM_SegmentFreeExact2D);
 
 }  // namespace
 }  // namespace aloft::bench

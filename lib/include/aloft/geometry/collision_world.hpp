@@ -1,9 +1,9 @@
 // CollisionWorld: the `no_fly` obstacles as FCL collision objects (polygons extruded into prisms),
 // for the path planner and flight checks. Built once per mission, then immutable; the queries are
 // const and safe to call from any thread. Point membership is exact 2D; the segment and clearance
-// queries go through FCL (one OBBRSS BVH over all prisms z in [-1, 1], queried at z = 0), so
-// they carry FCL's solver tolerance: a segment passing within about 1e-6 m of `margin_m` from an
-// obstacle may be decided either way.
+// queries go through FCL (one OBBRSS BVH over the walls of all prisms z in [-1, 1], queried at
+// z = 0), so they carry FCL's solver tolerance: a segment passing within about 1e-6 m of
+// `margin_m` from an obstacle may be decided either way.
 #pragma once
 
 #include "aloft/geometry/polygon.hpp"
