@@ -1,11 +1,13 @@
 // Geometry benchmarks: line of sight (SightBlockers) and the FCL queries of CollisionWorld, over
-// random worlds of the paper's family. Each iteration runs one batch of queries cycling through
-// several worlds, so the figures average over world layouts and are not one lucky world.
+// make_random_world's worlds (the paper's family: 4–8 obstacles 10–40 m across in 200 x 200 m;
+// line of sight against the blocks_sight ones, collision against the no_fly ones). Each iteration
+// runs one batch of queries cycling through several worlds, so the figures average over layouts.
 #include "bench_worlds.hpp"
 
 #include "aloft/geometry/collision_world.hpp"
 #include "aloft/geometry/line_of_sight.hpp"
 #include "aloft/geometry/segment.hpp"
+#include "aloft/world/random_world.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -19,8 +21,9 @@ constexpr int kWorlds = 16;
 constexpr std::size_t kQueriesPerWorld = 1024;
 
 struct Fixture {
-  std::vector<std::vector<Polygon>> worlds;
-  std::vector<std::vector<Vec2>> points;  // 2 * kQueriesPerWorld per world
+  std::vector<std::vector<Polygon>> sight;   // blocks_sight polygons per world
+  std::vector<std::vector<Polygon>> worlds;  // no_fly polygons per world
+  std::vector<std::vector<Vec2>> points;     // 2 * kQueriesPerWorld per world
 };
 
 const Fixture& fixture() {
@@ -28,7 +31,13 @@ const Fixture& fixture() {
     Fixture f;
     Rng rng(42);
     for (int w = 0; w < kWorlds; ++w) {
-      f.worlds.push_back(random_obstacles(rng));
+      const Scenario scenario = make_random_world(1000 + static_cast<std::uint64_t>(w));
+      f.sight.emplace_back();
+      f.worlds.emplace_back();
+      for (const Obstacle& obstacle : scenario.mission.obstacles) {
+        if (obstacle.blocks_sight) f.sight.back().push_back(obstacle.polygon);
+        if (obstacle.no_fly) f.worlds.back().push_back(obstacle.polygon);
+      }
       f.points.push_back(random_points(rng, 2 * kQueriesPerWorld));
     }
     return f;
@@ -39,7 +48,7 @@ const Fixture& fixture() {
 void BM_LineOfSight(benchmark::State& state) {
   const Fixture& f = fixture();
   std::vector<SightBlockers> blockers;
-  for (const auto& world : f.worlds) blockers.emplace_back(world);
+  for (const auto& world : f.sight) blockers.emplace_back(world);
   std::size_t clear = 0, queries = 0;
   for (auto _ : state) {
     for (int w = 0; w < kWorlds; ++w) {
