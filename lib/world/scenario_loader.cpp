@@ -3,6 +3,7 @@
 // on what it parsed and puts the lines back on their key paths.
 #include "aloft/world/scenario_loader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include <map>
 #include <numbers>
 #include <optional>
+#include <sstream>
 #include <span>
 #include <string_view>
 #include <type_traits>
@@ -159,6 +161,22 @@ std::optional<double> parse_number(std::string_view text) {
   return value;
 }
 
+// Records where each YAML document starts, and ignores the rest of the events.
+struct DocumentCounter : YAML::EventHandler {
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 // Where a value sits in the file: its node, its key path, and the line to name (the value's,
 // or its key's when the value is empty and so has no position of its own).
 struct Entry {
@@ -202,29 +220,51 @@ class YamlScenarioReader {
   void remember(const std::string& path, int line) { lines_.emplace(path, line); }
 
   void read_document(const std::string& text) {
-    std::vector<YAML::Node> documents;
+    YAML::Node root;
     try {
-      documents = YAML::LoadAll(text);
+      if (!single_document(text)) return;
+      root = YAML::Load(text);
     } catch (const YAML::Exception& exception) {
       error(exception.mark.line >= 0 ? exception.mark.line + 1 : 0, "",
             "invalid YAML: " + exception.msg);
       return;
     }
-    if (documents.empty() || documents.front().IsNull()) {
+    if (root.IsNull()) {
       error(1, "", "the file is empty: a scenario needs at least aloft_scenario, name, world and agent");
       return;
     }
-    if (documents.size() > 1) {
-      error(line_of(documents[1]), "", "a scenario file holds one YAML document, found " +
-                                           std::to_string(documents.size()));
-    }
-    const YAML::Node& root = documents.front();
     if (!root.IsMap()) {
       error(line_of(root), "", "the top level must be a map of keys, got " + describe(root));
       return;
     }
     read_top_level({root, "", line_of(root)});
     add_semantic_errors();
+  }
+
+  // Whether the text holds at most one YAML document; reports it when not. yaml-cpp 0.7 meets a
+  // stray ',' outside [ ] or { } by starting new documents at the same place for ever (its issue
+  // 1040), and YAML::LoadAll then grows without bound, so documents are counted here, a few at
+  // most, and a document that starts where the previous one did is reported as that bug's cause.
+  bool single_document(const std::string& text) {
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    DocumentCounter counter;
+    constexpr int kMaxDocumentsSeen = 3;
+    int documents = 0;
+    while (documents < kMaxDocumentsSeen && parser.HandleNextDocument(counter)) ++documents;
+    const auto& starts = counter.starts;
+    for (std::size_t i = 1; i < starts.size(); ++i) {
+      if (starts[i].pos == starts[i - 1].pos) {
+        error(starts[i].line + 1, "",
+              "invalid YAML: the parser cannot read past this line (a ',' outside [ ] or { }?)");
+        return false;
+      }
+    }
+    if (documents > 1) {
+      error(starts[1].line + 1, "", "a scenario file holds one YAML document, found a second here");
+      return false;
+    }
+    return true;
   }
 
   // ---- maps and scalars ----

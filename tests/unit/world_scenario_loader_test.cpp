@@ -299,7 +299,16 @@ TEST(ParseScenario, RejectsATopLevelThatIsNotAMap) {
 }
 
 TEST(ParseScenario, RejectsMoreThanOneDocument) {
-  expect_only_error(kBase + "---\nname: second\n", 23, "", "one YAML document, found 2");
+  expect_only_error(kBase + "---\nname: second\n", 22, "", "one YAML document, found a second here");
+}
+
+// yaml-cpp 0.7 loops for ever on a ',' outside a flow collection; the loader must not.
+TEST(ParseScenario, RejectsAStrayCommaInsteadOfLooping) {
+  expect_only_error("# comment\n, a\n", 2, "", "invalid YAML: the parser cannot read past this line");
+  expect_only_error("- a\n, b\n", 2, "", "invalid YAML: the parser cannot read past this line");
+  // Inside a block map yaml-cpp itself reports it.
+  expect_only_error(edited({{"costs: {time_per_s: 0.2}", ", costs: {time_per_s: 0.2}"}}), 7, "",
+                    "invalid YAML: end of map not found");
 }
 
 TEST(ParseScenario, RejectsAnUnsupportedVersion) {
