@@ -13,12 +13,14 @@ double cross(const Vec2& p, const Vec2& q) { return p.x() * q.y() - p.y() * q.x(
 // bounds; `edge` then numbers the wall (0 left, 1 right, 2 bottom, 3 top).
 struct Hit {
   double t = std::numeric_limits<double>::infinity();  // fraction of the move
-  Vec2 normal{0.0, 0.0};                                // unit
+  Vec2 normal{0.0, 0.0};                               // unit
   int polygon = -2;
   int edge = -1;
 };
 
-bool same_wall(const Hit& a, int polygon, int edge) { return a.polygon == polygon && a.edge == edge; }
+bool same_wall(const Hit& a, int polygon, int edge) {
+  return a.polygon == polygon && a.edge == edge;
+}
 
 void consider(Hit& best, double t, const Vec2& normal, int polygon, int edge) {
   if (t >= 0.0 && t <= 1.0 && t < best.t) best = {t, normal, polygon, edge};
@@ -119,13 +121,12 @@ void FreeMotion::predict(std::span<double> x, std::span<double> y, std::span<dou
 }
 
 void RoadMotion::predict(std::span<int> link, std::span<double> distance_m,
-                         std::span<double> speed_mps, std::span<std::int8_t> direction,
-                         double dt_s, Rng& rng) const {
+                         std::span<double> speed_mps, std::span<std::int8_t> direction, double dt_s,
+                         Rng& rng) const {
   if (!(dt_s > 0.0)) return;
   const double speed_sigma = accel_sigma * std::sqrt(dt_s);
   for (std::size_t i = 0, n = link.size(); i < n; ++i) {
-    const double speed =
-        std::clamp(speed_mps[i] + speed_sigma * rng.normal(), 0.0, max_speed_mps);
+    const double speed = std::clamp(speed_mps[i] + speed_sigma * rng.normal(), 0.0, max_speed_mps);
     speed_mps[i] = speed;
     double remaining = speed * dt_s;
     int current = link[i];

@@ -19,13 +19,17 @@ namespace {
 
 ObservationModel::ObservationModel(const SensorSpec& spec) : spec_(spec) {
   // Written as negations so that NaN fails every check.
-  if (!(spec.rate_hz > 0.0) || !std::isfinite(spec.rate_hz)) reject("rate_hz", spec.rate_hz, "needs 0 < rate_hz < inf");
-  if (!(spec.p_max > 0.0) || !std::isfinite(spec.p_max)) reject("p_max", spec.p_max, "needs 0 < P_max < inf");
+  if (!(spec.rate_hz > 0.0) || !std::isfinite(spec.rate_hz))
+    reject("rate_hz", spec.rate_hz, "needs 0 < rate_hz < inf");
+  if (!(spec.p_max > 0.0) || !std::isfinite(spec.p_max))
+    reject("p_max", spec.p_max, "needs 0 < P_max < inf");
   if (!(spec.alpha_per_m > 0.0) || !std::isfinite(spec.alpha_per_m))
     reject("alpha_per_m", spec.alpha_per_m, "needs 0 < alpha < inf");
-  if (!(spec.epsilon > 0.0) || !std::isfinite(spec.epsilon)) reject("epsilon", spec.epsilon, "needs 0 < epsilon < inf");
+  if (!(spec.epsilon > 0.0) || !std::isfinite(spec.epsilon))
+    reject("epsilon", spec.epsilon, "needs 0 < epsilon < inf");
   if (!(spec.beta >= 0.0 && spec.beta < 1.0)) reject("beta", spec.beta, "needs 0 <= beta < 1");
-  if (!(spec.gamma > spec.beta && spec.gamma <= 1.0)) reject("gamma", spec.gamma, "needs beta < gamma <= 1");
+  if (!(spec.gamma > spec.beta && spec.gamma <= 1.0))
+    reject("gamma", spec.gamma, "needs beta < gamma <= 1");
 }
 
 double ObservationModel::likelihood(const Camera& camera, const SightBlockers& blockers,

@@ -1,9 +1,9 @@
-#include "aloft/world/camera.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+
+#include "aloft/world/camera.hpp"
 
 namespace aloft {
 namespace {
@@ -56,8 +56,8 @@ TEST(Camera, VisibleNeedsLineOfSightToo) {
   const SightBlockers blockers({Polygon({{20, -5}, {30, -5}, {30, 5}, {20, 5}})});
   const Camera camera({0.0, 0.0}, 0.0, kPi / 2, 60.0);
   EXPECT_TRUE(camera.in_view({40.0, 0.0}));
-  EXPECT_FALSE(camera.visible({40.0, 0.0}, blockers));  // behind the building
-  EXPECT_TRUE(camera.visible({40.0, 20.0}, blockers));  // beside it
+  EXPECT_FALSE(camera.visible({40.0, 0.0}, blockers));    // behind the building
+  EXPECT_TRUE(camera.visible({40.0, 20.0}, blockers));    // beside it
   EXPECT_FALSE(camera.visible({-40.0, 20.0}, blockers));  // clear, but out of the view
   const Camera omni = Camera::omnidirectional({0.0, 0.0}, 60.0);
   EXPECT_TRUE(omni.visible({-40.0, 20.0}, blockers));

@@ -1,9 +1,9 @@
-#include "aloft/world/motion.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
+
+#include "aloft/world/motion.hpp"
 
 namespace aloft {
 namespace {
@@ -81,8 +81,7 @@ TEST(FreeMotion, StaysInBoundsAndOutOfNoFlyPolygonsOverLongRuns) {
   const std::vector<Polygon> no_fly{
       square(20.0, 20.0, 40.0, 40.0),
       Polygon({{60, 10}, {90, 10}, {90, 20}, {70, 20}, {70, 50}, {60, 50}}),
-      Polygon({{10, 70}, {90, 71}, {10, 72}}),
-      square(0.0, 90.0, 30.0, 100.0)};
+      Polygon({{10, 70}, {90, 71}, {10, 72}}), square(0.0, 90.0, 30.0, 100.0)};
   const Box bounds{{0.0, 0.0}, {100.0, 100.0}};
   const FreeMotion motion{15.0, 10.0, bounds, &no_fly};
   FreeStates s(1000);

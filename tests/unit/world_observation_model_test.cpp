@@ -1,5 +1,3 @@
-#include "aloft/world/observation_model.hpp"
-
 #include <gtest/gtest.h>
 
 #include <array>
@@ -7,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 #include <vector>
+
+#include "aloft/world/observation_model.hpp"
 
 namespace aloft {
 namespace {
@@ -107,7 +107,8 @@ TEST(ObservationModel, InvisibleAgentsGiveSpuriousDetectionsAtRateOneMinusGamma)
   const Camera camera({0.0, 0.0}, 0.0, kPi / 2, 60.0);
   Rng rng(23);
   int detected = 0;
-  for (int i = 0; i < kDraws; ++i) detected += model.draw(camera, blockers, {40.0, 0.0}, rng).has_value();
+  for (int i = 0; i < kDraws; ++i)
+    detected += model.draw(camera, blockers, {40.0, 0.0}, rng).has_value();
   // Binomial sd sqrt(0.1 · 0.9 / 1e5) = 9.5e-4; 5 sd.
   EXPECT_NEAR(static_cast<double>(detected) / kDraws, 0.1, 5 * binomial_sd(0.1, kDraws));
 }
@@ -128,7 +129,8 @@ TEST(ObservationModel, SpuriousDetectionsAreUniformInTheFootprint) {
     const Vec2 offset = p - camera.position();
     const double r = offset.norm();
     // Radial CDF r² / R²: the fraction within R sqrt(q) is q.
-    for (std::size_t k = 0; k < quantiles.size(); ++k) within[k] += r <= 60.0 * std::sqrt(quantiles[k]);
+    for (std::size_t k = 0; k < quantiles.size(); ++k)
+      within[k] += r <= 60.0 * std::sqrt(quantiles[k]);
     left_of_axis += axis.x() * offset.y() - axis.y() * offset.x() > 0.0;
   }
   for (std::size_t k = 0; k < quantiles.size(); ++k) {

@@ -8,11 +8,11 @@
 // Visible = in view AND line of sight clear (SightBlockers' rule on grazing and touching).
 #pragma once
 
-#include "aloft/geometry/line_of_sight.hpp"
-#include "aloft/geometry/vec2.hpp"
-
 #include <cmath>
 #include <numbers>
+
+#include "aloft/geometry/line_of_sight.hpp"
+#include "aloft/geometry/vec2.hpp"
 
 namespace aloft {
 

@@ -6,14 +6,14 @@
 // call it concurrently on disjoint states, each with its own Rng.
 #pragma once
 
+#include <cstdint>
+#include <span>
+#include <vector>
+
 #include "aloft/core/random.hpp"
 #include "aloft/geometry/polygon.hpp"
 #include "aloft/geometry/vec2.hpp"
 #include "aloft/world/road_network.hpp"
-
-#include <cstdint>
-#include <span>
-#include <vector>
 
 namespace aloft {
 
@@ -41,8 +41,8 @@ struct FreeMotion {
   const std::vector<Polygon>* no_fly = nullptr;  // may be null: no obstacles
 
   // All four spans have the same length; element i is state i.
-  void predict(std::span<double> x, std::span<double> y, std::span<double> vx,
-               std::span<double> vy, double dt_s, Rng& rng) const;
+  void predict(std::span<double> x, std::span<double> y, std::span<double> vx, std::span<double> vy,
+               double dt_s, Rng& rng) const;
 
   // A position that a state may occupy: in the bounds, outside every no_fly polygon.
   bool is_valid_position(const Vec2& p) const;
@@ -64,15 +64,17 @@ struct FreeMotion {
 struct RoadMotion {
   static constexpr int kMaxNodeCrossings = 64;
 
-  double max_speed_mps = 3.0;  // v_max
-  double accel_sigma = 0.5;    // σ_a, m/s²
+  double max_speed_mps = 3.0;          // v_max
+  double accel_sigma = 0.5;            // σ_a, m/s²
   const RoadNetwork* roads = nullptr;  // required, non-empty
 
   void predict(std::span<int> link, std::span<double> distance_m, std::span<double> speed_mps,
                std::span<std::int8_t> direction, double dt_s, Rng& rng) const;
 
   // Where a road state is in the plane.
-  Vec2 position(int link, double distance_m) const { return roads->point_on_link(link, distance_m); }
+  Vec2 position(int link, double distance_m) const {
+    return roads->point_on_link(link, distance_m);
+  }
 };
 
 // A road state for an agent at `position` moving with `velocity` (MODEL.md §4, §2): the nearest

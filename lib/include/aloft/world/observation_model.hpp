@@ -21,14 +21,14 @@
 //    likelihood ε for it does not depend on where it lands either.
 #pragma once
 
+#include <optional>
+#include <span>
+
 #include "aloft/core/random.hpp"
 #include "aloft/geometry/line_of_sight.hpp"
 #include "aloft/geometry/vec2.hpp"
 #include "aloft/world/camera.hpp"
 #include "aloft/world/scenario.hpp"
-
-#include <optional>
-#include <span>
 
 namespace aloft {
 
@@ -66,7 +66,7 @@ class ObservationModel {
   // The parts of `draw`, exposed for tests and for the planner's sampled observations.
   std::optional<Vec2> draw_visible(const Vec2& p, Rng& rng) const;
   std::optional<Vec2> draw_invisible(const Camera& camera, Rng& rng) const;
-  double draw_noise_radius_m(Rng& rng) const;           // R · Beta(2, 2)
+  double draw_noise_radius_m(Rng& rng) const;  // R · Beta(2, 2)
   static Vec2 draw_in_footprint(const Camera& camera, Rng& rng);
 
  private:
