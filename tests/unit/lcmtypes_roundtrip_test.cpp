@@ -736,6 +736,23 @@ TYPED_TEST(LcmType, ForgedCountsAndLengthsNeverThrowOrOverrun) {
   }
 }
 
+TYPED_TEST(LcmType, RandomByteMutationsNeverThrowOrOverrun) {
+  // Like the above, for damage that is not 4-byte aligned: 1 to 4 random bytes after the
+  // fingerprint replaced, 300 mutants per type (fixed seed).
+  Rng rng(7);
+  const Bytes bytes = encode(sample<TypeParam>());
+  const std::size_t body = bytes.size() - kFingerprintBytes;
+  for (int mutant = 0; mutant < 300; ++mutant) {
+    Bytes mutated = bytes;
+    const int changes = 1 + static_cast<int>(rng.below(4));
+    for (int i = 0; i < changes; ++i) {
+      mutated[kFingerprintBytes + rng.below(body)] = static_cast<std::uint8_t>(rng());
+    }
+    EXPECT_LE(decode<TypeParam>(mutated, mutated.size()), static_cast<int>(mutated.size()))
+        << "mutant " << mutant;
+  }
+}
+
 // --- hostile counts at known places: the guards harden_cpp.cmake adds -------------------------
 
 // detections_t: fingerprint, utime, then six doubles before num_detections.
