@@ -3,6 +3,7 @@
 #include "aloft/belief/observation_update.hpp"
 #include "aloft/belief/resampling.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -122,6 +123,7 @@ bool ParticleFilter::resample_if_degenerate(Rng& rng) {
   const double threshold = options_.resample_fraction * static_cast<double>(particles_.size());
   if (!(effective_sample_size_ < threshold)) return false;
   resample(rng);
+  if (options_.regularise) regularise(rng);
   return true;
 }
 
@@ -147,6 +149,49 @@ void ParticleFilter::resample(Rng& rng) {
   std::swap(particles_, scratch_);
   particles_.set_uniform_weights();
   effective_sample_size_ = static_cast<double>(n);
+}
+
+}  // namespace aloft
+
+namespace aloft {
+
+void ParticleFilter::regularise(Rng& rng) {
+  const std::size_t n = particles_.size();
+  if (n < 2) return;
+  const PositionMoments moments = position_moments(particles_);
+  const Eigen::Matrix2d& covariance = moments.covariance;
+  const double bandwidth = std::pow(static_cast<double>(n), -1.0 / 6.0);
+  if (motion_.kind == MotionKind::road) {
+    const double sigma_m = bandwidth * std::sqrt(0.5 * covariance.trace());
+    if (!(sigma_m > 0.0)) return;
+    const RoadNetwork& roads = *motion_.road.roads;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double length_m = roads.link(particles_.link[i]).length_m;
+      particles_.distance_m[i] =
+          std::clamp(particles_.distance_m[i] + sigma_m * rng.normal(), 0.0, length_m);
+    }
+    particles_.refresh_road_positions(roads);
+    return;
+  }
+  // Σ = L Lᵀ by hand (2 × 2); a cloud flat in some direction has nothing to spread along it.
+  const double l11_sq = covariance(0, 0);
+  if (!(l11_sq > 0.0)) return;
+  const double l11 = std::sqrt(l11_sq);
+  const double l21 = covariance(1, 0) / l11;
+  const double l22_sq = covariance(1, 1) - l21 * l21;
+  if (!(l22_sq > 0.0)) return;
+  const double l22 = std::sqrt(l22_sq);
+  const double keep = std::sqrt(1.0 - bandwidth * bandwidth);
+  const Vec2 pull = (1.0 - keep) * moments.mean;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double z1 = rng.normal();
+    const double z2 = rng.normal();
+    const Vec2 moved(keep * particles_.x[i] + pull.x() + bandwidth * l11 * z1,
+                     keep * particles_.y[i] + pull.y() + bandwidth * (l21 * z1 + l22 * z2));
+    if (!motion_.free.is_valid_position(moved)) continue;
+    particles_.x[i] = moved.x();
+    particles_.y[i] = moved.y();
+  }
 }
 
 }  // namespace aloft

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -313,6 +314,72 @@ TEST(ParticleFilterUpdate, ContradictingObservationResetsWeightsUniform) {
                              std::nullopt));
   for (const double w : filter.particles().weight) EXPECT_EQ(w, 1.0 / 500.0);
   EXPECT_NEAR(filter.effective_sample_size(), 500.0, 1e-9);
+}
+
+TEST(ParticleFilterRegularise, KeepsMeanAndCovarianceAndSeparatesCopies) {
+  // 2000 particles, σ = 15 m, h = 2000^(−1/6) = 0.28. The mean moves by (1/N) Σ h L z: per-axis
+  // sd h σ / √N = 0.094 m (tolerance 5 sd = 0.47 m). The covariance changes by the sample noise of
+  // the kernel, sd h² σ² √(2/N) = 0.6 m², and the cross term 2 a h cov(p, L z), sd ≈ 2 h σ² / √N
+  // = 2.8 m²: tolerance 15 m² (5 sd).
+  Mission mission;
+  const AgentSpec agent = free_target({100.0, 100.0}, 15.0);
+  const AgentMotion motion = make_agent_motion(agent, mission, nullptr);
+  FilterOptions options;
+  options.particles = 2000;
+  Rng rng(14);
+  ParticleFilter filter(agent, motion, options, rng);
+  const PositionMoments before = position_moments(filter.particles());
+  filter.regularise(rng);
+  const PositionMoments after = position_moments(filter.particles());
+  EXPECT_NEAR(after.mean.x(), before.mean.x(), 0.47);
+  EXPECT_NEAR(after.mean.y(), before.mean.y(), 0.47);
+  for (int r = 0; r < 2; ++r) {
+    for (int c = 0; c < 2; ++c) EXPECT_NEAR(after.covariance(r, c), before.covariance(r, c), 15.0);
+  }
+  // Copies made by resampling after a sharp detection all become distinct points.
+  const ObservationModel model{SensorSpec{}};
+  filter.update(model, Camera::omnidirectional({100.0, 100.0}, 60.0), SightBlockers{},
+                Vec2(104.0, 98.0));
+  filter.resample(rng);
+  std::vector<double> xs = filter.particles().x;
+  std::sort(xs.begin(), xs.end());
+  const auto distinct_before = std::unique(xs.begin(), xs.end()) - xs.begin();
+  EXPECT_LT(distinct_before, 1500) << "the detection should have made copies";
+  filter.regularise(rng);
+  xs = filter.particles().x;
+  std::sort(xs.begin(), xs.end());
+  EXPECT_EQ(std::unique(xs.begin(), xs.end()) - xs.begin(), 2000);
+}
+
+TEST(ParticleFilterRegularise, FreeParticlesStayValidAndRoadParticlesOnTheirLinks) {
+  Mission mission;
+  const std::vector<Polygon> no_fly{square(95.0, 95.0, 8.0)};
+  const AgentSpec agent = free_target({100.0, 100.0}, 6.0);
+  const AgentMotion motion = make_agent_motion(agent, mission, &no_fly);
+  Rng rng(15);
+  ParticleFilter filter(agent, motion, FilterOptions{}, rng);
+  for (int round = 0; round < 20; ++round) filter.regularise(rng);
+  for (std::size_t i = 0; i < filter.particles().size(); ++i) {
+    ASSERT_TRUE(motion.free.is_valid_position({filter.particles().x[i], filter.particles().y[i]}));
+  }
+  const Mission roads = road_mission();
+  AgentSpec road_agent = free_target({100.0, 100.0}, 30.0);
+  road_agent.motion = MotionKind::road;
+  const AgentMotion road_motion = make_agent_motion(road_agent, roads, nullptr);
+  ParticleFilter road_filter(road_agent, road_motion, FilterOptions{}, rng);
+  const std::vector<int> links_before = road_filter.particles().link;
+  const std::vector<double> distances_before = road_filter.particles().distance_m;
+  road_filter.regularise(rng);
+  const ParticleSet& set = road_filter.particles();
+  EXPECT_EQ(set.link, links_before);
+  EXPECT_NE(set.distance_m, distances_before);
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    ASSERT_GE(set.distance_m[i], 0.0);
+    ASSERT_LE(set.distance_m[i], roads.roads.link(set.link[i]).length_m);
+    const Vec2 on_link = roads.roads.point_on_link(set.link[i], set.distance_m[i]);
+    ASSERT_EQ(set.x[i], on_link.x());
+    ASSERT_EQ(set.y[i], on_link.y());
+  }
 }
 
 TEST(NormaliseWeights, FloorsTinyWeightsAndKeepsRatios) {

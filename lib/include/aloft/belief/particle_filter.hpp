@@ -5,6 +5,13 @@
 // threads read copies (BeliefSnapshot).
 //
 // A tick is predict → update → resample_if_degenerate, the Estimator's order.
+//
+// Why regularise: resampling copies the likely particles, and the motion model separates copies
+// only by σ_a dt^1.5 ≈ 2 cm a tick, so under a run of detections the cloud collapses onto a few
+// distinct points and its covariance underestimates the posterior (the truth's 2σ coverage fell to
+// 74 % in the episode test with 500 particles, against 94 % with 8000). The kernel keeps the
+// cloud's mean and covariance in expectation and restores diversity (Liu & West's shrinkage,
+// Musso et al.'s regularised particle filter).
 #pragma once
 
 #include "aloft/belief/agent_motion.hpp"
@@ -28,6 +35,9 @@ struct FilterOptions {
   // Free priors: Gaussian draws that land outside the bounds or in a no_fly polygon are redrawn at
   // most this many times; then the particle takes the valid point nearest the prior mean.
   int max_prior_redraws = 32;
+  // After each resampling, move the particles by a shrinkage kernel (see `regularise`), so that
+  // copies of one particle separate. false gives MODEL.md §4's plain SIR filter.
+  bool regularise = true;
 };
 
 class ParticleFilter {
@@ -53,6 +63,13 @@ class ParticleFilter {
   bool resample_if_degenerate(Rng& rng);
   // Systematic resampling now: one uniform draw, one O(N) pass, weights 1/N afterwards.
   void resample(Rng& rng);
+  // The shrinkage kernel on equally weighted particles: with Silverman's bandwidth for 2D,
+  // h = N^(−1/6), and a = √(1 − h²), each free particle's position p becomes
+  // a p + (1 − a) μ + h L z (μ, L Lᵀ = Σ the cloud's position mean and covariance, z ~ N(0, I)),
+  // which keeps μ and Σ in expectation; a move that would leave the bounds or enter a no_fly
+  // polygon is not made. A road particle's distance along its link moves by h σ z, σ² = tr(Σ)/2,
+  // clamped to the link. Velocities and speeds are kept. No-op for a degenerate Σ.
+  void regularise(Rng& rng);
 
   const ParticleSet& particles() const { return particles_; }
   const AgentSpec& agent() const { return agent_; }
