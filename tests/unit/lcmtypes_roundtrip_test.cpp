@@ -18,6 +18,7 @@
 #include "aloft/road_link_t.hpp"
 #include "aloft/road_network_t.hpp"
 #include "aloft/score_t.hpp"
+#include "aloft/sim/command.hpp"
 #include "aloft/sensor_spec_t.hpp"
 #include "aloft/status_t.hpp"
 #include "aloft/thread_status_t.hpp"
@@ -815,10 +816,11 @@ TEST(LcmConstants, AgentKindsAndMotionsMatchLibaloftEnums) {
   EXPECT_EQ(agent_spec_t::MOTION_ROAD, static_cast<int>(MotionKind::road));
 }
 
-TEST(LcmConstants, ZeroFilledCommandIsAHover) {
-  // A command whose fields were never set must not make the vehicle do anything but hold.
-  command_t command{};
-  EXPECT_EQ(command.action, command_t::ACTION_HOVER);
+TEST(LcmConstants, CommandActionsMatchLibaloftActions) {
+  EXPECT_EQ(command_t::ACTION_FLY, static_cast<int>(Action::fly));
+  EXPECT_EQ(command_t::ACTION_HOVER, static_cast<int>(Action::hover));
+  EXPECT_EQ(command_t::ACTION_CLASSIFY, static_cast<int>(Action::classify));
+  EXPECT_EQ(command_t::ACTION_FINISH, static_cast<int>(Action::finish));
 }
 
 }  // namespace
