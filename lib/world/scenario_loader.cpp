@@ -110,6 +110,43 @@ bool contains_key(Keys keys, std::string_view key) {
   return std::find(keys.begin(), keys.end(), key) != keys.end();
 }
 
+// Length of the valid UTF-8 sequence starting at text[i] (2 to 4 bytes), or 0 when there is none.
+std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  const std::size_t length = lead >= 0xf0 && lead <= 0xf4 ? 4
+                             : lead >= 0xe0 && lead <= 0xef ? 3
+                             : lead >= 0xc2 && lead <= 0xdf ? 2
+                                                            : 0;
+  if (length == 0 || i + length > text.size()) return 0;
+  for (std::size_t k = i + 1; k < i + length; ++k) {
+    if ((byte(k) & 0xc0) != 0x80) return 0;
+  }
+  return length;
+}
+
+// Text from the file made safe for a terminal: control characters and bytes that are not UTF-8
+// become \xNN, so a binary file's error message cannot garble the screen.
+std::string printable(std::string_view text) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+      ++i;
+    } else if (const std::size_t length = c >= 0x80 ? utf8_sequence_length(text, i) : 0) {
+      out.append(text.substr(i, length));
+      i += length;
+    } else {
+      out.append("\\x").append(1, kHex[c >> 4]).append(1, kHex[c & 0xf]);
+      ++i;
+    }
+  }
+  return out;
+}
+
 // What a node is, for "expected X, got Y" messages.
 std::string describe(const YAML::Node& node) {
   switch (node.Type()) {
@@ -213,8 +250,8 @@ class YamlScenarioReader {
   }
 
  private:
-  void error(int line, std::string path, std::string reason) {
-    errors_.push_back({file_, line, std::move(path), std::move(reason)});
+  void error(int line, const std::string& path, const std::string& reason) {
+    errors_.push_back({file_, line, printable(path), printable(reason)});
   }
 
   void remember(const std::string& path, int line) { lines_.emplace(path, line); }
@@ -714,7 +751,8 @@ class YamlScenarioReader {
     std::vector<ScenarioError> semantic = validate_scenario(scenario_);
     std::vector<ScenarioError> located;
     for (ScenarioError& problem : semantic) {
-      problem.key_path = file_path_of(std::move(problem.key_path));
+      problem.key_path = printable(file_path_of(std::move(problem.key_path)));
+      problem.reason = printable(problem.reason);
       if (already_reported(problem.key_path)) continue;
       problem.file = file_;
       problem.line = line_of_path(problem.key_path);

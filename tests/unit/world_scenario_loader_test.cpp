@@ -265,6 +265,17 @@ TEST(LoadScenarioFile, ReportsADirectory) {
   EXPECT_NE(result.errors[0].reason.find("is a directory"), std::string::npos);
 }
 
+TEST(LoadScenarioFile, RejectsHugeAndEndlessFilesAfterReadingOneMebibyte) {
+  const auto endless = load_scenario_file("/dev/zero");
+  ASSERT_EQ(endless.errors.size(), 1u) << all_messages(endless.errors);
+  EXPECT_EQ(endless.errors[0].to_string(),
+            "/dev/zero: the file is larger than 1 MiB; a scenario is a few kilobytes");
+  const auto empty = load_scenario_file("/dev/null");
+  ASSERT_EQ(empty.errors.size(), 1u);
+  EXPECT_EQ(empty.errors[0].line, 1);
+  EXPECT_NE(empty.errors[0].reason.find("the file is empty"), std::string::npos);
+}
+
 TEST(LoadScenarioFile, LocatesErrorsInABlockStyleFile) {
   const std::string path = std::string(ALOFT_TEST_DATA_DIR) + "/scenarios/bad_misspelt_key.yaml";
   const auto result = load_scenario_file(path);
@@ -492,6 +503,21 @@ TEST(ParseScenario, RejectsBadRoadLinks) {
   EXPECT_TRUE(has_located(errors, 16, "roads.links[2][1]", "unknown road node 'x'"));
   EXPECT_TRUE(has_located(errors, 16, "roads.links[3]", "duplicate link between 'b' and 'a'"));
   EXPECT_TRUE(has_located(errors, 16, "roads.links[4]", "expected a link [node, node], got a list of 1"));
+}
+
+TEST(ParseScenario, RejectsEmptyRoadNodeNamesAndNonScalarKeys) {
+  const auto errors = errors_of(edited({{"d: [100, 200]}", "d: [100, 200], '': [5, 5]}"},
+                                        {"seed: 7", "[seed]: 7"}}));
+  EXPECT_EQ(errors.size(), 2u) << all_messages(errors);
+  EXPECT_TRUE(has_located(errors, 3, "", "a key must be a plain name, got a list"));
+  EXPECT_TRUE(has_located(errors, 15, "roads.nodes", "a road node name must be a non-empty name"));
+}
+
+TEST(ParseScenario, EscapesBytesThatAreNotPrintableUtf8InMessages) {
+  const auto errors = errors_of(edited({{"seed: 7", "caf\xe9: 7"}, {"duration_s: 300", "caf\xc3\xa9: 1"}}));
+  EXPECT_EQ(errors.size(), 2u) << all_messages(errors);
+  EXPECT_TRUE(has_located(errors, 3, "caf\\xe9", "unknown key 'caf\\xe9'"));
+  EXPECT_TRUE(has_located(errors, 4, "caf\xc3\xa9", "unknown key 'caf\xc3\xa9'"));
 }
 
 TEST(ParseScenario, DetectsDuplicateMapKeysThatYamlWouldMerge) {
