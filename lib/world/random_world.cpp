@@ -29,10 +29,13 @@ constexpr double kFinishFinishGap_m = 10.0;
 constexpr double kStartFinishDistance_m = 10.0;  // no finishing without flying
 constexpr double kRoadNodeClearance_m = 3.0;
 constexpr double kRoadNodeSpacing_m = 20.0;
-constexpr double kRoadLinkClearance_m = 2.0;   // a link this far from every no_fly obstacle is "clear"
-constexpr double kRoadLinkNodeGap_m = 5.0;     // an extra link must pass no other node closer than this
-constexpr double kAgentClearance_m = 1.0;      // truth positions keep this from no_fly obstacles
-constexpr double kGeneratorCell_m = 1.0;       // reachability grid of the generator
+constexpr double kRoadLinkClearance_m =
+    2.0;  // a link this far from every no_fly obstacle is "clear"
+constexpr double kRoadLinkNodeGap_m =
+    5.0;  // an extra link must pass no other node closer than this
+constexpr int kRoadNodeSetDraws = 5;
+constexpr double kAgentClearance_m = 1.0;  // truth positions keep this from no_fly obstacles
+constexpr double kGeneratorCell_m = 1.0;   // reachability grid of the generator
 constexpr int kMaxWorldAttempts = 200;
 constexpr int kMaxDrawsPerElement = 200;
 
@@ -42,8 +45,8 @@ constexpr int kMaxDrawsPerElement = 200;
 // The largest separation of two boxes along one axis (negative when they overlap): two boxes are
 // at least `gap` apart (in that axis, hence in Euclidean distance) when this is ≥ gap.
 double box_separation(const Box& a, const Box& b) {
-  return std::max({a.min.x() - b.max.x(), b.min.x() - a.max.x(), a.min.y() - b.max.y(),
-                   b.min.y() - a.max.y()});
+  return std::max(
+      {a.min.x() - b.max.x(), b.min.x() - a.max.x(), a.min.y() - b.max.y(), b.min.y() - a.max.y()});
 }
 
 Box expanded(const Box& box, double margin_m) {
@@ -62,7 +65,8 @@ double segment_polygon_distance(const Vec2& a, const Vec2& b, const Polygon& pol
   if (polygon.contains(a)) return 0.0;
   double best = limit_m;
   for (std::size_t i = 0; i < polygon.size(); ++i) {
-    best = std::min(best, distance_segment_to_segment(a, b, polygon.vertex(i), polygon.edge_end(i)));
+    best =
+        std::min(best, distance_segment_to_segment(a, b, polygon.vertex(i), polygon.edge_end(i)));
     if (best <= 0.0) return 0.0;
   }
   return best;
@@ -114,8 +118,12 @@ class FlightGrid {
     const Run& run = *std::prev(after);
     return column <= run.last ? run.label : -1;
   }
-  int column_of(double x) const { return static_cast<int>(std::floor((x - bounds_.min.x()) / pitch_.x())); }
-  int row_of(double y) const { return static_cast<int>(std::floor((y - bounds_.min.y()) / pitch_.y())); }
+  int column_of(double x) const {
+    return static_cast<int>(std::floor((x - bounds_.min.x()) / pitch_.x()));
+  }
+  int row_of(double y) const {
+    return static_cast<int>(std::floor((y - bounds_.min.y()) / pitch_.y()));
+  }
 
   // The labels of the open cells whose centre lies in the (closed) box.
   std::set<int> labels_in(const Box& box) const {
@@ -281,8 +289,8 @@ std::vector<Vec2> t_outline(Rng& rng, double w, double h) {
   const double bar = rng.uniform(0.3, 0.5) * h;
   const double stem = rng.uniform(0.3, 0.5) * w;
   const double left = rng.uniform(0.15 * w, w - stem - 0.15 * w);
-  return {{left, 0},       {left + stem, 0}, {left + stem, h - bar}, {w, h - bar},
-          {w, h},          {0, h},           {0, h - bar},           {left, h - bar}};
+  return {{left, 0}, {left + stem, 0}, {left + stem, h - bar}, {w, h - bar},
+          {w, h},    {0, h},           {0, h - bar},           {left, h - bar}};
 }
 
 // Two arms on a base: the shape with a bay (a courtyard open on one side).
@@ -332,7 +340,8 @@ void turn(std::vector<Vec2>& vertices, Rng& rng, bool any_angle) {
 void fit_to_box(std::vector<Vec2>& vertices, double w, double h) {
   const Box box = bounds_of(vertices);
   const Vec2 size = box.size();
-  for (Vec2& v : vertices) v = Vec2((v.x() - box.min.x()) * w / size.x(), (v.y() - box.min.y()) * h / size.y());
+  for (Vec2& v : vertices)
+    v = Vec2((v.x() - box.min.x()) * w / size.x(), (v.y() - box.min.y()) * h / size.y());
 }
 
 // "n3", "d1": built by appending, since GCC 12 warns falsely (-Wrestrict) on "n" + to_string(3).
@@ -388,10 +397,10 @@ class WorldDraw {
       fit_to_box(vertices, w, h);
       return vertices;
     }
-    std::vector<Vec2> vertices = shape < 0.55   ? rectangle_outline(w, h)
-                                 : shape < 0.8  ? l_outline(rng_, w, h)
-                                 : shape < 0.9  ? t_outline(rng_, w, h)
-                                                : u_outline(rng_, w, h);
+    std::vector<Vec2> vertices = shape < 0.55  ? rectangle_outline(w, h)
+                                 : shape < 0.8 ? l_outline(rng_, w, h)
+                                 : shape < 0.9 ? t_outline(rng_, w, h)
+                                               : u_outline(rng_, w, h);
     turn(vertices, rng_, rng_.bernoulli(0.4));
     // A turned outline's box grows: shrink it back to the largest size, and give up on outlines
     // that end too thin.
@@ -413,9 +422,10 @@ class WorldDraw {
   }
 
   bool fits_among_obstacles(const Box& box) const {
-    return std::all_of(mission_.obstacles.begin(), mission_.obstacles.end(), [&](const Obstacle& o) {
-      return box_separation(box, o.polygon.bounds()) >= kObstacleGap_m;
-    });
+    return std::all_of(mission_.obstacles.begin(), mission_.obstacles.end(),
+                       [&](const Obstacle& o) {
+                         return box_separation(box, o.polygon.bounds()) >= kObstacleGap_m;
+                       });
   }
 
   bool draw_obstacles() {
@@ -433,7 +443,8 @@ class WorldDraw {
       const Vec2 size = bounds_of(*outline).size();
       const Vec2 room = mission_.bounds.size() - size;
       if (room.x() < 0.0 || room.y() < 0.0) continue;
-      const Vec2 corner = mission_.bounds.min + Vec2(rng_.uniform(0.0, room.x()), rng_.uniform(0.0, room.y()));
+      const Vec2 corner =
+          mission_.bounds.min + Vec2(rng_.uniform(0.0, room.x()), rng_.uniform(0.0, room.y()));
       Polygon polygon = place(std::move(*outline), corner);
       if (!fits_among_obstacles(polygon.bounds())) continue;
       if (Polygon::validate(polygon.vertices())) continue;  // never expected; belt and braces
@@ -452,7 +463,8 @@ class WorldDraw {
     for (int i = 0; i < options_.finish_areas; ++i) {
       bool placed = false;
       for (int draw = 0; draw < kMaxDrawsPerElement && !placed; ++draw) {
-        const Vec2 corner = mission_.bounds.min + Vec2(rng_.uniform(0.0, room.x()), rng_.uniform(0.0, room.y()));
+        const Vec2 corner =
+            mission_.bounds.min + Vec2(rng_.uniform(0.0, room.x()), rng_.uniform(0.0, room.y()));
         const Box area{corner, mission_.bounds.clamp(corner + Vec2(side, side))};
         if (!finish_area_fits(area)) continue;
         std::set<int> labels = grid.labels_in(area);
@@ -473,21 +485,22 @@ class WorldDraw {
         std::all_of(mission_.obstacles.begin(), mission_.obstacles.end(), [&](const Obstacle& o) {
           return box_separation(area, o.polygon.bounds()) >= kFinishObstacleGap_m;
         });
-    const bool clear_of_finish_areas =
-        std::all_of(mission_.finish_areas.begin(), mission_.finish_areas.end(),
-                    [&](const FinishArea& f) { return box_separation(area, f.area) >= kFinishFinishGap_m; });
+    const bool clear_of_finish_areas = std::all_of(
+        mission_.finish_areas.begin(), mission_.finish_areas.end(),
+        [&](const FinishArea& f) { return box_separation(area, f.area) >= kFinishFinishGap_m; });
     return clear_of_obstacles && clear_of_finish_areas;
   }
 
   // The start keeps enough clearance that its own cell's centre is open (half a cell diagonal
   // more than the flight clearance), so the grid's verdict applies to it directly.
   bool draw_start(const FlightGrid& grid, const std::set<int>& shared_labels) {
-    const double clearance = options_.flight_clearance_m + 0.5 * std::sqrt(2.0) * kGeneratorCell_m + 0.05;
+    const double clearance =
+        options_.flight_clearance_m + 0.5 * std::sqrt(2.0) * kGeneratorCell_m + 0.05;
     for (int draw = 0; draw < kMaxDrawsPerElement; ++draw) {
       const Vec2 start = uniform_point();
       if (!no_fly_free(start, clearance)) continue;
-      const bool near_finish =
-          std::any_of(mission_.finish_areas.begin(), mission_.finish_areas.end(), [&](const FinishArea& f) {
+      const bool near_finish = std::any_of(
+          mission_.finish_areas.begin(), mission_.finish_areas.end(), [&](const FinishArea& f) {
             return (f.area.clamp(start) - start).norm() < kStartFinishDistance_m;
           });
       if (near_finish) continue;
@@ -505,12 +518,20 @@ class WorldDraw {
   bool draw_roads() {
     const int count = draw_count(options_.min_road_nodes, options_.max_road_nodes);
     std::vector<Vec2> nodes;
-    for (int i = 0; i < count; ++i) {
-      std::optional<Vec2> node = draw_road_node(nodes);
-      if (!node) return false;
-      nodes.push_back(*node);
+    std::vector<std::pair<int, int>> links;
+    // A few node sets are tried so that a tree through a building (class 2) stays rare; the last
+    // one is kept whatever it needs.
+    for (int tries = 0; tries < kRoadNodeSetDraws; ++tries) {
+      nodes.clear();
+      for (int i = 0; i < count; ++i) {
+        std::optional<Vec2> node = draw_road_node(nodes);
+        if (!node) return false;
+        nodes.push_back(*node);
+      }
+      int worst_class = 0;
+      links = spanning_links(nodes, worst_class);
+      if (worst_class < 2) break;
     }
-    std::vector<std::pair<int, int>> links = spanning_links(nodes);
     add_extra_links(nodes, links);
     std::vector<std::string> names;
     for (int i = 0; i < count; ++i) names.push_back(numbered_name('n', i + 1));
@@ -522,8 +543,9 @@ class WorldDraw {
     for (int draw = 0; draw < kMaxDrawsPerElement; ++draw) {
       const Vec2 p = uniform_point();
       if (!no_fly_free(p, kRoadNodeClearance_m)) continue;
-      const bool crowded = std::any_of(nodes.begin(), nodes.end(),
-                                       [&](const Vec2& q) { return (p - q).norm() < kRoadNodeSpacing_m; });
+      const bool crowded = std::any_of(nodes.begin(), nodes.end(), [&](const Vec2& q) {
+        return (p - q).norm() < kRoadNodeSpacing_m;
+      });
       if (!crowded) return p;
     }
     return std::nullopt;
@@ -552,18 +574,20 @@ class WorldDraw {
     }
   };
 
-  static bool crosses_any(const std::vector<Vec2>& nodes, const std::vector<std::pair<int, int>>& links,
-                          int from, int to) {
+  static bool crosses_any(const std::vector<Vec2>& nodes,
+                          const std::vector<std::pair<int, int>>& links, int from, int to) {
     return std::any_of(links.begin(), links.end(), [&](const std::pair<int, int>& l) {
       if (l.first == from || l.first == to || l.second == from || l.second == to) return false;
       return segments_cross_properly(nodes[from], nodes[to], nodes[l.first], nodes[l.second]);
     });
   }
 
-  // Kruskal over all node pairs ordered by (class, length): clear links first, shortest first.
-  // A first pass refuses links that would cross an accepted one; a second pass (rarely needed)
-  // accepts crossings so the network is always connected.
-  std::vector<std::pair<int, int>> spanning_links(const std::vector<Vec2>& nodes) {
+  // Kruskal over all node pairs ordered by (class, length), in passes that admit worse links
+  // only when better ones cannot connect the nodes: class 0 without crossing an accepted link,
+  // then class 0 crossing one, then class ≤ 1 likewise, then class ≤ 2 (always connects).
+  // `worst_class` is the worst class the tree needed.
+  std::vector<std::pair<int, int>> spanning_links(const std::vector<Vec2>& nodes,
+                                                  int& worst_class) {
     const int n = static_cast<int>(nodes.size());
     candidates_.clear();
     for (int i = 0; i < n; ++i) {
@@ -578,14 +602,18 @@ class WorldDraw {
       return x;
     };
     std::vector<std::pair<int, int>> links;
-    for (const bool allow_crossing : {false, true}) {
-      for (const Candidate& c : candidates_) {
-        if (static_cast<int>(links.size()) == n - 1) break;
-        const int a = root(c.from), b = root(c.to);
-        if (a == b) continue;
-        if (!allow_crossing && crosses_any(nodes, links, c.from, c.to)) continue;
-        parent[a] = b;
-        links.emplace_back(c.from, c.to);
+    worst_class = 0;
+    for (int class_limit = 0; class_limit <= 2; ++class_limit) {
+      for (const bool allow_crossing : {false, true}) {
+        for (const Candidate& c : candidates_) {
+          if (static_cast<int>(links.size()) == n - 1 || c.link_class > class_limit) break;
+          const int a = root(c.from), b = root(c.to);
+          if (a == b) continue;
+          if (!allow_crossing && crosses_any(nodes, links, c.from, c.to)) continue;
+          parent[a] = b;
+          links.emplace_back(c.from, c.to);
+          worst_class = std::max(worst_class, c.link_class);
+        }
       }
     }
     return links;
@@ -594,7 +622,8 @@ class WorldDraw {
   bool passes_near_other_node(const std::vector<Vec2>& nodes, int from, int to) const {
     for (int k = 0; k < static_cast<int>(nodes.size()); ++k) {
       if (k == from || k == to) continue;
-      if (distance_point_to_segment(nodes[k], nodes[from], nodes[to]) < kRoadLinkNodeGap_m) return true;
+      if (distance_point_to_segment(nodes[k], nodes[from], nodes[to]) < kRoadLinkNodeGap_m)
+        return true;
     }
     return false;
   }
@@ -608,7 +637,8 @@ class WorldDraw {
       std::vector<const Candidate*> eligible;
       for (const Candidate& c : candidates_) {
         if (c.link_class != 0 || present.contains({c.from, c.to})) continue;
-        if (crosses_any(nodes, links, c.from, c.to) || passes_near_other_node(nodes, c.from, c.to)) continue;
+        if (crosses_any(nodes, links, c.from, c.to) || passes_near_other_node(nodes, c.from, c.to))
+          continue;
         eligible.push_back(&c);
         if (eligible.size() == 4) break;  // candidates_ is sorted: these are the shortest
       }
@@ -626,13 +656,15 @@ class WorldDraw {
       agent.kind = danger ? AgentKind::danger : AgentKind::target;
       agent.id = danger ? numbered_name('d', i + 1) : numbered_name('t', i - options_.dangers + 1);
       if (!danger) agent.max_speed_mps = 2.0;  // MODEL.md §2: OTs are slower
-      agent.motion = rng_.bernoulli(options_.road_agent_probability) ? MotionKind::road : MotionKind::free;
+      agent.motion =
+          rng_.bernoulli(options_.road_agent_probability) ? MotionKind::road : MotionKind::free;
       std::optional<Vec2> position =
           agent.motion == MotionKind::road ? draw_road_position() : draw_free_position();
       if (!position) return false;
       agent.prior.sigma_m = options_.prior_sigma_m;
-      agent.prior.mean = mission_.bounds.clamp(
-          *position + Vec2(rng_.normal(0.0, options_.prior_sigma_m), rng_.normal(0.0, options_.prior_sigma_m)));
+      agent.prior.mean =
+          mission_.bounds.clamp(*position + Vec2(rng_.normal(0.0, options_.prior_sigma_m),
+                                                 rng_.normal(0.0, options_.prior_sigma_m)));
       mission_.agents.push_back(std::move(agent));
       truth.push_back({*position, Vec2::Zero()});
     }
@@ -693,7 +725,8 @@ void check_options(const RandomWorldOptions& o) {
 
 }  // namespace
 
-bool has_flight_clearance(const std::vector<Obstacle>& obstacles, const Vec2& p, double clearance_m) {
+bool has_flight_clearance(const std::vector<Obstacle>& obstacles, const Vec2& p,
+                          double clearance_m) {
   return std::none_of(obstacles.begin(), obstacles.end(), [&](const Obstacle& o) {
     if (!o.no_fly) return false;
     if (!expanded(o.polygon.bounds(), clearance_m).contains(p)) return false;
@@ -701,7 +734,8 @@ bool has_flight_clearance(const std::vector<Obstacle>& obstacles, const Vec2& p,
   });
 }
 
-std::vector<bool> reachable_finish_areas(const Mission& mission, const ReachabilityOptions& options) {
+std::vector<bool> reachable_finish_areas(const Mission& mission,
+                                         const ReachabilityOptions& options) {
   check_reachability_options(options);
   const Vec2 size = mission.bounds.size();
   if (!(std::isfinite(size.x()) && std::isfinite(size.y()) && size.x() > 0.0 && size.y() > 0.0))
@@ -732,8 +766,9 @@ Scenario make_random_world(std::uint64_t seed, const RandomWorldOptions& options
     scenario.truth = std::move(truth);
     return scenario;
   }
-  throw std::runtime_error("make_random_world: seed " + std::to_string(seed) + ": no valid world in " +
-                           std::to_string(kMaxWorldAttempts) + " attempts; loosen the options");
+  throw std::runtime_error("make_random_world: seed " + std::to_string(seed) +
+                           ": no valid world in " + std::to_string(kMaxWorldAttempts) +
+                           " attempts; loosen the options");
 }
 
 }  // namespace aloft

@@ -1,5 +1,6 @@
 #include "aloft/world/random_world.hpp"
 
+#include "aloft/core/random.hpp"
 #include "aloft/geometry/segment.hpp"
 #include "aloft/world/scenario_loader.hpp"
 
@@ -41,7 +42,8 @@ bool is_convex(const Polygon& polygon) {
 
 // A finish area overlaps a polygon when one holds a point of the other or their edges meet.
 bool box_meets_polygon(const Box& box, const Polygon& polygon) {
-  const std::vector<Vec2> corners{box.min, {box.max.x(), box.min.y()}, box.max, {box.min.x(), box.max.y()}};
+  const std::vector<Vec2> corners{
+      box.min, {box.max.x(), box.min.y()}, box.max, {box.min.x(), box.max.y()}};
   for (const Vec2& v : polygon.vertices())
     if (box.contains(v)) return true;
   for (const Vec2& c : corners)
@@ -65,7 +67,8 @@ bool segment_meets_polygon(const Vec2& a, const Vec2& b, const Polygon& polygon)
 // The test's own reachability, independent of the generator's: a 2 m grid with centres at odd
 // metres, 8-connected, a move allowed when its straight segment touches no no_fly polygon (exact,
 // no clearance). Sound by construction; it finds every route the generator's 1 m / 2 m-clearance
-// grid accepts, since that route keeps 1.5 m clearance and 2 m cells have a half-diagonal of 1.41 m.
+// grid accepts, since that route keeps 1.5 m clearance and 2 m cells have a half-diagonal of 1.41
+// m.
 class TestFlightGraph {
  public:
   explicit TestFlightGraph(const Mission& mission) : mission_(mission) {
@@ -73,13 +76,18 @@ class TestFlightGraph {
       if (o.no_fly) no_fly_.push_back(&o.polygon);
   }
 
-  std::vector<bool> reachable(const Vec2& start, const std::vector<FinishArea>& finish_areas) const {
-    constexpr int n = 100;
-    const auto centre = [](int c, int r) { return Vec2(2.0 * c + 1.0, 2.0 * r + 1.0); };
+  std::vector<bool> reachable(const Vec2& start,
+                              const std::vector<FinishArea>& finish_areas) const {
+    const Vec2 origin = mission_.bounds.min;
+    const int n = static_cast<int>(mission_.bounds.size().maxCoeff() / 2.0);  // square worlds only
+    const auto centre = [&](int c, int r) {
+      return Vec2(origin.x() + 2.0 * c + 1.0, origin.y() + 2.0 * r + 1.0);
+    };
     std::vector<bool> result(finish_areas.size(), false);
     std::vector<char> seen(n * n, 0);
     std::deque<std::pair<int, int>> queue;
-    const int c0 = static_cast<int>(start.x() / 2.0), r0 = static_cast<int>(start.y() / 2.0);
+    const int c0 = static_cast<int>((start.x() - origin.x()) / 2.0);
+    const int r0 = static_cast<int>((start.y() - origin.y()) / 2.0);
     if (c0 < 0 || r0 < 0 || c0 >= n || r0 >= n || !free_move(start, centre(c0, r0))) return result;
     seen[r0 * n + c0] = 1;
     queue.emplace_back(c0, r0);
@@ -97,7 +105,8 @@ class TestFlightGraph {
       for (int dr = -1; dr <= 1; ++dr) {
         for (int dc = -1; dc <= 1; ++dc) {
           const int nc = c + dc, nr = r + dr;
-          if ((dc == 0 && dr == 0) || nc < 0 || nr < 0 || nc >= n || nr >= n || seen[nr * n + nc]) continue;
+          if ((dc == 0 && dr == 0) || nc < 0 || nr < 0 || nc >= n || nr >= n || seen[nr * n + nc])
+            continue;
           if (!free_move(p, centre(nc, nr))) continue;
           seen[nr * n + nc] = 1;
           queue.emplace_back(nc, nr);
@@ -124,89 +133,80 @@ class TestFlightGraph {
   std::vector<const Polygon*> no_fly_;
 };
 
-TEST(RandomWorld, CountsSizesAndRanges) {
-  for (const Scenario& s : worlds()) {
-    const Mission& m = s.mission;
-    SCOPED_TRACE(m.name);
-    EXPECT_EQ(m.name, "random-" + std::to_string(s.seed));
-    EXPECT_EQ(m.bounds.min, Vec2(0, 0));
-    EXPECT_EQ(m.bounds.max, Vec2(200, 200));
-    ASSERT_GE(m.obstacles.size(), 4u);
-    ASSERT_LE(m.obstacles.size(), 8u);
-    for (const Obstacle& o : m.obstacles) {
-      EXPECT_EQ(Polygon::validate(o.polygon.vertices()), std::nullopt);
-      EXPECT_TRUE(o.no_fly);  // buildings and restricted zones are both no-fly
-      const Vec2 size = o.polygon.bounds().size();
-      EXPECT_GE(std::min(size.x(), size.y()), 10.0 - kTiny);
-      EXPECT_LE(std::max(size.x(), size.y()), 40.0 + kTiny);
-      for (const Vec2& v : o.polygon.vertices()) EXPECT_TRUE(m.bounds.contains(v));
-    }
-    ASSERT_EQ(m.finish_areas.size(), 2u);
-    for (const FinishArea& f : m.finish_areas) {
-      EXPECT_NEAR(f.area.size().x(), 20.0, kTiny);
-      EXPECT_NEAR(f.area.size().y(), 20.0, kTiny);
-      EXPECT_TRUE(m.bounds.contains(f.area));
-      EXPECT_GE(f.reward, 10.0);
-      EXPECT_LE(f.reward, 40.0);
-    }
-    EXPECT_GE(m.roads.node_count(), 6u);
-    EXPECT_LE(m.roads.node_count(), 12u);
-    ASSERT_EQ(m.agents.size(), 3u);
-    ASSERT_EQ(s.truth.size(), 3u);
-    EXPECT_EQ(m.agents[0].kind, AgentKind::danger);
-    EXPECT_EQ(m.agents[1].kind, AgentKind::danger);
-    EXPECT_EQ(m.agents[2].kind, AgentKind::target);
-    EXPECT_EQ(m.agents[0].max_speed_mps, 3.0);
-    EXPECT_EQ(m.agents[2].max_speed_mps, 2.0);
-    for (const AgentSpec& a : m.agents) {
-      EXPECT_EQ(a.prior.sigma_m, 15.0);
-      EXPECT_TRUE(m.bounds.contains(a.prior.mean));
-    }
+void expect_counts_sizes_and_ranges(const Scenario& s) {
+  const Mission& m = s.mission;
+  EXPECT_EQ(m.name, "random-" + std::to_string(s.seed));
+  EXPECT_EQ(m.bounds.min, Vec2(0, 0));
+  EXPECT_EQ(m.bounds.max, Vec2(200, 200));
+  ASSERT_GE(m.obstacles.size(), 4u);
+  ASSERT_LE(m.obstacles.size(), 8u);
+  for (const Obstacle& o : m.obstacles) {
+    EXPECT_EQ(Polygon::validate(o.polygon.vertices()), std::nullopt);
+    EXPECT_TRUE(o.no_fly);  // buildings and restricted zones are both no-fly
+    const Vec2 size = o.polygon.bounds().size();
+    EXPECT_GE(std::min(size.x(), size.y()), 10.0 - kTiny);
+    EXPECT_LE(std::max(size.x(), size.y()), 40.0 + kTiny);
+    for (const Vec2& v : o.polygon.vertices()) EXPECT_TRUE(m.bounds.contains(v));
+  }
+  ASSERT_EQ(m.finish_areas.size(), 2u);
+  for (const FinishArea& f : m.finish_areas) {
+    EXPECT_NEAR(f.area.size().x(), 20.0, kTiny);
+    EXPECT_NEAR(f.area.size().y(), 20.0, kTiny);
+    EXPECT_TRUE(m.bounds.contains(f.area));
+    EXPECT_GE(f.reward, 10.0);
+    EXPECT_LE(f.reward, 40.0);
+  }
+  EXPECT_GE(m.roads.node_count(), 6u);
+  EXPECT_LE(m.roads.node_count(), 12u);
+  ASSERT_EQ(m.agents.size(), 3u);
+  ASSERT_EQ(s.truth.size(), 3u);
+  EXPECT_EQ(m.agents[0].kind, AgentKind::danger);
+  EXPECT_EQ(m.agents[1].kind, AgentKind::danger);
+  EXPECT_EQ(m.agents[2].kind, AgentKind::target);
+  EXPECT_EQ(m.agents[0].max_speed_mps, 3.0);
+  EXPECT_EQ(m.agents[2].max_speed_mps, 2.0);
+  for (const AgentSpec& a : m.agents) {
+    EXPECT_EQ(a.prior.sigma_m, 15.0);
+    EXPECT_TRUE(m.bounds.contains(a.prior.mean));
   }
 }
 
-TEST(RandomWorld, RoadNetworkIsConnectedWithoutSelfOrDuplicateLinks) {
-  for (const Scenario& s : worlds()) {
-    const RoadNetwork& roads = s.mission.roads;
-    SCOPED_TRACE(s.mission.name);
-    const int n = static_cast<int>(roads.node_count());
-    ASSERT_GE(static_cast<int>(roads.link_count()), n - 1);
-    std::set<std::pair<int, int>> pairs;
-    for (const RoadLink& l : roads.links()) {
-      EXPECT_NE(l.from, l.to);
-      EXPECT_TRUE(pairs.insert(std::minmax(l.from, l.to)).second);
-    }
-    std::vector<char> seen(n, 0);
-    std::vector<int> stack{0};
-    seen[0] = 1;
-    int visited = 1;
-    while (!stack.empty()) {
-      const int node = stack.back();
-      stack.pop_back();
-      for (int link : roads.links_at(node)) {
-        const int other = roads.link(link).from == node ? roads.link(link).to : roads.link(link).from;
-        if (!seen[other]) {
-          seen[other] = 1;
-          ++visited;
-          stack.push_back(other);
-        }
+void expect_connected_roads_without_self_or_duplicate_links(const Scenario& s) {
+  const RoadNetwork& roads = s.mission.roads;
+  const int n = static_cast<int>(roads.node_count());
+  ASSERT_GE(static_cast<int>(roads.link_count()), n - 1);
+  std::set<std::pair<int, int>> pairs;
+  for (const RoadLink& l : roads.links()) {
+    EXPECT_NE(l.from, l.to);
+    EXPECT_TRUE(pairs.insert(std::minmax(l.from, l.to)).second);
+  }
+  std::vector<char> seen(n, 0);
+  std::vector<int> stack{0};
+  seen[0] = 1;
+  int visited = 1;
+  while (!stack.empty()) {
+    const int node = stack.back();
+    stack.pop_back();
+    for (int link : roads.links_at(node)) {
+      const int other = roads.link(link).from == node ? roads.link(link).to : roads.link(link).from;
+      if (!seen[other]) {
+        seen[other] = 1;
+        ++visited;
+        stack.push_back(other);
       }
     }
-    EXPECT_EQ(visited, n);
   }
+  EXPECT_EQ(visited, n);
 }
 
-TEST(RandomWorld, AgentTruthsAreFreeAndRoadAgentsAreOnALink) {
-  for (const Scenario& s : worlds()) {
-    const Mission& m = s.mission;
-    SCOPED_TRACE(m.name);
-    for (std::size_t i = 0; i < m.agents.size(); ++i) {
-      const Vec2& p = s.truth[i].position;
-      EXPECT_TRUE(m.bounds.contains(p));
-      for (const Obstacle& o : m.obstacles) EXPECT_FALSE(o.no_fly && o.polygon.contains(p));
-      if (m.agents[i].motion == MotionKind::road) {
-        EXPECT_LT(m.roads.project(p).offset_m, 1e-9);
-      }
+void expect_free_truths_and_road_agents_on_a_link(const Scenario& s) {
+  const Mission& m = s.mission;
+  for (std::size_t i = 0; i < m.agents.size(); ++i) {
+    const Vec2& p = s.truth[i].position;
+    EXPECT_TRUE(m.bounds.contains(p));
+    for (const Obstacle& o : m.obstacles) EXPECT_FALSE(o.no_fly && o.polygon.contains(p));
+    if (m.agents[i].motion == MotionKind::road) {
+      EXPECT_LT(m.roads.project(p).offset_m, 1e-9);
     }
   }
 }
@@ -223,13 +223,20 @@ TEST(RandomWorld, StartIsFreeAndFinishAreasAreFreeAndReachable) {
       for (const FinishArea& f : m.finish_areas) EXPECT_FALSE(box_meets_polygon(f.area, o.polygon));
     }
     const std::vector<bool> reachable = TestFlightGraph(m).reachable(start, m.finish_areas);
-    for (std::size_t f = 0; f < reachable.size(); ++f) EXPECT_TRUE(reachable[f]) << "finish area " << f;
+    for (std::size_t f = 0; f < reachable.size(); ++f)
+      EXPECT_TRUE(reachable[f]) << "finish area " << f;
   }
 }
 
-TEST(RandomWorld, PassesValidateScenario) {
+// The per-world checks share one test so the 1000 worlds are drawn once per process (ctest runs
+// each test in a process of its own, and the suite also runs under ASan).
+TEST(RandomWorld, EveryWorldHasTheFamilysShapeAndPassesValidateScenario) {
   for (const Scenario& s : worlds()) {
-    for (const ScenarioError& e : validate_scenario(s)) ADD_FAILURE() << s.mission.name << ": " << e.to_string();
+    SCOPED_TRACE(s.mission.name);
+    expect_counts_sizes_and_ranges(s);
+    expect_connected_roads_without_self_or_duplicate_links(s);
+    expect_free_truths_and_road_agents_on_a_link(s);
+    for (const ScenarioError& e : validate_scenario(s)) ADD_FAILURE() << e.to_string();
   }
 }
 
@@ -283,15 +290,20 @@ void expect_same(const Scenario& a, const Scenario& b) {
 }
 
 TEST(RandomWorld, SameSeedSameWorld) {
-  for (int seed : {0, 1, 17, 999, 123456}) expect_same(make_random_world(seed), make_random_world(seed));
+  for (int seed : {0, 1, 17, 999, 123456})
+    expect_same(make_random_world(seed), make_random_world(seed));
   expect_same(make_random_world(1ULL << 63), make_random_world(1ULL << 63));
 }
 
 TEST(RandomWorld, DifferentSeedsDiffer) {
-  const auto& all = worlds();
-  for (int seed = 1; seed < kSeeds; ++seed) {
-    EXPECT_NE(all[seed].mission.vehicle.start, all[seed - 1].mission.vehicle.start);
-    EXPECT_NE(all[seed].mission.obstacles[0].polygon.vertices(), all[seed - 1].mission.obstacles[0].polygon.vertices());
+  Scenario previous = make_random_world(0);
+  for (int seed = 1; seed < 100; ++seed) {
+    const Scenario next = make_random_world(seed);
+    EXPECT_NE(next.mission.vehicle.start, previous.mission.vehicle.start);
+    EXPECT_NE(next.mission.obstacles[0].polygon.vertices(),
+              previous.mission.obstacles[0].polygon.vertices());
+    EXPECT_NE(next.truth[0].position, previous.truth[0].position);
+    previous = next;
   }
 }
 
@@ -301,7 +313,8 @@ TEST(RandomWorld, FamilyIsVaried) {
   double reward_sum = 0.0;
   int rewards = 0;
   for (const Scenario& s : worlds()) {
-    for (const AgentSpec& a : s.mission.agents) (a.motion == MotionKind::road ? road_agents : free_agents)++;
+    for (const AgentSpec& a : s.mission.agents)
+      (a.motion == MotionKind::road ? road_agents : free_agents)++;
     for (const Obstacle& o : s.mission.obstacles) {
       (is_convex(o.polygon) ? convex : non_convex)++;
       (o.blocks_sight ? buildings : zones)++;
@@ -422,9 +435,58 @@ TEST(ReachableFinishAreas, RejectsACellTooCoarseForItsClearance) {
   EXPECT_THROW(reachable_finish_areas(walled_mission(10.0), {4.0, 2.0}), std::invalid_argument);
 }
 
+// Crowded hand-made worlds (overlapping rectangles, so some starts are walled in): whenever
+// reachable_finish_areas says yes, the test's exact-segment search must find a route too (the
+// library's route keeps 1.5 m clearance, which the 2 m search always follows); both verdicts occur.
+TEST(ReachableFinishAreas, AgreesWithAnIndependentSearchWhenItSaysYes) {
+  Rng rng(2024);
+  int yes = 0, no = 0, missed = 0;
+  for (int world = 0; world < 300; ++world) {
+    Mission m;
+    m.bounds = {{0, 0}, {100, 100}};
+    for (int i = 0; i < 14; ++i) {
+      const Vec2 size(rng.uniform(5, 40), rng.uniform(5, 40));
+      const Vec2 corner(rng.uniform(0, 100 - size.x()), rng.uniform(0, 100 - size.y()));
+      const Vec2 far = corner + size;
+      m.obstacles.push_back({Polygon({corner, {far.x(), corner.y()}, far, {corner.x(), far.y()}})});
+    }
+    const auto clear_box = [&](const Box& box) {
+      for (const Obstacle& o : m.obstacles) {
+        const Box& b = o.polygon.bounds();
+        if (box.min.x() - 3 < b.max.x() && b.min.x() < box.max.x() + 3 &&
+            box.min.y() - 3 < b.max.y() && b.min.y() < box.max.y() + 3)
+          return false;
+      }
+      return true;
+    };
+    for (int draw = 0; draw < 50 && m.finish_areas.empty(); ++draw) {
+      const Vec2 corner(rng.uniform(0, 90), rng.uniform(0, 90));
+      const Box box{corner, corner + Vec2(10, 10)};
+      if (clear_box(box)) m.finish_areas.push_back({box, 10.0});
+    }
+    if (m.finish_areas.empty()) continue;
+    bool placed = false;
+    for (int draw = 0; draw < 50 && !placed; ++draw) {
+      m.vehicle.start = Vec2(rng.uniform(0, 100), rng.uniform(0, 100));
+      placed = has_flight_clearance(m.obstacles, m.vehicle.start, 2.8);
+    }
+    if (!placed) continue;
+    const bool library = reachable_finish_areas(m)[0];
+    const bool search = TestFlightGraph(m).reachable(m.vehicle.start, m.finish_areas)[0];
+    if (library) {
+      EXPECT_TRUE(search) << "world " << world;
+    }
+    (library ? yes : no)++;
+    missed += !library && search;
+  }
+  EXPECT_GT(yes, 20);
+  EXPECT_GT(no, 20);
+  RecordProperty("conservative_misses", missed);
+}
+
 TEST(HasFlightClearance, MeasuresFromTheBoundary) {
   const std::vector<Obstacle> obstacles{{Polygon({{0, 0}, {10, 0}, {10, 10}, {0, 10}})}};
-  EXPECT_FALSE(has_flight_clearance(obstacles, {5, 5}, 2.0));    // inside
+  EXPECT_FALSE(has_flight_clearance(obstacles, {5, 5}, 2.0));     // inside
   EXPECT_FALSE(has_flight_clearance(obstacles, {11.5, 5}, 2.0));  // 1.5 m away
   EXPECT_TRUE(has_flight_clearance(obstacles, {12.5, 5}, 2.0));   // 2.5 m away
 }
