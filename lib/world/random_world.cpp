@@ -33,6 +33,7 @@ constexpr double kRoadLinkClearance_m =
     2.0;  // a link this far from every no_fly obstacle is "clear"
 constexpr double kRoadLinkNodeGap_m =
     5.0;  // an extra link must pass no other node closer than this
+constexpr double kRoadLinkMinAngle_rad = 25.0 * std::numbers::pi / 180.0;  // for extra links
 constexpr int kRoadNodeSetDraws = 5;
 constexpr double kAgentClearance_m = 1.0;  // truth positions keep this from no_fly obstacles
 constexpr double kGeneratorCell_m = 1.0;   // reachability grid of the generator
@@ -628,8 +629,26 @@ class WorldDraw {
     return false;
   }
 
+  // Two roads leaving one node almost together read as one road drawn twice.
+  static bool meets_a_road_at_a_narrow_angle(const std::vector<Vec2>& nodes,
+                                             const std::vector<std::pair<int, int>>& links,
+                                             int from, int to) {
+    const double cos_limit = std::cos(kRoadLinkMinAngle_rad);
+    for (const auto& [a, b] : links) {
+      for (const auto& [shared, ours, theirs] :
+           {std::array{from, to, a == from ? b : a}, std::array{to, from, a == to ? b : a}}) {
+        if (a != shared && b != shared) continue;
+        const Vec2 u = (nodes[ours] - nodes[shared]).normalized();
+        const Vec2 w = (nodes[theirs] - nodes[shared]).normalized();
+        if (u.dot(w) > cos_limit) return true;
+      }
+    }
+    return false;
+  }
+
   // Extra links make loops (so road agents are not only on a tree); each is drawn among the few
-  // shortest remaining clear links that cross no road and pass by no other node.
+  // shortest remaining clear links that cross no road, pass by no other node and leave their
+  // nodes at a clear angle from the roads already there.
   void add_extra_links(const std::vector<Vec2>& nodes, std::vector<std::pair<int, int>>& links) {
     const int wanted = 1 + static_cast<int>(rng_.below(3));
     std::set<std::pair<int, int>> present(links.begin(), links.end());
@@ -637,7 +656,8 @@ class WorldDraw {
       std::vector<const Candidate*> eligible;
       for (const Candidate& c : candidates_) {
         if (c.link_class != 0 || present.contains({c.from, c.to})) continue;
-        if (crosses_any(nodes, links, c.from, c.to) || passes_near_other_node(nodes, c.from, c.to))
+        if (crosses_any(nodes, links, c.from, c.to) || passes_near_other_node(nodes, c.from, c.to) ||
+            meets_a_road_at_a_narrow_angle(nodes, links, c.from, c.to))
           continue;
         eligible.push_back(&c);
         if (eligible.size() == 4) break;  // candidates_ is sorted: these are the shortest
