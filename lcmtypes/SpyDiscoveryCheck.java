@@ -15,7 +15,8 @@ public class SpyDiscoveryCheck {
     URL[] jar = {new File(args[0]).toURI().toURL()};
     lcm.spy.LCMTypeDatabase database = new lcm.spy.LCMTypeDatabase();
     int failures = 0;
-    try (URLClassLoader loader = new URLClassLoader(jar, SpyDiscoveryCheck.class.getClassLoader())) {
+    ClassLoader parent = SpyDiscoveryCheck.class.getClassLoader();
+    try (URLClassLoader loader = new URLClassLoader(jar, parent)) {
       for (int i = 1; i < args.length; ++i) {
         String name = "aloft." + args[i];
         long fingerprint = loader.loadClass(name).getField("LCM_FINGERPRINT").getLong(null);

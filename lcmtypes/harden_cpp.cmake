@@ -4,13 +4,13 @@
 # Why: the generated _decodeNoHash trusts array counts and string lengths read off the wire. A
 # buffer with a valid fingerprint and a count of -1 makes std::vector::resize throw, a count of
 # 2^31-1 allocates gigabytes before the bounds check, a count of 2^29+1 doubles overflows the
-# `int` byte count in lcm_coretypes.h and reads past the buffer, and a string length of 0 or less makes
-# std::string::assign throw. aloftd decodes whatever arrives on the bus, so each of these must be
-# a clean decode failure (< 0) instead. Every array element and every string takes at least one
-# byte on the wire, so a count or length above the bytes left is always a truncated or forged
-# message. Those guards bound a count by the bytes left, and lcm_coretypes.h computes an array's
-# byte size as `int`, which overflows for 8-byte elements once a count reaches 2^28; so decode()
-# also refuses buffers of 2^28 bytes (256 MiB) or more, far above any aloft message.
+# `int` byte count in lcm_coretypes.h and reads past the buffer, and a string length of 0 or less
+# makes std::string::assign throw. aloftd decodes whatever arrives on the bus, so each of these
+# must be a clean decode failure (< 0) instead. Every array element and every string takes at
+# least one byte on the wire, so a count or length above the bytes left is always a truncated or
+# forged message. Bounding counts by the bytes left keeps lcm_coretypes.h's `int` byte sizes from
+# overflowing only while buffers stay under 2^28 bytes, so decode() also refuses buffers of 256 MiB
+# or more, far above any aloft message.
 #
 # The script fails the build if the generated code no longer has the shapes it patches, so an
 # lcm-gen upgrade cannot silently drop the guards.
@@ -58,7 +58,8 @@ foreach(header IN LISTS headers)
 
   string(REPLACE
     "::decode(const void *buf, int offset, int maxlen)\n{\n"
-    "::decode(const void *buf, int offset, int maxlen)\n{\n    if(maxlen < 0 || maxlen >= (1 << 28)) return -1; // aloft: see harden_cpp.cmake\n"
+    "::decode(const void *buf, int offset, int maxlen)\n{\n    \
+if(maxlen < 0 || maxlen >= (1 << 28)) return -1; // aloft: see harden_cpp.cmake\n"
     code "${code}")
   string(REGEX MATCHALL "maxlen >= \\(1 << 28\\)" size_guards "${code}")
   list(LENGTH size_guards size_guard_count)

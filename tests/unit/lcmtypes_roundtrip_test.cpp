@@ -767,7 +767,8 @@ TEST(LcmHardening, OffsetsAboveMatchTheLayout) {
   const Bytes classification = encode(sample_classification(d));
   // 2 detections; "target-N" is 8 or 9 characters plus the terminating NUL.
   EXPECT_EQ(detections[kDetectionCountOffset + 3], 2);
-  EXPECT_EQ(classification[kTargetIdLengthOffset + 3], sample_classification(d).target_id.size() + 1);
+  const std::size_t target_id_bytes = sample_classification(d).target_id.size() + 1;
+  EXPECT_EQ(classification[kTargetIdLengthOffset + 3], target_id_bytes);
 }
 
 TEST(LcmHardening, NegativeOrHugeArrayCountFails) {
