@@ -43,17 +43,22 @@ void weigh_culled(const ObservationModel& model, const Camera& camera, const Sig
   }
 }
 
-bool normalise_weights(std::span<double> weights) {
+NormalisedWeights normalise_weights(std::span<double> weights) {
+  const auto n = static_cast<double>(weights.size());
   double total = 0.0;
   for (const double w : weights) total += w;
   if (!(total > 0.0) || !std::isfinite(total)) {
-    const double share = weights.empty() ? 0.0 : 1.0 / static_cast<double>(weights.size());
-    std::fill(weights.begin(), weights.end(), share);
-    return false;
+    std::fill(weights.begin(), weights.end(), weights.empty() ? 0.0 : 1.0 / n);
+    return {false, n};
   }
   const double scale = 1.0 / total;
-  for (double& w : weights) w = std::max(w * scale, kMinWeight);
-  return true;
+  double sum = 0.0, sum_sq = 0.0;
+  for (double& w : weights) {
+    w = std::max(w * scale, kMinWeight);
+    sum += w;
+    sum_sq += w * w;
+  }
+  return {true, sum * sum / sum_sq};
 }
 
 }  // namespace aloft

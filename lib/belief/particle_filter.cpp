@@ -114,9 +114,9 @@ void ParticleFilter::predict(double dt_s, Rng& rng) { motion_.predict(particles_
 bool ParticleFilter::update(const ObservationModel& model, const Camera& camera,
                             const SightBlockers& blockers, const std::optional<Vec2>& detection) {
   weigh_culled(model, camera, blockers, particles_.x, particles_.y, detection, particles_.weight);
-  const bool consistent = normalise_weights(particles_.weight);
-  effective_sample_size_ = aloft::effective_sample_size(particles_.weight);
-  return consistent;
+  const NormalisedWeights normalised = normalise_weights(particles_.weight);
+  effective_sample_size_ = normalised.effective_sample_size;
+  return normalised.consistent;
 }
 
 bool ParticleFilter::resample_if_degenerate(Rng& rng) {

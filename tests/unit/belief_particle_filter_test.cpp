@@ -384,12 +384,14 @@ TEST(ParticleFilterRegularise, FreeParticlesStayValidAndRoadParticlesOnTheirLink
 
 TEST(NormaliseWeights, FloorsTinyWeightsAndKeepsRatios) {
   std::vector<double> weights{1e-320, 2.0, 6.0};
-  ASSERT_TRUE(normalise_weights(weights));
+  const NormalisedWeights normalised = normalise_weights(weights);
+  ASSERT_TRUE(normalised.consistent);
+  EXPECT_NEAR(normalised.effective_sample_size, 1.0 / (0.25 * 0.25 + 0.75 * 0.75), 1e-12);
   EXPECT_EQ(weights[0], kMinWeight);
   EXPECT_DOUBLE_EQ(weights[1], 0.25);
   EXPECT_DOUBLE_EQ(weights[2], 0.75);
   std::vector<double> broken{std::nan(""), 1.0};
-  EXPECT_FALSE(normalise_weights(broken));
+  EXPECT_FALSE(normalise_weights(broken).consistent);
   EXPECT_EQ(broken[0], 0.5);
   EXPECT_EQ(broken[1], 0.5);
 }

@@ -2,6 +2,7 @@
 // agents of a random world of the paper's family, and systematic resampling alone. Items are
 // particle updates, so items_per_second reads as particle updates per second.
 #include "aloft/belief/estimator.hpp"
+#include "aloft/belief/observation_update.hpp"
 #include "aloft/belief/particle_filter.hpp"
 #include "aloft/core/random.hpp"
 #include "aloft/world/observation_model.hpp"
@@ -9,6 +10,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -87,6 +89,74 @@ void BM_FilterStep(benchmark::State& state) {
       ticks > 0 ? static_cast<double>(resamples) / static_cast<double>(ticks) : 0.0;
 }
 BENCHMARK(BM_FilterStep)->Arg(500);
+
+// The two halves of a tick apart, over the same worlds and frames: the shared motion model on all
+// agents (range(0) = 0: free agents, 1: road agents), and the observation update.
+void BM_Predict(benchmark::State& state) {
+  const MotionKind kind = state.range(0) == 0 ? MotionKind::free : MotionKind::road;
+  std::vector<World> worlds = make_worlds(500);
+  std::vector<ParticleSet> sets;
+  std::vector<AgentMotion> motions;
+  for (const World& world : worlds) {
+    for (std::size_t a = 0; a < world.estimator->agent_count(); ++a) {
+      const ParticleFilter& filter = world.estimator->filter(a);
+      if (filter.particles().motion != kind) continue;
+      sets.push_back(filter.particles());
+      motions.push_back(make_agent_motion(filter.agent(), world.scenario.mission, nullptr));
+    }
+  }
+  // Free motion must see the obstacles: rebuild those models over each world's no_fly polygons.
+  std::vector<std::vector<Polygon>> no_fly(worlds.size());
+  std::size_t next = 0;
+  for (std::size_t w = 0; w < worlds.size(); ++w) {
+    for (const Obstacle& obstacle : worlds[w].scenario.mission.obstacles) {
+      if (obstacle.no_fly) no_fly[w].push_back(obstacle.polygon);
+    }
+    for (std::size_t a = 0; a < worlds[w].estimator->agent_count(); ++a) {
+      if (worlds[w].estimator->filter(a).particles().motion != kind) continue;
+      motions[next++].free.no_fly = &no_fly[w];
+    }
+  }
+  Rng rng(11);
+  std::size_t updates = 0, k = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ % sets.size();
+    motions[i].predict(sets[i], kTick_s, rng);
+    updates += sets[i].size();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(updates));
+}
+BENCHMARK(BM_Predict)->Arg(0)->Arg(1);
+
+// range(0) = 0: the filters' culled update (weigh_culled); 1: the shared ObservationModel::weigh,
+// which tests visibility for every particle. Same particles (the worlds' priors), same frames.
+void BM_Weigh(benchmark::State& state) {
+  const bool shared = state.range(0) == 1;
+  std::vector<World> worlds = make_worlds(500);
+  std::vector<double> weights(500);
+  std::size_t updates = 0, k = 0;
+  for (auto _ : state) {
+    World& world = worlds[k % kWorlds];
+    const Frame& frame = world.frames[(k / kWorlds) % kFramesPerWorld];
+    ++k;
+    const ObservationModel& model = world.estimator->observation_model();
+    for (std::size_t a = 0; a < world.estimator->agent_count(); ++a) {
+      const ParticleSet& set = world.estimator->filter(a).particles();
+      std::fill(weights.begin(), weights.end(), 1.0);
+      if (shared) {
+        model.weigh(frame.camera, world.estimator->sight_blockers(), set.x, set.y,
+                    frame.detections[a], weights);
+      } else {
+        weigh_culled(model, frame.camera, world.estimator->sight_blockers(), set.x, set.y,
+                     frame.detections[a], weights);
+      }
+      benchmark::DoNotOptimize(weights.data());
+      updates += set.size();
+    }
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(updates));
+}
+BENCHMARK(BM_Weigh)->Arg(0)->Arg(1);
 
 void BM_Resample(benchmark::State& state) {
   AgentSpec agent;

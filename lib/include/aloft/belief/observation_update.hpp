@@ -26,10 +26,15 @@ void weigh_culled(const ObservationModel& model, const Camera& camera, const Sig
                   const std::optional<Vec2>& detection, std::span<double> weights);
 
 // Normalises weights to sum 1 and floors each at kMinWeight (so no weight becomes subnormal or
-// zero and later multiplications stay fast and finite). Returns false, and sets the weights
-// uniform, when their sum is not a positive finite number (e.g. β = 0 and no detection of a belief
-// that was all visible): the observation contradicts the whole belief, which is kept as predicted.
+// zero and later multiplications stay fast and finite), computing the effective sample size in
+// the same pass. `consistent` is false, and the weights are set uniform, when their sum is not a
+// positive finite number (e.g. β = 0 and no detection of a belief that was all visible): the
+// observation contradicts the whole belief, which is kept as predicted.
 inline constexpr double kMinWeight = 1e-200;
-bool normalise_weights(std::span<double> weights);
+struct NormalisedWeights {
+  bool consistent = true;
+  double effective_sample_size = 0.0;  // (Σ w)² / Σ w² of the normalised weights
+};
+NormalisedWeights normalise_weights(std::span<double> weights);
 
 }  // namespace aloft
