@@ -37,8 +37,9 @@ Scenario demo_world(std::uint64_t seed) {
 }
 
 TEST(ScriptedPilot, ClassifiesTheTargetAndFinishesInTheBestArea) {
-  // Classifying hovers within 0.6 Cl_R = 30 m for up to 20 s: λ_d ≥ 0.5 (1 − 30/50) = 0.2 /s, so
-  // P(missed) ≤ e^−4 = 0.018 per episode; 10 episodes miss more than 2 with probability < 1e-3.
+  // Classification closes in from within 0.6 Cl_R = 30 m for up to 20 s, so λ_d ≥ 0.5 (1 − 30/50)
+  // = 0.2 /s and P(missed) ≤ e^−4 = 0.018 per episode while the target is held in view; 10
+  // episodes miss more than 2 with probability C(10,3) 0.018³ < 1e-3.
   int classified = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const Scenario scenario = demo_world(seed);

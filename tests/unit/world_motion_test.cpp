@@ -106,26 +106,30 @@ TEST(FreeMotion, StaysInBoundsAndOutOfNoFlyPolygonsOverLongRuns) {
 
 TEST(FreeMotion, VelocityVarianceGrowsAsSigmaSquaredTimesTime) {
   // Far from the clamp and the walls: each velocity component is a sum of independent
-  // N(0, σ² dt), so its variance at time T is σ² T = 0.25 · 10 = 2.5.
+  // N(0, σ² dt), so its variance at time t is σ² t (0.25 t here), checked at t = 2, 5 and 10 s.
   const FreeMotion motion{1e9, 0.5, Box{{-1e9, -1e9}, {1e9, 1e9}}, nullptr};
   const std::size_t n = 20000;
   FreeStates s(n);
   Rng rng(3);
-  for (int step = 0; step < 100; ++step) s.predict(motion, 0.1, rng);
-  double sum_x = 0.0, sum_y = 0.0, sum_sq_x = 0.0, sum_sq_y = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    sum_x += s.vx[i];
-    sum_y += s.vy[i];
-    sum_sq_x += s.vx[i] * s.vx[i];
-    sum_sq_y += s.vy[i] * s.vy[i];
+  int steps = 0;
+  for (const int until : {20, 50, 100}) {
+    for (; steps < until; ++steps) s.predict(motion, 0.1, rng);
+    double sum_x = 0.0, sum_y = 0.0, sum_sq_x = 0.0, sum_sq_y = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      sum_x += s.vx[i];
+      sum_y += s.vy[i];
+      sum_sq_x += s.vx[i] * s.vx[i];
+      sum_sq_y += s.vy[i] * s.vy[i];
+    }
+    const double expected = 0.25 * 0.1 * steps;
+    // Sample variance of a normal: sd = σ²t sqrt(2 / n) = 1 % of σ²t; 5 sd.
+    const double variance_tolerance = 5 * expected * std::sqrt(2.0 / n);
+    EXPECT_NEAR(sum_sq_x / n, expected, variance_tolerance) << "t = " << 0.1 * steps;
+    EXPECT_NEAR(sum_sq_y / n, expected, variance_tolerance) << "t = " << 0.1 * steps;
+    // Mean: sd sqrt(σ²t / n); 5 sd.
+    EXPECT_NEAR(sum_x / n, 0.0, 5 * std::sqrt(expected / n));
+    EXPECT_NEAR(sum_y / n, 0.0, 5 * std::sqrt(expected / n));
   }
-  const double expected = 2.5;
-  // Sample variance of a normal: sd = σ²T sqrt(2 / n) = 0.025; 5 sd.
-  EXPECT_NEAR(sum_sq_x / n, expected, 5 * expected * std::sqrt(2.0 / n));
-  EXPECT_NEAR(sum_sq_y / n, expected, 5 * expected * std::sqrt(2.0 / n));
-  // Mean: sd sqrt(σ²T / n) = 0.011; 5 sd.
-  EXPECT_NEAR(sum_x / n, 0.0, 5 * std::sqrt(expected / n));
-  EXPECT_NEAR(sum_y / n, 0.0, 5 * std::sqrt(expected / n));
 }
 
 // A (0,0) — B (100,0) — C (200,0), and B — D (100,100): B meets 3 links, A, C, D are dead ends.
