@@ -29,10 +29,10 @@ constexpr double kFinishFinishGap_m = 10.0;
 constexpr double kStartFinishDistance_m = 10.0;  // no finishing without flying
 constexpr double kRoadNodeClearance_m = 3.0;
 constexpr double kRoadNodeSpacing_m = 20.0;
-constexpr double kRoadLinkClearance_m =
-    2.0;  // a link this far from every no_fly obstacle is "clear"
-constexpr double kRoadLinkNodeGap_m =
-    5.0;  // an extra link must pass no other node closer than this
+// A link this far from every no_fly obstacle is "clear".
+constexpr double kRoadLinkClearance_m = 2.0;
+// An extra link passes no other node closer than this.
+constexpr double kRoadLinkNodeGap_m = 5.0;
 constexpr double kRoadLinkMinAngle_rad = 25.0 * std::numbers::pi / 180.0;  // for extra links
 constexpr int kRoadNodeSetDraws = 5;
 constexpr double kAgentClearance_m = 1.0;  // truth positions keep this from no_fly obstacles
@@ -119,11 +119,15 @@ class FlightGrid {
     const Run& run = *std::prev(after);
     return column <= run.last ? run.label : -1;
   }
-  int column_of(double x) const {
-    return static_cast<int>(std::floor((x - bounds_.min.x()) / pitch_.x()));
-  }
-  int row_of(double y) const {
-    return static_cast<int>(std::floor((y - bounds_.min.y()) / pitch_.y()));
+  // The (column, row) of the cell holding p, or nothing when p is outside the bounds (or not
+  // finite).
+  std::optional<std::pair<int, int>> cell_of(const Vec2& p) const {
+    if (!p.allFinite() || !bounds_.contains(p)) return std::nullopt;
+    const auto index = [](double v, double origin, double pitch, int count) {
+      return std::min(count - 1, static_cast<int>(std::floor((v - origin) / pitch)));
+    };
+    return std::pair{index(p.x(), bounds_.min.x(), pitch_.x(), columns_),
+                     index(p.y(), bounds_.min.y(), pitch_.y(), rows_)};
   }
 
   // The labels of the open cells whose centre lies in the (closed) box.
@@ -153,16 +157,22 @@ class FlightGrid {
 
   // Columns and rows (inclusive, clipped to the grid) of the cells whose centre may lie in box.
   std::array<int, 4> centre_range(const Box& box) const {
-    const auto first = [](double lo, double origin, double pitch) {
-      return static_cast<int>(std::ceil((lo - origin) / pitch - 0.5));
+    // Indices are computed in double and clamped before the cast, so a huge or non-finite box
+    // (an invalid polygon) gives an empty or clipped range rather than an overflow.
+    const auto first = [](double lo, double origin, double pitch, int count) {
+      const double index = std::ceil((lo - origin) / pitch - 0.5);
+      return index >= 0.0 ? static_cast<int>(std::min(index, static_cast<double>(count))) : 0;
     };
-    const auto last = [](double hi, double origin, double pitch) {
-      return static_cast<int>(std::floor((hi - origin) / pitch - 0.5));
+    const auto last = [](double hi, double origin, double pitch, int count) {
+      const double index = std::floor((hi - origin) / pitch - 0.5);
+      return index < count ? static_cast<int>(std::max(index, -1.0)) : count - 1;
     };
-    return {std::max(0, first(box.min.x(), bounds_.min.x(), pitch_.x())),
-            std::min(columns_ - 1, last(box.max.x(), bounds_.min.x(), pitch_.x())),
-            std::max(0, first(box.min.y(), bounds_.min.y(), pitch_.y())),
-            std::min(rows_ - 1, last(box.max.y(), bounds_.min.y(), pitch_.y()))};
+    const bool finite = box.min.allFinite() && box.max.allFinite();
+    if (!finite) return {0, -1, 0, -1};
+    return {first(box.min.x(), bounds_.min.x(), pitch_.x(), columns_),
+            last(box.max.x(), bounds_.min.x(), pitch_.x(), columns_),
+            first(box.min.y(), bounds_.min.y(), pitch_.y(), rows_),
+            last(box.max.y(), bounds_.min.y(), pitch_.y(), rows_)};
   }
 
   // Closes the cells within clearance of an edge (visiting only each edge's own neighbourhood),
@@ -255,8 +265,9 @@ void check_reachability_options(const ReachabilityOptions& options) {
 std::set<int> labels_reached_from(const FlightGrid& grid, const std::vector<Obstacle>& obstacles,
                                   const Vec2& start) {
   std::set<int> reached;
-  const int column = grid.column_of(start.x());
-  const int row = grid.row_of(start.y());
+  const std::optional<std::pair<int, int>> cell = grid.cell_of(start);
+  if (!cell) return reached;  // nothing leaves the bounds, so nothing enters them either
+  const auto [column, row] = *cell;
   for (int r = row - 1; r <= row + 1; ++r) {
     for (int c = column - 1; c <= column + 1; ++c) {
       const int label = grid.label(c, r);
@@ -505,7 +516,8 @@ class WorldDraw {
             return (f.area.clamp(start) - start).norm() < kStartFinishDistance_m;
           });
       if (near_finish) continue;
-      const int label = grid.label(grid.column_of(start.x()), grid.row_of(start.y()));
+      const std::optional<std::pair<int, int>> cell = grid.cell_of(start);
+      const int label = cell ? grid.label(cell->first, cell->second) : -1;
       if (label < 0) continue;
       if (!mission_.finish_areas.empty() && !shared_labels.contains(label)) continue;
       mission_.vehicle.start = start;
@@ -656,7 +668,8 @@ class WorldDraw {
       std::vector<const Candidate*> eligible;
       for (const Candidate& c : candidates_) {
         if (c.link_class != 0 || present.contains({c.from, c.to})) continue;
-        if (crosses_any(nodes, links, c.from, c.to) || passes_near_other_node(nodes, c.from, c.to) ||
+        if (crosses_any(nodes, links, c.from, c.to) ||
+            passes_near_other_node(nodes, c.from, c.to) ||
             meets_a_road_at_a_narrow_angle(nodes, links, c.from, c.to))
           continue;
         eligible.push_back(&c);
@@ -760,6 +773,9 @@ std::vector<bool> reachable_finish_areas(const Mission& mission,
   const Vec2 size = mission.bounds.size();
   if (!(std::isfinite(size.x()) && std::isfinite(size.y()) && size.x() > 0.0 && size.y() > 0.0))
     throw std::invalid_argument("reachable_finish_areas: mission.bounds must be a non-empty box");
+  // 1e8 cells (100 MB of flags) is far beyond any mission; more is a mistake in the options.
+  if (std::ceil(size.x() / options.cell_m) * std::ceil(size.y() / options.cell_m) > 1e8)
+    throw std::invalid_argument("reachable_finish_areas: more than 1e8 cells; raise cell_m");
   const FlightGrid grid(mission.bounds, mission.obstacles, options.cell_m, options.clearance_m);
   const std::set<int> reached = labels_reached_from(grid, mission.obstacles, mission.vehicle.start);
   std::vector<bool> result;

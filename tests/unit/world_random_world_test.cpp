@@ -431,6 +431,21 @@ TEST(ReachableFinishAreas, StartInsideAnObstacleReachesNothing) {
   EXPECT_EQ(reachable_finish_areas(m), (std::vector<bool>{false, false}));
 }
 
+TEST(ReachableFinishAreas, BadInputGivesAnAnswerOrAClearErrorNeverACrash) {
+  Mission m = walled_mission(10.0);
+  m.vehicle.start = {-5, 50};  // outside the world
+  EXPECT_EQ(reachable_finish_areas(m), (std::vector<bool>{false, false}));
+  m.vehicle.start = {std::nan(""), 50};
+  EXPECT_EQ(reachable_finish_areas(m), (std::vector<bool>{false, false}));
+  m = walled_mission(10.0);
+  m.obstacles.push_back({Polygon({{std::nan(""), 1}, {1e300, 2}, {3, -1e300}})});
+  EXPECT_NO_THROW(reachable_finish_areas(m));
+  m.bounds = {{0, 0}, {1e6, 1e6}};
+  EXPECT_THROW(reachable_finish_areas(m), std::invalid_argument);
+  m.bounds = {{0, 0}, {0, 100}};
+  EXPECT_THROW(reachable_finish_areas(m), std::invalid_argument);
+}
+
 TEST(ReachableFinishAreas, RejectsACellTooCoarseForItsClearance) {
   EXPECT_THROW(reachable_finish_areas(walled_mission(10.0), {4.0, 2.0}), std::invalid_argument);
 }
