@@ -160,7 +160,7 @@ StepResult Simulator::step(double dt_s, const Command& command) {
     const double substep_s = reaches_boundary ? remaining_s : kMaxSubstep_s;
     advance(substep_s, result);
     time_s_ = reaches_boundary ? boundary_s : time_s_ + substep_s;
-    if (reaches_boundary && tick_due) {
+    if (reaches_boundary && tick_due && !ended()) {
       result.frames.push_back(sense());
       ++next_frame_;
     }

@@ -141,6 +141,18 @@ TEST(Simulator, SameSeedGivesTheSameEpisodeBitForBit) {
   EXPECT_NE(first.agent_position(1), other.agent_position(1));
 }
 
+TEST(Simulator, AgentsTruthDoesNotDependOnTheVehiclesCommands) {
+  Simulator touring(busy_world(42)), hovering(busy_world(42));
+  for (int step = 0; step < 1000; ++step) {
+    touring.step(0.05, tour_command(step));
+    hovering.step(0.05, action(0, Action::hover));
+  }
+  for (std::size_t i = 0; i < touring.agent_count(); ++i) {
+    EXPECT_EQ(touring.agent_position(i), hovering.agent_position(i)) << "agent " << i;
+  }
+  EXPECT_NE(touring.vehicle_position(), hovering.vehicle_position());
+}
+
 TEST(Simulator, FliesWaypointsAtConstantSpeedAndHoversAtTheLast) {
   Simulator sim(open_world());
   const Command command = fly(1, {{50, 10}, {50, 50}});

@@ -9,7 +9,11 @@
 // kMaxSubstep_s, cut at the sensor's ticks; every substep, in this order: the vehicle flies, the
 // agents move, the costs accrue (with the state at the substep's end), classification is drawn,
 // and `finish` is tried. Sensor ticks fall at k / rate_hz, k = 1, 2, … on sim time (none at t = 0),
-// whatever dt is.
+// whatever dt is; a tick less than 1e-9 s after a step's end is taken at that end, so steps that
+// sum to k / rate_hz only up to rounding still land on it. A frame reports the truth at its time
+// with the camera of the command active then. Nothing is sensed after the episode's end.
+// Each concern draws from its own engine (agents' motion, sensing, classification), so the
+// agents' truth trajectories do not depend on what the vehicle does or sees (for the same dts).
 //
 // Score sign convention: costs are kept as positive numbers when they hurt (a followed target,
 // C_max < 0, gives a negative danger_cost), rewards as positive numbers, and
