@@ -36,10 +36,26 @@ struct RandomWorldOptions {
 };
 
 // Draws the world of `seed` (only from an aloft::Rng seeded with it: the same seed gives the same
-// world on any machine). Invalid draws are redrawn a bounded number of times; throws
-// std::invalid_argument when `options` are inconsistent (naming the field), and
-// std::runtime_error if no valid world was found (only possible with options far from the
-// defaults).
+// world on any machine), in this order; what the paper leaves open is chosen here:
+// - obstacles: rectangles, L, T and U shapes (non-convex) and irregular convex 5–8-gons, at any
+//   angle, their bounding boxes ≥ 5 m apart (so corridors stay open); each a building or, with
+//   restricted_zone_probability, a restricted zone (no_fly only);
+// - finish areas: ≥ 3 m from every obstacle's bounding box, ≥ 10 m from each other, all in one
+//   flight component (ReachabilityOptions{1 m, flight_clearance_m});
+// - start: in that component, with clearance ≥ flight_clearance_m + 0.76 m (so its own 1 m cell is
+//   open) and ≥ 10 m from every finish area (finishing needs a flight);
+// - roads: nodes "n1".. ≥ 3 m clear of no_fly and ≥ 20 m apart, joined by a minimum spanning tree
+//   that takes links keeping 2 m from every obstacle first, then links through restricted zones
+//   or near buildings, then (when no node set of 5 draws avoids it, about 1 world in 2000) through buildings; then 1–3
+//   short extra links that keep 2 m from obstacles, cross no road, pass ≥ 5 m from other nodes and
+//   leave their nodes ≥ 25° from existing roads;
+// - agents "d1", "d2", "t1": each on the roads (a uniform link, a uniform point on it) or free with
+//   road_agent_probability, ≥ 1 m clear of no_fly, at rest; priors are truth + N(0, σ²) per axis
+//   clamped into the world; everything else takes MODEL.md's defaults (OTs: v_max = 2 m/s).
+// An element that cannot be placed in 200 draws makes the whole world be redrawn (up to 200
+// times). About 0.2 ms per world. Throws std::invalid_argument when `options` are inconsistent
+// (naming the field), and std::runtime_error if no valid world was found (only possible with
+// options far from the defaults).
 Scenario make_random_world(std::uint64_t seed, const RandomWorldOptions& options = {});
 
 // Flight reachability on a grid, conservative (a "reachable" answer is always right; a very narrow
@@ -56,7 +72,7 @@ struct ReachabilityOptions {
 
 // One flag per finish area of `mission`: can the vehicle fly from mission.vehicle.start into it?
 // Cost: one pass over the cells plus, per no_fly polygon, its cells near it times its edges
-// (≈ 0.3 ms for a default random world). Throws std::invalid_argument on bad options or bounds.
+// (≈ 0.1 ms for a default random world). Throws std::invalid_argument on bad options or bounds.
 std::vector<bool> reachable_finish_areas(const Mission& mission,
                                          const ReachabilityOptions& options = {});
 
