@@ -398,7 +398,8 @@ class WorldDraw {
     return has_flight_clearance(mission_.obstacles, p, clearance_m);
   }
 
-  // An outline with both bounding-box sides in [min, max] obstacle size, at the origin.
+  // An outline with both bounding-box sides in [min, max] obstacle size, anywhere (place() moves
+  // it): 25 % irregular convex, 30 % rectangles, 25 % L, 10 % T and 10 % U shapes.
   std::optional<std::vector<Vec2>> draw_outline() {
     const double lo = options_.min_obstacle_size_m, hi = options_.max_obstacle_size_m;
     const double w = rng_.uniform(lo, hi), h = rng_.uniform(lo, hi);
