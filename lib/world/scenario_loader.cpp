@@ -17,6 +17,7 @@
 #include <map>
 #include <numbers>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <span>
 #include <string_view>
@@ -537,19 +538,24 @@ class YamlScenarioReader {
   }
 
   Polygon read_polygon(const Entry& entry) {
+    // The limits come before the vertices are read: reading them is what costs.
+    const std::size_t size = entry.value.IsSequence() ? entry.value.size() : 0;
+    if (size > kMaxPolygonVertices) {
+      fail(entry, "a polygon may have at most " + std::to_string(kMaxPolygonVertices) +
+                      " vertices, got " + std::to_string(size));
+      return {};
+    }
+    total_vertices_ += size;
+    if (total_vertices_ > kMaxTotalVertices) {
+      // Said once; later polygons are skipped without a message each.
+      if (total_vertices_ - size <= kMaxTotalVertices)
+        fail(entry, "the obstacles have more than " + std::to_string(kMaxTotalVertices) +
+                        " vertices in all; the polygons from here on are not read");
+      skipped_paths_.insert(entry.path);
+      return {};
+    }
     const auto list = items(entry);
     if (!list) return {};
-    if (list->size() > kMaxPolygonVertices) {
-      fail(entry, "a polygon may have at most " + std::to_string(kMaxPolygonVertices) +
-                      " vertices, got " + std::to_string(list->size()));
-      return {};
-    }
-    total_vertices_ += list->size();
-    if (total_vertices_ > kMaxTotalVertices) {
-      fail(entry, "the obstacles have more than " + std::to_string(kMaxTotalVertices) +
-                      " vertices in all");
-      return {};
-    }
     std::vector<Vec2> vertices(list->size(), Vec2::Zero());
     bool ok = true;
     for (std::size_t i = 0; i < list->size(); ++i) ok = read_point((*list)[i], vertices[i]) && ok;
@@ -735,25 +741,33 @@ class YamlScenarioReader {
     return 1;
   }
 
-  static bool nested(const std::string& outer, const std::string& inner) {
-    if (inner.compare(0, outer.size(), outer) != 0) return false;
-    return inner.size() == outer.size() || inner[outer.size()] == '.' || inner[outer.size()] == '[';
-  }
-
-  // A semantic error on a value whose reading already failed would report one mistake twice.
-  bool already_reported(const std::string& path) const {
-    return std::any_of(errors_.begin(), errors_.end(), [&](const ScenarioError& e) {
-      return !e.key_path.empty() && (nested(e.key_path, path) || nested(path, e.key_path));
-    });
+  // Whether `path`, one of its parents or one of its children is in `paths`: a semantic error on
+  // a value whose reading already failed would report one mistake twice. Logarithmic, since a
+  // hostile file may have tens of thousands of both.
+  static bool overlaps(const std::set<std::string, std::less<>>& paths, const std::string& path) {
+    for (std::size_t end = 0; end <= path.size(); ++end) {
+      const bool boundary = end == path.size() || path[end] == '.' || path[end] == '[';
+      if (boundary && paths.count(std::string_view(path).substr(0, end)) > 0) return true;
+    }
+    for (const char separator : {'.', '['}) {
+      const std::string prefix = path + separator;
+      const auto it = paths.lower_bound(prefix);
+      if (it != paths.end() && it->compare(0, prefix.size(), prefix) == 0) return true;
+    }
+    return false;
   }
 
   void add_semantic_errors() {
+    std::set<std::string, std::less<>> failed = skipped_paths_;
+    for (const ScenarioError& e : errors_) {
+      if (!e.key_path.empty()) failed.insert(e.key_path);
+    }
     std::vector<ScenarioError> semantic = validate_scenario(scenario_);
     std::vector<ScenarioError> located;
     for (ScenarioError& problem : semantic) {
       problem.key_path = printable(file_path_of(std::move(problem.key_path)));
       problem.reason = printable(problem.reason);
-      if (already_reported(problem.key_path)) continue;
+      if (overlaps(failed, problem.key_path)) continue;
       problem.file = file_;
       problem.line = line_of_path(problem.key_path);
       located.push_back(std::move(problem));
@@ -767,6 +781,7 @@ class YamlScenarioReader {
   std::map<std::string, int, std::less<>> lines_;
   std::vector<std::size_t> link_file_index_;
   std::size_t total_vertices_ = 0;
+  std::set<std::string, std::less<>> skipped_paths_;  // values not read, to keep quiet about
 };
 
 }  // namespace

@@ -553,6 +553,32 @@ TEST(ParseScenario, RejectsKeysOfTheOtherAgentKind) {
                           "'cost_radius' applies to dangers only, and agents[1] is a target"));
 }
 
+// A polygon of n vertices on a circle of radius 40 m around (100, 100), as YAML.
+std::string circle_polygon(int n) {
+  std::string text = "[";
+  for (int i = 0; i < n; ++i) {
+    const double angle = 2.0 * std::numbers::pi * i / n;
+    text += (i ? ", [" : "[") + std::to_string(100.0 + 40.0 * std::cos(angle)) + ", " +
+            std::to_string(100.0 + 40.0 * std::sin(angle)) + "]";
+  }
+  return text + "]";
+}
+
+TEST(ParseScenario, LimitsPolygonSizesSoHostileFilesStayCheap) {
+  expect_only_error(edited({{"[[100, 150], [130, 150], [130, 170]]", circle_polygon(1001)}}), 11,
+                    "obstacles[1].polygon", "at most 1000 vertices, got 1001");
+  // 4 + 1000 vertices before the aliases; the 19th alias, obstacles[20], passes 20000. Said once.
+  std::string text = edited({{"[[100, 150], [130, 150], [130, 170]]", "&big " + circle_polygon(1000)}});
+  const std::string more_obstacles = "finish_areas:";
+  std::string aliases;
+  for (int i = 0; i < 25; ++i) aliases += "  - {polygon: *big, no_fly: false}\n";
+  text.replace(text.find(more_obstacles), 0, aliases);
+  const auto errors = errors_of(text);
+  ASSERT_EQ(errors.size(), 1u) << all_messages(errors);
+  EXPECT_EQ(errors[0].key_path, "obstacles[20].polygon");
+  EXPECT_NE(errors[0].reason.find("more than 20000 vertices in all"), std::string::npos);
+}
+
 TEST(ParseScenario, ReportsAllErrorsOfAFileInLineOrder) {
   const auto errors = errors_of(edited({{"gamma: 0.9", "gamma: 0.05"},
                                         {"name: unit", "name: [unit]"},
