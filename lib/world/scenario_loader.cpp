@@ -3,6 +3,7 @@
 // on what it parsed and puts the lines back on their key paths.
 #include "aloft/world/scenario_loader.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -262,6 +263,11 @@ class YamlScenarioReader {
     try {
       if (!single_document(text)) return;
       root = YAML::Load(text);
+    } catch (const YAML::DeepRecursion& exception) {
+      // yaml-cpp's own message for this one is "bad file".
+      error(exception.mark.line >= 0 ? exception.mark.line + 1 : 0, "",
+            "invalid YAML: nested " + std::to_string(exception.depth()) + " levels deep");
+      return;
     } catch (const YAML::Exception& exception) {
       error(exception.mark.line >= 0 ? exception.mark.line + 1 : 0, "",
             "invalid YAML: " + exception.msg);

@@ -304,6 +304,14 @@ TEST(ParseScenario, ReportsTheParsersOwnLine) {
   expect_only_error("aloft_scenario: 1\nname: x\n  bad: indent\n", 3, "", "invalid YAML");
 }
 
+TEST(ParseScenario, RejectsDeepNestingWithoutExhaustingTheStack) {
+  const std::string deep = "aloft_scenario: 1\nname: " + std::string(5000, '[') + std::string(5000, ']');
+  const auto errors = errors_of(deep);
+  ASSERT_EQ(errors.size(), 1u) << all_messages(errors);
+  EXPECT_EQ(errors[0].line, 2);
+  EXPECT_NE(errors[0].reason.find("invalid YAML: nested"), std::string::npos) << errors[0].reason;
+}
+
 TEST(ParseScenario, RejectsATopLevelThatIsNotAMap) {
   expect_only_error("- a\n- b\n", 1, "", "the top level must be a map of keys, got a list");
   expect_only_error("\n\njust text\n", 3, "", "the top level must be a map of keys, got 'just text'");
