@@ -1,5 +1,5 @@
 # aloft-sim: the simulator process. main.cpp picks a mode; each mode is a source of its own.
-add_executable(aloft-sim main.cpp check_command.cpp)
+add_executable(aloft-sim main.cpp check_command.cpp scripted_demo_command.cpp)
 target_link_libraries(aloft-sim PRIVATE aloft aloft_options CLI11::CLI11)
 set_target_properties(aloft-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/sim)
 
@@ -38,3 +38,9 @@ set_tests_properties(aloft_sim_help PROPERTIES PASS_REGULAR_EXPRESSION "--check 
 set_tests_properties(aloft_sim_check_bad_file aloft_sim_check_missing_file
   aloft_sim_check_directory aloft_sim_check_dev_null aloft_sim_check_binary_file aloft_sim_help
   PROPERTIES LABELS tool)
+
+# The scripted demo flies the default scenario to its end and prints a parsable score line.
+add_test(NAME aloft_sim_scripted_demo
+  COMMAND aloft-sim --scripted-demo ${PROJECT_SOURCE_DIR}/config/scenarios/default.yaml)
+set_tests_properties(aloft_sim_scripted_demo PROPERTIES LABELS tool
+  PASS_REGULAR_EXPRESSION "\\{\"value\": -?[0-9.]+, \"time_cost\": [0-9.]+")

@@ -18,7 +18,9 @@ struct RoadLink {
 class RoadNetwork {
  public:
   RoadNetwork() = default;
-  // Links are pairs of node indices; lengths and adjacency are derived here.
+  // Links are pairs of node indices; lengths and adjacency are derived here. Throws
+  // std::invalid_argument when names and positions differ in number or a link names no node
+  // (the scenario loader reports such files with their lines before they get here).
   RoadNetwork(std::vector<std::string> node_names, std::vector<Vec2> node_positions,
               std::vector<std::pair<int, int>> links);
 
