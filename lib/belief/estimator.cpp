@@ -56,6 +56,14 @@ void Estimator::check_input(double dt_s, const Camera& camera,
             << " rad) is not finite";
     throw std::invalid_argument(message.str());
   }
+  // Negations, so that NaN fails too.
+  if (!(camera.range_m() >= 0.0) || !std::isfinite(camera.range_m()) ||
+      !(camera.fov_rad() >= 0.0) || !std::isfinite(camera.fov_rad())) {
+    std::ostringstream message;
+    message << "Estimator::tick: the camera's range " << camera.range_m() << " m and field of view "
+            << camera.fov_rad() << " rad must be finite and >= 0";
+    throw std::invalid_argument(message.str());
+  }
   if (detections.size() != filters_.size()) {
     std::ostringstream message;
     message << "Estimator::tick: " << detections.size() << " detection slots for "

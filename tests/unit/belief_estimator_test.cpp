@@ -93,6 +93,10 @@ TEST(Estimator, OtherBadInputIsRejected) {
   EXPECT_THROW(estimator.tick(0.1, kCamera, one, rng), std::invalid_argument);
   EXPECT_THROW(estimator.tick(0.1, Camera({std::nan(""), 0.0}, 0.0, 1.0, 60.0), none, rng),
                std::invalid_argument);
+  EXPECT_THROW(estimator.tick(0.1, Camera({1.0, 0.0}, 0.0, 1.0, -5.0), none, rng),
+               std::invalid_argument);
+  EXPECT_THROW(estimator.tick(0.1, Camera({1.0, 0.0}, 0.0, std::nan(""), 60.0), none, rng),
+               std::invalid_argument);
   EXPECT_NO_THROW(estimator.tick(0.0, kCamera, none, rng));
   EXPECT_EQ(estimator.counters().ticks, 1u);
 }

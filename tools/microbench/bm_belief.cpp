@@ -158,6 +158,20 @@ void BM_Weigh(benchmark::State& state) {
 }
 BENCHMARK(BM_Weigh)->Arg(0)->Arg(1);
 
+// The hand-off to other threads: one immutable copy of 3 × 500 particles with their moments.
+void BM_Snapshot(benchmark::State& state) {
+  std::vector<World> worlds = make_worlds(500);
+  std::size_t copied = 0, k = 0;
+  for (auto _ : state) {
+    const World& world = worlds[k++ % kWorlds];
+    const std::shared_ptr<const BeliefSnapshot> snapshot = world.estimator->snapshot();
+    benchmark::DoNotOptimize(snapshot.get());
+    copied += 500 * world.estimator->agent_count();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(copied));
+}
+BENCHMARK(BM_Snapshot);
+
 void BM_Resample(benchmark::State& state) {
   AgentSpec agent;
   agent.id = "bench";

@@ -60,7 +60,8 @@ class Estimator {
   // carries the UAV's pose: position and heading) and its detection (`detections` parallel to
   // mission.agents; nothing = not detected), resample where degenerate.
   // Input is checked before any state changes (the belief is untouched on error): throws
-  // std::invalid_argument for a negative or non-finite dt, a non-finite camera pose, a detections
+  // std::invalid_argument for a negative or non-finite dt, a non-finite camera pose, a negative or
+  // non-finite camera range or field of view, a detections
   // count different from the agent count, or a non-finite detection (naming the agent and value).
   void tick(double dt_s, const Camera& camera, std::span<const std::optional<Vec2>> detections,
             Rng& rng);
