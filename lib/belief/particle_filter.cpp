@@ -54,6 +54,26 @@ ParticleFilter::ParticleFilter(const AgentSpec& agent, const AgentMotion& motion
   effective_sample_size_ = static_cast<double>(particles_.size());
 }
 
+ParticleFilter::ParticleFilter(const AgentSpec& agent, const AgentMotion& motion,
+                               ParticleSet particles, const FilterOptions& options)
+    : agent_(agent), motion_(motion), options_(options), particles_(std::move(particles)) {
+  const std::size_t n = particles_.size();
+  options_.particles = n;
+  check_options(agent_, options_);
+  if (particles_.motion != motion_.kind) reject(agent_, "the particles' motion kind is not the model's");
+  const bool road = motion_.kind == MotionKind::road;
+  const bool consistent =
+      particles_.x.size() == n && particles_.y.size() == n &&
+      particles_.vx.size() == (road ? 0 : n) && particles_.vy.size() == (road ? 0 : n) &&
+      particles_.link.size() == (road ? n : 0) && particles_.distance_m.size() == (road ? n : 0) &&
+      particles_.speed_mps.size() == (road ? n : 0) && particles_.direction.size() == (road ? n : 0);
+  if (!consistent) reject(agent_, "the particle set's arrays disagree in length");
+  scratch_.motion = motion_.kind;
+  scratch_.resize(n);
+  indices_.resize(n);
+  effective_sample_size_ = normalise_weights(particles_.weight).effective_sample_size;
+}
+
 void ParticleFilter::initialise_free(Rng& rng) {
   const GaussianPrior& prior = agent_.prior;
   std::optional<Vec2> fallback;  // found only if some particle needs it

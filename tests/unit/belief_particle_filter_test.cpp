@@ -382,6 +382,33 @@ TEST(ParticleFilterRegularise, FreeParticlesStayValidAndRoadParticlesOnTheirLink
   }
 }
 
+TEST(ParticleFilterFromParticles, RunsOnASubsampleAndRejectsMismatches) {
+  Mission mission;
+  const AgentSpec agent = free_target({100.0, 100.0}, 15.0);
+  const AgentMotion motion = make_agent_motion(agent, mission, nullptr);
+  Rng rng(16);
+  const ParticleFilter full(agent, motion, FilterOptions{}, rng);
+  ParticleFilter small(agent, motion, subsample(full.particles(), 5, rng), FilterOptions{});
+  ASSERT_EQ(small.particles().size(), 5u);
+  EXPECT_NEAR(small.effective_sample_size(), 5.0, 1e-12);
+  const ObservationModel model{SensorSpec{}};
+  for (int tick = 0; tick < 30; ++tick) {
+    small.predict(0.1, rng);
+    small.update(model, Camera::omnidirectional({100.0, 100.0}, 60.0), SightBlockers{},
+                 Vec2(101.0, 99.0));
+    small.resample_if_degenerate(rng);
+    expect_normalised_and_finite(small.particles());
+    ASSERT_EQ(small.particles().size(), 5u);
+  }
+  ParticleSet road_set = full.particles();
+  road_set.motion = MotionKind::road;
+  EXPECT_THROW(ParticleFilter(agent, motion, road_set, FilterOptions{}), std::invalid_argument);
+  ParticleSet ragged = full.particles();
+  ragged.vx.pop_back();
+  EXPECT_THROW(ParticleFilter(agent, motion, ragged, FilterOptions{}), std::invalid_argument);
+  EXPECT_THROW(ParticleFilter(agent, motion, ParticleSet{}, FilterOptions{}), std::invalid_argument);
+}
+
 TEST(NormaliseWeights, FloorsTinyWeightsAndKeepsRatios) {
   std::vector<double> weights{1e-320, 2.0, 6.0};
   const NormalisedWeights normalised = normalise_weights(weights);

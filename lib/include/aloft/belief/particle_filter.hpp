@@ -53,6 +53,13 @@ class ParticleFilter {
   ParticleFilter(const AgentSpec& agent, const AgentMotion& motion, const FilterOptions& options,
                  Rng& rng);
 
+  // A filter over given particles, e.g. a snapshot's subsample that the planner's search carries
+  // forward: N is their count (options.particles is ignored) and their weights are renormalised.
+  // Throws std::invalid_argument naming the agent when the set is empty, its motion kind differs
+  // from the motion model's, or its arrays disagree in length.
+  ParticleFilter(const AgentSpec& agent, const AgentMotion& motion, ParticleSet particles,
+                 const FilterOptions& options);
+
   void predict(double dt_s, Rng& rng);
   // Weighs with the tick's detection of this agent (nothing: not detected) and renormalises.
   // Returns false when the observation contradicted every particle (weights reset uniform).
