@@ -30,7 +30,7 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 namespace aloft {
 namespace {
 
-TEST(EstimatorAllocation, TicksAllocateNothingEvenWhenResampling) {
+TEST(BeliefEstimatorAllocation, TicksAllocateNothingEvenWhenResampling) {
   const Scenario world = make_random_world(5);
   Rng rng(1), sensor(2);
   Estimator estimator(world.mission, rng);

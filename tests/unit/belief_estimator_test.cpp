@@ -50,7 +50,7 @@ void expect_same_particles(const ParticleSet& a, const ParticleSet& b) {
   EXPECT_EQ(a.weight, b.weight);
 }
 
-TEST(Estimator, OneFilterPerAgentOfTheRightKind) {
+TEST(BeliefEstimator, OneFilterPerAgentOfTheRightKind) {
   Rng rng(1);
   const Estimator estimator(two_agent_mission(), rng);
   ASSERT_EQ(estimator.agent_count(), 2u);
@@ -60,7 +60,7 @@ TEST(Estimator, OneFilterPerAgentOfTheRightKind) {
   EXPECT_EQ(estimator.filter(1).agent().id, "t1");
 }
 
-TEST(Estimator, NonFiniteDetectionIsRejectedNamingTheAgentAndChangesNothing) {
+TEST(BeliefEstimator, NonFiniteDetectionIsRejectedNamingTheAgentAndChangesNothing) {
   Rng rng(2);
   Estimator estimator(two_agent_mission(), rng);
   const auto before = estimator.snapshot();
@@ -83,7 +83,7 @@ TEST(Estimator, NonFiniteDetectionIsRejectedNamingTheAgentAndChangesNothing) {
   }
 }
 
-TEST(Estimator, OtherBadInputIsRejected) {
+TEST(BeliefEstimator, OtherBadInputIsRejected) {
   Rng rng(3);
   Estimator estimator(two_agent_mission(), rng);
   const std::vector<std::optional<Vec2>> none(2);
@@ -101,7 +101,7 @@ TEST(Estimator, OtherBadInputIsRejected) {
   EXPECT_EQ(estimator.counters().ticks, 1u);
 }
 
-TEST(Estimator, RejectsMissionsItCannotTrack) {
+TEST(BeliefEstimator, RejectsMissionsItCannotTrack) {
   Rng rng(4);
   Mission no_roads = two_agent_mission();
   no_roads.roads = RoadNetwork();
@@ -111,7 +111,7 @@ TEST(Estimator, RejectsMissionsItCannotTrack) {
   EXPECT_THROW(Estimator(bad_sensor, rng), std::invalid_argument);
 }
 
-TEST(Estimator, SameSeedsAndInputsGiveTheSameBeliefBitForBit) {
+TEST(BeliefEstimator, SameSeedsAndInputsGiveTheSameBeliefBitForBit) {
   const Scenario world = make_random_world(31);
   Rng init_a(5), init_b(5), tick_a(6), tick_b(6), sensor(7);
   Estimator a(world.mission, init_a);
@@ -134,7 +134,7 @@ TEST(Estimator, SameSeedsAndInputsGiveTheSameBeliefBitForBit) {
   EXPECT_NEAR(a.time_s(), 10.0, 1e-9);
 }
 
-TEST(Estimator, SnapshotIsAFrozenCopyWithItsMoments) {
+TEST(BeliefEstimator, SnapshotIsAFrozenCopyWithItsMoments) {
   Rng rng(8);
   Estimator estimator(two_agent_mission(), rng);
   const std::vector<std::optional<Vec2>> seen{std::nullopt, Vec2(138.0, 42.0)};
@@ -162,7 +162,7 @@ TEST(Estimator, SnapshotIsAFrozenCopyWithItsMoments) {
   EXPECT_NE(estimator.filter(1).particles().x, frozen);
 }
 
-TEST(Estimator, MovedEstimatorKeepsWorking) {
+TEST(BeliefEstimator, MovedEstimatorKeepsWorking) {
   // The filters' models point into the estimator's mission copy; a move must not leave them
   // dangling (ASan would catch it) and must not change the result.
   Rng init_a(9), init_b(9), tick_a(10), tick_b(10);

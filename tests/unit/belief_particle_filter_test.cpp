@@ -50,7 +50,7 @@ void expect_normalised_and_finite(const ParticleSet& set) {
   EXPECT_NEAR(total, 1.0, 1e-9);
 }
 
-TEST(ParticleFilterInit, FreePriorHasTheRightMomentsAndOnlyValidPositions) {
+TEST(BeliefParticleFilterInit, FreePriorHasTheRightMomentsAndOnlyValidPositions) {
   // 4000 draws of N(μ, 15²): sd of the mean 15/√4000 = 0.24 m (tolerance 5 sd = 1.2 m); sd of a
   // sample variance 225·√(2/4000) = 5.0 m² (tolerance 25 m²). The obstacle is far from the prior
   // (> 5σ), so truncation does not move these moments.
@@ -75,7 +75,7 @@ TEST(ParticleFilterInit, FreePriorHasTheRightMomentsAndOnlyValidPositions) {
   EXPECT_EQ(filter.effective_sample_size(), 4000.0);
 }
 
-TEST(ParticleFilterInit, FreeDrawsInsideObstaclesOrOutsideBoundsAreRedrawn) {
+TEST(BeliefParticleFilterInit, FreeDrawsInsideObstaclesOrOutsideBoundsAreRedrawn) {
   // The prior sits on a building's corner near the world's corner: most raw draws are invalid.
   Mission mission;
   const std::vector<Polygon> no_fly{square(0.0, 0.0, 20.0)};
@@ -89,7 +89,7 @@ TEST(ParticleFilterInit, FreeDrawsInsideObstaclesOrOutsideBoundsAreRedrawn) {
   }
 }
 
-TEST(ParticleFilterInit, PriorInsideAnObstacleFallsBackToTheNearestValidPoint) {
+TEST(BeliefParticleFilterInit, PriorInsideAnObstacleFallsBackToTheNearestValidPoint) {
   // σ = 0 inside a no_fly square: every redraw fails, so every particle takes the fallback, which
   // is on the first 1 m ring that leaves the square (its centre is 10 m from every side).
   Mission mission;
@@ -107,7 +107,7 @@ TEST(ParticleFilterInit, PriorInsideAnObstacleFallsBackToTheNearestValidPoint) {
   }
 }
 
-TEST(ParticleFilterInit, RejectsBadPriorsAndOptionsNamingTheAgent) {
+TEST(BeliefParticleFilterInit, RejectsBadPriorsAndOptionsNamingTheAgent) {
   Mission mission;
   Rng rng(4);
   AgentSpec agent = free_target({50.0, 50.0}, -1.0);
@@ -130,7 +130,7 @@ TEST(ParticleFilterInit, RejectsBadPriorsAndOptionsNamingTheAgent) {
   EXPECT_THROW(make_agent_motion(road, mission, nullptr), std::invalid_argument);
 }
 
-TEST(ParticleFilterRoad, ParticlesStartAndStayOnLinks) {
+TEST(BeliefParticleFilterRoad, ParticlesStartAndStayOnLinks) {
   const Mission mission = road_mission();
   AgentSpec agent = free_target({120.0, 110.0}, 15.0);
   agent.motion = MotionKind::road;
@@ -166,7 +166,7 @@ TEST(ParticleFilterRoad, ParticlesStartAndStayOnLinks) {
   EXPECT_NEAR(directions_forward, 250, 56);
 }
 
-TEST(ParticleFilterUpdate, NoDetectionScalesInsideByBetaOverGammaExactly) {
+TEST(BeliefParticleFilterUpdate, NoDetectionScalesInsideByBetaOverGammaExactly) {
   // Before any resampling, with uniform starting weights, a visible particle's weight over an
   // invisible one's is β/γ; one in view but behind a building counts as invisible.
   Mission mission;
@@ -205,7 +205,7 @@ TEST(ParticleFilterUpdate, NoDetectionScalesInsideByBetaOverGammaExactly) {
   expect_normalised_and_finite(set);
 }
 
-TEST(ParticleFilterUpdate, CulledWeighingEqualsTheSharedBatchWeighBitForBit) {
+TEST(BeliefParticleFilterUpdate, CulledWeighingEqualsTheSharedBatchWeighBitForBit) {
   Rng rng(7);
   const std::vector<Polygon> buildings{square(110.0, 95.0, 6.0), square(90.0, 120.0, 10.0)};
   const SightBlockers blockers(buildings);
@@ -230,7 +230,7 @@ TEST(ParticleFilterUpdate, CulledWeighingEqualsTheSharedBatchWeighBitForBit) {
   }
 }
 
-TEST(ParticleFilterUpdate, VisibleStaticAgentIsLocatedWithinTwoMetres) {
+TEST(BeliefParticleFilterUpdate, VisibleStaticAgentIsLocatedWithinTwoMetres) {
   // Truth static at (105, 95), omnidirectional camera over the whole prior. One detection's
   // per-axis sd is √(E r²/2) = √15 = 3.9 m (r = 10 m · Beta(2, 2), E r² = 30 m²); ~18 detections
   // in 20 ticks give ≈ 0.9 m per axis, so 2 m is > 2 sd on each axis.
@@ -251,7 +251,7 @@ TEST(ParticleFilterUpdate, VisibleStaticAgentIsLocatedWithinTwoMetres) {
   expect_normalised_and_finite(filter.particles());
 }
 
-TEST(ParticleFilterPredict, SpreadGrowsWithoutObservations) {
+TEST(BeliefParticleFilterPredict, SpreadGrowsWithoutObservations) {
   // Prediction only: trace(Σ) rises by E|Δp|² > 0 each interval, the cross term 2 cov(p, Δp) having
   // sd ≈ 2·15·σ_Δ/√2000 per axis, below E|Δp|² from 5 s on (σ_Δ(5 s) = σ_a 5^1.5/√3 = 3.2 m:
   // E|Δp|² ≈ 21 m² against a cross-term sd of ≈ 3 m²).
@@ -271,7 +271,7 @@ TEST(ParticleFilterPredict, SpreadGrowsWithoutObservations) {
   }
 }
 
-TEST(ParticleFilterUpdate, LostAgentRecoversWithoutNaN) {
+TEST(BeliefParticleFilterUpdate, LostAgentRecoversWithoutNaN) {
   // Every particle starts at (60, 100) (σ = 0); the truth sits at (90, 100), 30 m away, seen by an
   // omnidirectional camera. Until a particle strays within (P_max − ε)/α = 9.9 m of a detection,
   // every particle gets ε (or β): weights stay equal and finite. The velocity walk spreads the
@@ -301,7 +301,7 @@ TEST(ParticleFilterUpdate, LostAgentRecoversWithoutNaN) {
   EXPECT_LT((moments.mean - truth).norm(), 3.0);
 }
 
-TEST(ParticleFilterUpdate, ContradictingObservationResetsWeightsUniform) {
+TEST(BeliefParticleFilterUpdate, ContradictingObservationResetsWeightsUniform) {
   // β = 0: no detection of a belief that is all in view has likelihood 0 everywhere.
   Mission mission;
   mission.sensor.beta = 0.0;
@@ -316,7 +316,7 @@ TEST(ParticleFilterUpdate, ContradictingObservationResetsWeightsUniform) {
   EXPECT_NEAR(filter.effective_sample_size(), 500.0, 1e-9);
 }
 
-TEST(ParticleFilterRegularise, KeepsMeanAndCovarianceAndSeparatesCopies) {
+TEST(BeliefParticleFilterRegularise, KeepsMeanAndCovarianceAndSeparatesCopies) {
   // 2000 particles, σ = 15 m, h = 2000^(−1/6) = 0.28. The mean moves by (1/N) Σ h L z: per-axis
   // sd h σ / √N = 0.094 m (tolerance 5 sd = 0.47 m). The covariance changes by the sample noise of
   // the kernel, sd h² σ² √(2/N) = 0.6 m², and the cross term 2 a h cov(p, L z), sd ≈ 2 h σ² / √N
@@ -351,7 +351,7 @@ TEST(ParticleFilterRegularise, KeepsMeanAndCovarianceAndSeparatesCopies) {
   EXPECT_EQ(std::unique(xs.begin(), xs.end()) - xs.begin(), 2000);
 }
 
-TEST(ParticleFilterRegularise, FreeParticlesStayValidAndRoadParticlesOnTheirLinks) {
+TEST(BeliefParticleFilterRegularise, FreeParticlesStayValidAndRoadParticlesOnTheirLinks) {
   Mission mission;
   const std::vector<Polygon> no_fly{square(95.0, 95.0, 8.0)};
   const AgentSpec agent = free_target({100.0, 100.0}, 6.0);
@@ -382,7 +382,7 @@ TEST(ParticleFilterRegularise, FreeParticlesStayValidAndRoadParticlesOnTheirLink
   }
 }
 
-TEST(ParticleFilterFromParticles, RunsOnASubsampleAndRejectsMismatches) {
+TEST(BeliefParticleFilterFromParticles, RunsOnASubsampleAndRejectsMismatches) {
   Mission mission;
   const AgentSpec agent = free_target({100.0, 100.0}, 15.0);
   const AgentMotion motion = make_agent_motion(agent, mission, nullptr);
@@ -409,7 +409,7 @@ TEST(ParticleFilterFromParticles, RunsOnASubsampleAndRejectsMismatches) {
   EXPECT_THROW(ParticleFilter(agent, motion, ParticleSet{}, FilterOptions{}), std::invalid_argument);
 }
 
-TEST(NormaliseWeights, FloorsTinyWeightsAndKeepsRatios) {
+TEST(BeliefNormaliseWeights, FloorsTinyWeightsAndKeepsRatios) {
   std::vector<double> weights{1e-320, 2.0, 6.0};
   const NormalisedWeights normalised = normalise_weights(weights);
   ASSERT_TRUE(normalised.consistent);

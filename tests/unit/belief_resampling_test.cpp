@@ -30,7 +30,7 @@ ParticleSet random_free_set(std::size_t n, Rng& rng) {
   return set;
 }
 
-TEST(EffectiveSampleSize, MatchesKishFormula) {
+TEST(BeliefEffectiveSampleSize, MatchesKishFormula) {
   const std::vector<double> equal(8, 0.125);
   EXPECT_DOUBLE_EQ(effective_sample_size(equal), 8.0);
   const std::vector<double> one_hot{0.0, 1.0, 0.0};
@@ -43,7 +43,7 @@ TEST(EffectiveSampleSize, MatchesKishFormula) {
   EXPECT_EQ(effective_sample_size(std::vector<double>{0.0, 0.0}), 0.0);
 }
 
-TEST(SystematicIndices, EachParticleFloorOrCeilOfItsShareAndSorted) {
+TEST(BeliefSystematicIndices, EachParticleFloorOrCeilOfItsShareAndSorted) {
   Rng rng(11);
   const ParticleSet set = random_free_set(500, rng);
   for (const std::size_t m : {std::size_t{1}, std::size_t{7}, std::size_t{500}, std::size_t{1999}}) {
@@ -66,7 +66,7 @@ TEST(SystematicIndices, EachParticleFloorOrCeilOfItsShareAndSorted) {
   }
 }
 
-TEST(SystematicIndices, ZeroWeightParticlesAreNeverPicked) {
+TEST(BeliefSystematicIndices, ZeroWeightParticlesAreNeverPicked) {
   const std::vector<double> weights{0.0, 0.5, 0.0, 0.0, 0.5, 0.0};
   for (const double u0 : {0.0, 0.3, 0.999999}) {
     std::vector<std::size_t> picks(10);
@@ -75,7 +75,7 @@ TEST(SystematicIndices, ZeroWeightParticlesAreNeverPicked) {
   }
 }
 
-TEST(Resample, WeightedMeanKeptWithinMonteCarloError) {
+TEST(BeliefResample, WeightedMeanKeptWithinMonteCarloError) {
   // Systematic resampling is unbiased (each count has expectation N w_i). Per axis, the multinomial
   // sd of a resampled mean is σ_mult = sqrt(Σ w (x − μ)² / N) (≈ 15 m / √500 = 0.67 m here), and
   // systematic resampling does no worse; so over 200 resamplings the average error per axis has
@@ -114,7 +114,7 @@ TEST(Resample, WeightedMeanKeptWithinMonteCarloError) {
   EXPECT_NEAR(bias_y / kTrials, 0.0, 5.0 * sigma_sum_y / kTrials / root_trials);
 }
 
-TEST(Subsample, SizesWeightsAndCopiesAreRight) {
+TEST(BeliefSubsample, SizesWeightsAndCopiesAreRight) {
   Rng rng(21);
   const ParticleSet set = random_free_set(500, rng);
   for (const std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{5}, std::size_t{500},
@@ -136,7 +136,7 @@ TEST(Subsample, SizesWeightsAndCopiesAreRight) {
   }
 }
 
-TEST(Subsample, DeterministicGivenTheRng) {
+TEST(BeliefSubsample, DeterministicGivenTheRng) {
   Rng make(3);
   const ParticleSet set = random_free_set(500, make);
   Rng a(77), b(77), c(78);
@@ -151,7 +151,7 @@ TEST(Subsample, DeterministicGivenTheRng) {
   EXPECT_NE(first.vx, other.vx);
 }
 
-TEST(Subsample, RoadStatesAreCopiedWhole) {
+TEST(BeliefSubsample, RoadStatesAreCopiedWhole) {
   ParticleSet set;
   set.motion = MotionKind::road;
   set.resize(3);
@@ -176,7 +176,7 @@ TEST(Subsample, RoadStatesAreCopiedWhole) {
   }
 }
 
-TEST(Subsample, RejectsEmptyInputAndZeroSize) {
+TEST(BeliefSubsample, RejectsEmptyInputAndZeroSize) {
   Rng rng(1);
   ParticleSet empty;
   EXPECT_THROW(subsample(empty, 3, rng), std::invalid_argument);
