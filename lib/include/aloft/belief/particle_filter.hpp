@@ -8,8 +8,9 @@
 //
 // Why regularise: resampling copies the likely particles, and the motion model separates copies
 // only by σ_a dt^1.5 ≈ 2 cm a tick, so under a run of detections the cloud collapses onto a few
-// distinct points and its covariance underestimates the posterior (the truth's 2σ coverage fell to
-// 74 % in the episode test with 500 particles, against 94 % with 8000). The kernel keeps the
+// distinct points and its covariance underestimates the posterior (in belief_episode_test, with
+// 500 particles, the free agent's truth was inside the 2σ region on 71 % of visible ticks; 94 %
+// with 8000 particles; 95 % with the kernel and 500). The kernel keeps the
 // cloud's mean and covariance in expectation and restores diversity (Liu & West's shrinkage,
 // Musso et al.'s regularised particle filter).
 #pragma once
