@@ -1,0 +1,31 @@
+// PlannerParameters: every knob of problem generation and forward search (MODEL.md §5–7, §10),
+// with the paper's Table 1 as defaults. A plain value, copied into whoever plans.
+// The paper's symbols, documented once: N_pg = n_pg (points generated), d = depth, N_obs = n_obs
+// (sampled observation sequences per action), T_r = replan_period_s, N_pfs = n_pfs (particles per
+// agent in the forward search), N_pps = n_pps (particles per agent in point selection),
+// τ_plan = tau_plan_s.
+#pragma once
+
+namespace aloft {
+
+struct PlannerParameters {
+  // Table 1.
+  int n_pg = 7;
+  int depth = 1;
+  int n_obs = 8;
+  double replan_period_s = 2.0;
+  int n_pfs = 5;
+  int n_pps = 5;
+  // §5.1 point selection.
+  int hill_climb_restarts = 10;
+  double diversity_penalty = 20.0;   // P_div
+  double diversity_radius_m = 30.0;  // r_div
+  // §5.2 problem generation.
+  double prune_alpha = 1.1;          // α_prune
+  double safety_margin_m = 2.0;      // kept from no_fly obstacles by every planned path
+  // §7 forward search.
+  double tau_plan_s = 1.0;           // τ_plan: the search's simulation step
+  double classify_duration_s = 1.0;  // one classify(ot) action lasts this long (τ_plan by default)
+};
+
+}  // namespace aloft
