@@ -7,30 +7,10 @@
 #include <stdexcept>
 
 namespace aloft {
-namespace {
-
-std::vector<Polygon> no_fly_polygons(const Mission& mission) {
-  std::vector<Polygon> polygons;
-  for (const Obstacle& obstacle : mission.obstacles) {
-    if (obstacle.no_fly) polygons.push_back(obstacle.polygon);
-  }
-  return polygons;
-}
-
-std::vector<Polygon> sight_polygons(const Mission& mission) {
-  std::vector<Polygon> polygons;
-  for (const Obstacle& obstacle : mission.obstacles) {
-    if (obstacle.blocks_sight) polygons.push_back(obstacle.polygon);
-  }
-  return polygons;
-}
-
-}  // namespace
-
 Estimator::Context::Context(const Mission& mission_in)
     : mission(mission_in),
       no_fly(no_fly_polygons(mission_in)),
-      sight(sight_polygons(mission_in)),
+      sight(sight_blocking_polygons(mission_in)),
       observation(mission_in.sensor) {}
 
 Estimator::Estimator(const Mission& mission, Rng& rng, const FilterOptions& options)

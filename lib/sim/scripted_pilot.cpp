@@ -49,10 +49,7 @@ double segment_distance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2&
 class Router {
  public:
   Router(const Mission& mission, double clearance_m)
-      : bounds_(mission.bounds), clearance_m_(clearance_m) {
-    for (const Obstacle& obstacle : mission.obstacles) {
-      if (obstacle.no_fly) no_fly_.push_back(obstacle.polygon);
-    }
+      : bounds_(mission.bounds), clearance_m_(clearance_m), no_fly_(no_fly_polygons(mission)) {
     for (double x = bounds_.min.x() + 0.5 * kGridSpacing_m; x < bounds_.max.x();
          x += kGridSpacing_m) {
       for (double y = bounds_.min.y() + 0.5 * kGridSpacing_m; y < bounds_.max.y();
@@ -173,13 +170,7 @@ class Pilot {
         clearance_m_(options.clearance_m),
         mission_(scenario.mission),
         router_(mission_, options.clearance_m),
-        sight_([&] {
-          std::vector<Polygon> blocking;
-          for (const Obstacle& o : mission_.obstacles) {
-            if (o.blocks_sight) blocking.push_back(o.polygon);
-          }
-          return blocking;
-        }()) {
+        sight_(sight_blocking_polygons(mission_)) {
     for (std::size_t i = 0; i < mission_.agents.size(); ++i) {
       if (mission_.agents[i].kind == AgentKind::target) targets_.push_back(static_cast<int>(i));
     }

@@ -16,14 +16,6 @@ constexpr double kTickTolerance_s = 1e-9;
 // constant-speed flight never leaves a nanometre leg to fly.
 constexpr double kArrival_m = 1e-9;
 
-std::vector<Polygon> polygons_where(const std::vector<Obstacle>& obstacles, bool Obstacle::*flag) {
-  std::vector<Polygon> polygons;
-  for (const Obstacle& obstacle : obstacles) {
-    if (obstacle.*flag) polygons.push_back(obstacle.polygon);
-  }
-  return polygons;
-}
-
 // The engines of one episode, one stream per concern, so that (for instance) the agents' truth
 // trajectories do not depend on how many detections were drawn.
 Rng engine(std::uint64_t seed, std::uint64_t stream) {
@@ -47,9 +39,9 @@ Score& Score::operator+=(const Score& other) {
 
 Simulator::Simulator(Scenario scenario)
     : scenario_(std::move(scenario)),
-      sight_(polygons_where(scenario_.mission.obstacles, &Obstacle::blocks_sight)),
-      no_fly_interiors_(polygons_where(scenario_.mission.obstacles, &Obstacle::no_fly)),
-      no_fly_(polygons_where(scenario_.mission.obstacles, &Obstacle::no_fly)),
+      sight_(sight_blocking_polygons(scenario_.mission)),
+      no_fly_interiors_(no_fly_polygons(scenario_.mission)),
+      no_fly_(no_fly_polygons(scenario_.mission)),
       observation_(scenario_.mission.sensor),
       motion_rng_(engine(scenario_.seed, 1)),
       sensor_rng_(engine(scenario_.seed, 2)),

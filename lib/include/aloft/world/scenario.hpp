@@ -98,4 +98,9 @@ struct Scenario {
   std::vector<AgentTruth> truth;   // parallel to mission.agents
 };
 
+// The polygons of the mission's obstacles that forbid flight, and those that block line of sight
+// (a building is both, a restricted zone only no_fly), in the mission's order.
+std::vector<Polygon> no_fly_polygons(const Mission& mission);
+std::vector<Polygon> sight_blocking_polygons(const Mission& mission);
+
 }  // namespace aloft
