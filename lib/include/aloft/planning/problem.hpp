@@ -7,6 +7,8 @@
 #include "aloft/geometry/vec2.hpp"
 #include "aloft/planning/path_planner.hpp"
 
+#include <functional>
+#include <optional>
 #include <vector>
 
 namespace aloft {
@@ -22,18 +24,52 @@ struct Problem {
   std::vector<ProblemEdge> edges;  // directed; both directions appear when both survive
   // Indices into `edges` of the edges leaving each node.
   std::vector<std::vector<int>> edges_from;
-  // Paths planned before pruning, and removed by the triple rule (for reports and pictures).
+  // Directed paths planned before pruning (two per pair that has a path), and those removed by
+  // the triple rule (for reports and pictures): edges.size() == planned_paths − pruned_paths.
   int planned_paths = 0;
   int pruned_paths = 0;
 };
 
 class PathPlanner;
 
+// How the triple rule of §5.2 is read. For distinct (a, b, c) with paths a→b, b→c and a→c:
+// - literal: a→c is removed when l_ab + l_bc < α · l_ac, the paper's words.
+// - shorter_detours (aloft's default): the same, and only when both legs are shorter than the
+//   direct path, l_ab < l_ac and l_bc < l_ac.
+// Why: the literal rule, applied to the lengths before pruning, removes both a→c and b→c when a and
+// b are close together (each "goes through" the other), and then c cannot be reached from either:
+// two points 10 m apart lose their direct paths to every node more than about 100 m away, which
+// point selection's clusters (r_div = 30 m) produce often. With shorter legs the removals are
+// ordered by length, so every removed path has a surviving detour and the pruned problem reaches
+// exactly the nodes the unpruned one does; every other triple is decided as the paper says.
+enum class PruneRule { shorter_detours, literal };
+
+// The triple rule on a matrix of planned lengths: lengths_m[a][b] is the length of the path a→b,
+// +infinity when there is none (the diagonal is ignored). Returns removed[a][c], true for each
+// path a→c the rule removes. All lengths are the ones before any removal, so the result does not
+// depend on the order of the triples. O(n³) for n nodes. Throws std::invalid_argument for a
+// matrix that is not square, a negative or NaN length, or a negative or non-finite α.
+std::vector<std::vector<bool>> prune_paths(const std::vector<std::vector<double>>& lengths_m,
+                                           double prune_alpha,
+                                           PruneRule rule = PruneRule::shorter_detours);
+
+// Plans a path from a to b, or nothing when there is none.
+using PathFunction = std::function<std::optional<Path>(const Vec2& a, const Vec2& b)>;
+
 // Plans a path between every ordered pair of distinct nodes (paths are symmetric, so each pair is
-// planned once), drops pairs without a path, then applies §5.2's triple rule: for distinct
-// (a, b, c), when l_ab + l_bc < prune_alpha · l_ac the direct path a→c is removed. Lengths are
-// those planned before any removal, so the result does not depend on the order of the triples.
-Problem generate_problem(const std::vector<Vec2>& nodes, const PathPlanner& planner,
-                         double prune_alpha);
+// planned once, a→b, and reversed for b→a), drops pairs without a path, then removes the paths
+// `prune_paths` names. Edges are listed by (from, to) in increasing order. Throws
+// std::invalid_argument for no nodes, a non-finite node or α, or a path whose length is negative
+// or not finite.
+Problem generate_problem(const std::vector<Vec2>& nodes, const PathFunction& plan,
+                         double prune_alpha, PruneRule rule = PruneRule::shorter_detours);
+
+// The planner's form, with the PathPlanner's paths. Inline, so that code using only the form above
+// does not need the path planner linked in.
+inline Problem generate_problem(const std::vector<Vec2>& nodes, const PathPlanner& planner,
+                                double prune_alpha) {
+  return generate_problem(
+      nodes, [&planner](const Vec2& a, const Vec2& b) { return planner.plan(a, b); }, prune_alpha);
+}
 
 }  // namespace aloft
