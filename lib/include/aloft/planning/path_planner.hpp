@@ -1,12 +1,36 @@
 // PathPlanner: collision-free shortest paths between any two free points of a mission's world,
 // keeping `safety_margin_m` from every no_fly obstacle (MODEL.md §6). Built once per mission (the
 // roadmap over the static obstacles), then immutable: `plan` is const and any thread may call it.
+//
+// The roadmap is a reduced visibility graph of the obstacles inflated by the margin, not the
+// paper's PRM: in a 2D polygonal world it gives the shortest paths up to a derived bound instead
+// of a sampling-dependent detour, and queries are about 100x faster than OMPL's PRM on the same
+// maps (docs/benchmarks-path-planner.md, which also holds the figures quoted below).
+// - Nodes: round each convex vertex v of a no_fly polygon, where the exterior angle is θ, the
+//   rounded inflation (a circular arc of radius r about v) is replaced by k = ⌈θ / step⌉ straight
+//   pieces tangent to the circle of radius r' = margin·(1 + 1e-3) + 0.1 mm; the k corners of that
+//   circumscribed chain, at distance r' / cos(θ / 2k) from v, are the nodes (step = π/8 by default:
+//   a path wrapping a 90° corner pays at most r'·(2k·tan(θ/2k) − θ) = 4.1 cm for r' = 2 m). Where
+//   the inflated outline leaves the world bounds, its crossings with them are nodes too (a path
+//   squeezing between an obstacle and the edge of the world bends there). Nodes closer than the
+//   margin to another obstacle, or outside the bounds, are dropped. Reflex vertices get no node: a
+//   shortest path never bends at one.
+// - Edges: between two nodes when the line through them is tangent to the inflated outline at both
+//   (the only edges a shortest path can use) and the segment is free with the margin, checked with
+//   FCL (CollisionWorld::is_segment_free).
+// - Query (`plan`): the straight segment a–b when it is free; otherwise a and b are joined to the
+//   nodes they see along a tangent line, and A* (Euclidean heuristic) finds the shortest path. The
+//   query's segment checks use exact 2D segment–polygon distances with a bounding-box cull (4–12x
+//   faster than FCL here, docs/benchmarks.md), as does `is_free`. Both decide "free" as distance
+//   ≥ margin; FCL's answer differs only within about 1e-6 m of the margin.
+// Every path stays inside the world bounds: all its points are, and the bounds are convex.
 #pragma once
 
 #include "aloft/geometry/vec2.hpp"
 #include "aloft/world/scenario.hpp"
 
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <vector>
 
@@ -19,13 +43,22 @@ struct Path {
 
 struct PathPlannerStatistics {
   int roadmap_nodes = 0;
-  int roadmap_edges = 0;
+  int roadmap_edges = 0;  // undirected
+};
+
+struct PathPlannerOptions {
+  // The largest angle of a convex corner's rounded inflation one straight piece of the roadmap
+  // replaces (`step` above). Smaller: shorter paths round corners, more nodes, slower queries.
+  double max_corner_step_rad = std::numbers::pi / 8.0;
 };
 
 class PathPlanner {
  public:
-  // Throws std::invalid_argument for a negative or non-finite margin.
+  // Throws std::invalid_argument for a negative or non-finite margin, bounds that are not a
+  // finite box of positive area, an invalid no_fly polygon (naming it) or a corner step outside
+  // (0, π].
   PathPlanner(const Mission& mission, double safety_margin_m);
+  PathPlanner(const Mission& mission, double safety_margin_m, const PathPlannerOptions& options);
   ~PathPlanner();
   PathPlanner(PathPlanner&&) noexcept;
   PathPlanner& operator=(PathPlanner&&) noexcept;
@@ -39,6 +72,8 @@ class PathPlanner {
 
   double safety_margin_m() const;
   PathPlannerStatistics statistics() const;
+  // The roadmap's nodes, for pictures and tests.
+  const std::vector<Vec2>& roadmap_nodes() const;
 
  private:
   struct Impl;
