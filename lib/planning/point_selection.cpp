@@ -275,7 +275,8 @@ double expected_point_utility(const Mission& mission, const SightBlockers& sight
   return unchecked_utility(mission, sight_blockers, particles, progress, p);
 }
 
-double expected_point_utility(const PlanningContext& context, std::span<const ParticleSet> particles,
+double expected_point_utility(const PlanningContext& context,
+                              std::span<const ParticleSet> particles,
                               const MissionProgress& progress, const Vec2& p) {
   return expected_point_utility(context.mission(), context.sight_blockers(), particles, progress,
                                 p);

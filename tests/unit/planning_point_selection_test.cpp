@@ -377,5 +377,87 @@ TEST(PlanningSelectPoints, RefusesBadParameters) {
   EXPECT_THROW(select(mission, stand_in, PlannerParameters{}, {}, 1), std::invalid_argument);
 }
 
+// ---- select_points with the mission's PathPlanner ----------------------------------------
+
+// A building shaped like a C around a 70 m courtyard, open to the east by a 2 m slit: the
+// courtyard is free (≥ 2 m from the walls) but no path with the 2 m margin gets in.
+Mission courtyard_mission() {
+  Mission mission = mission_of({target(50.0, 50.0), danger(5.0, 40.0)});
+  mission.vehicle.start = {10.0, 10.0};
+  mission.obstacles.push_back(
+      {Polygon({{60.0, 60.0}, {140.0, 60.0}, {140.0, 99.0}, {135.0, 99.0}, {135.0, 65.0},
+                {65.0, 65.0}, {65.0, 135.0}, {135.0, 135.0}, {135.0, 101.0}, {140.0, 101.0},
+                {140.0, 140.0}, {60.0, 140.0}}),
+       true, true});
+  mission.finish_areas.push_back({Box{{170.0, 170.0}, {190.0, 190.0}}, 30.0});
+  return mission;
+}
+
+TEST(PlanningSelectPointsWithPlanner, PointsAreFreeAndReachableNeverInTheSealedCourtyard) {
+  const Mission mission = courtyard_mission();
+  const PlannerParameters parameters;
+  const PlanningContext context(mission, parameters);
+  const Vec2 start = mission.vehicle.start;
+  // The target is believed to be in the courtyard: climbs that start there end at it, and must
+  // be dropped for the next best restart.
+  const std::vector<ParticleSet> particles{
+      particles_at({{100.0, 100.0}, {95.0, 105.0}, {104.0, 98.0}}),
+      particles_at({{30.0, 170.0}, {35.0, 165.0}})};
+  const MissionProgress progress = nothing_done(mission);
+  ASSERT_TRUE(context.path_planner().is_free({100.0, 100.0}));
+  ASSERT_FALSE(context.path_planner().plan(start, {100.0, 100.0}).has_value());
+  const Box courtyard{{65.0, 65.0}, {135.0, 135.0}};
+  for (std::uint64_t seed : {1u, 2u}) {
+    Rng rng(seed);
+    const PointSelectionResult result =
+        select_points(context, parameters, particles, progress, start, rng);
+    ASSERT_EQ(result.points.size(), 7u) << "seed " << seed;
+    for (const Vec2& p : result.points) {
+      EXPECT_TRUE(context.path_planner().is_free(p)) << p.transpose();
+      EXPECT_TRUE(context.path_planner().plan(start, p).has_value()) << p.transpose();
+      EXPECT_FALSE(courtyard.contains(p)) << p.transpose();
+    }
+    Rng again(seed);
+    const PointSelectionResult repeat =
+        select_points(context, parameters, particles, progress, start, again);
+    EXPECT_EQ(repeat.points, result.points);
+    EXPECT_EQ(repeat.utility_evaluations, result.utility_evaluations);
+  }
+  // The same through the pieces, counting the planner's refusals: the drop-and-try-the-next path
+  // was really taken, and the answer is the context form's.
+  int refused = 0;
+  const PathPlanner& planner = context.path_planner();
+  const FlightSpace counting{[&](const Vec2& p) { return planner.is_free(p); },
+                             [&](const Vec2& from, const Vec2& to) {
+                               const bool reachable = planner.plan(from, to).has_value();
+                               refused += reachable ? 0 : 1;
+                               return reachable;
+                             }};
+  Rng rng(1), same(1);
+  const PointSelectionResult pieces =
+      select_points(mission, context.sight_blockers(), counting, parameters, particles, progress,
+                    start, rng);
+  EXPECT_GT(refused, 0);
+  EXPECT_EQ(pieces.points,
+            select_points(context, parameters, particles, progress, start, same).points);
+}
+
+TEST(PlanningSelectPointsWithPlanner, ContextFormsAgreeWithThePieces) {
+  const Mission mission = courtyard_mission();
+  const PlannerParameters parameters;
+  const PlanningContext context(mission, parameters);
+  const std::vector<ParticleSet> particles{particles_at({{150.0, 30.0}}),
+                                           particles_at({{30.0, 170.0}})};
+  const MissionProgress progress = nothing_done(mission);
+  const SightBlockers sight(sight_blocking_polygons(mission));
+  for (const Vec2& p : {Vec2(160.0, 40.0), Vec2(150.0, 100.0), Vec2(180.0, 180.0)}) {
+    EXPECT_EQ(expected_point_utility(context, particles, progress, p),
+              expected_point_utility(mission, sight, particles, progress, p));
+  }
+  const std::vector<Vec2> selected{{175.0, 175.0}};
+  EXPECT_EQ(diversity_penalty(context, parameters, selected, {180.0, 180.0}),
+            diversity_penalty(mission.finish_areas, parameters, selected, {180.0, 180.0}));
+}
+
 }  // namespace
 }  // namespace aloft

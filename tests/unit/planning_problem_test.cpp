@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -243,6 +244,71 @@ TEST(PlanningGenerateProblem, SingleNodeHasNoEdgesAndBadNodesAreRefused) {
     return Path{{a, b}, -1.0};
   };
   EXPECT_THROW(generate_problem({{0.0, 0.0}, {1.0, 1.0}}, negative, 1.1), std::invalid_argument);
+}
+
+// ---- generate_problem with the mission's PathPlanner --------------------------------------
+
+TEST(PlanningGenerateProblemWithPlanner, PathsAroundABuildingPrunedByTheirLengths) {
+  Mission mission;
+  mission.bounds = Box{{0.0, 0.0}, {200.0, 200.0}};
+  mission.obstacles.push_back(
+      {Polygon({{80.0, 60.0}, {120.0, 60.0}, {120.0, 140.0}, {80.0, 140.0}}), true, true});
+  const PathPlanner planner(mission, 2.0);
+  // The agent west of the building, points east of it, north of it and beside the agent.
+  const std::vector<Vec2> nodes{{40.0, 100.0}, {160.0, 100.0}, {100.0, 170.0}, {40.0, 120.0},
+                                {160.0, 30.0}};
+  const Problem problem = generate_problem(nodes, planner, 1.1);
+  EXPECT_EQ(problem.planned_paths, 20);  // every pair has a path in this open world
+  Lengths lengths(nodes.size(), std::vector<double>(nodes.size(), kNone));
+  std::vector<std::vector<const Path*>> paths(nodes.size(),
+                                              std::vector<const Path*>(nodes.size(), nullptr));
+  for (std::size_t node = 0; node < nodes.size(); ++node) {
+    for (int index : problem.edges_from[node]) {
+      EXPECT_EQ(problem.edges[index].from, static_cast<int>(node));
+    }
+  }
+  for (const ProblemEdge& edge : problem.edges) {
+    const Path& path = edge.path;
+    ASSERT_GE(path.waypoints.size(), 2u);
+    EXPECT_EQ(path.waypoints.front(), nodes[edge.from]);
+    EXPECT_EQ(path.waypoints.back(), nodes[edge.to]);
+    EXPECT_GE(path.length_m, (nodes[edge.from] - nodes[edge.to]).norm() - 1e-9);
+    lengths[edge.from][edge.to] = path.length_m;
+    paths[edge.from][edge.to] = &path;
+  }
+  // Where both directions survive, one is the other reversed.
+  for (std::size_t a = 0; a < nodes.size(); ++a) {
+    for (std::size_t b = a + 1; b < nodes.size(); ++b) {
+      if (!paths[a][b] || !paths[b][a]) continue;
+      EXPECT_EQ(paths[a][b]->length_m, paths[b][a]->length_m);
+      EXPECT_TRUE(std::equal(paths[a][b]->waypoints.begin(), paths[a][b]->waypoints.end(),
+                             paths[b][a]->waypoints.rbegin()));
+    }
+  }
+  // The surviving edges are exactly those prune_paths keeps on the planner's own lengths: rebuild
+  // every length (a pruned path's length is its pair's plan) and compare.
+  Lengths planned(nodes.size(), std::vector<double>(nodes.size(), kNone));
+  for (std::size_t a = 0; a < nodes.size(); ++a) {
+    for (std::size_t b = a + 1; b < nodes.size(); ++b) {
+      const std::optional<Path> path = planner.plan(nodes[a], nodes[b]);
+      ASSERT_TRUE(path.has_value());
+      planned[a][b] = planned[b][a] = path->length_m;
+    }
+  }
+  const Removed removed = prune_paths(planned, 1.1);
+  for (std::size_t a = 0; a < nodes.size(); ++a) {
+    for (std::size_t c = 0; c < nodes.size(); ++c) {
+      if (a == c) continue;
+      EXPECT_EQ(lengths[a][c] == kNone, static_cast<bool>(removed[a][c])) << a << "→" << c;
+    }
+  }
+  // By hand, with shortest paths round the building's corners (2 m out): 0→1 ≈ 156.4 m over the
+  // north side, 0→3 = 20 m, 3→1 ≈ 143.9 m; 20 + 143.9 < 1.1 · 156.4, so 0→1 and 1→0 go, while
+  // 0→3, with no detour at all shorter than 20 m, stays.
+  EXPECT_EQ(lengths[0][1], kNone);
+  EXPECT_EQ(lengths[1][0], kNone);
+  EXPECT_EQ(lengths[0][3], 20.0);
+  EXPECT_LT(problem.pruned_paths, problem.planned_paths);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "aloft/core/random.hpp"
 #include "aloft/geometry/line_of_sight.hpp"
 #include "aloft/planning/parameters.hpp"
+#include "aloft/planning/planning_context.hpp"
 #include "aloft/planning/point_selection.hpp"
 #include "aloft/world/random_world.hpp"
 
@@ -66,6 +67,36 @@ void BM_PointUtility(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(k));
 }
 BENCHMARK(BM_PointUtility);
+
+// One replan's point selection at Table 1 (n_pg = 7, hill_climb_restarts = 10, n_pps = 5) with the
+// mission's PathPlanner for free and reachable; the contexts (roadmaps) are built outside the loop.
+// Counters: utility evaluations and points per call.
+void BM_SelectPoints(benchmark::State& state) {
+  const PlannerParameters parameters;
+  const std::vector<BeliefWorld> worlds =
+      make_belief_worlds(static_cast<std::size_t>(parameters.n_pps));
+  std::vector<std::unique_ptr<PlanningContext>> contexts;
+  for (const BeliefWorld& world : worlds) {
+    contexts.push_back(std::make_unique<PlanningContext>(world.scenario.mission, parameters));
+  }
+  Rng rng(6);
+  std::uint64_t evaluations = 0, points = 0, calls = 0;
+  for (auto _ : state) {
+    const std::size_t w = calls++ % kWorlds;
+    const PointSelectionResult result =
+        select_points(*contexts[w], parameters, worlds[w].particles, worlds[w].progress,
+                      worlds[w].scenario.mission.vehicle.start, rng);
+    evaluations += result.utility_evaluations;
+    points += result.points.size();
+    benchmark::DoNotOptimize(result.points.data());
+  }
+  state.counters["evaluations_per_call"] =
+      benchmark::Counter(static_cast<double>(evaluations) / static_cast<double>(calls));
+  state.counters["points_per_call"] =
+      benchmark::Counter(static_cast<double>(points) / static_cast<double>(calls));
+  state.SetItemsProcessed(static_cast<std::int64_t>(calls));
+}
+BENCHMARK(BM_SelectPoints)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace aloft
