@@ -4,22 +4,27 @@
 //
 // The roadmap is a reduced visibility graph of the obstacles inflated by the margin, not the
 // paper's PRM: in a 2D polygonal world it gives the shortest paths up to a derived bound instead
-// of a sampling-dependent detour, and queries are about 100x faster than OMPL's PRM on the same
-// maps (docs/benchmarks-path-planner.md, which also holds the figures quoted below).
+// of a sampling-dependent detour: on the same maps a query takes ≈ 5 µs against ≈ 350 µs for a
+// query on OMPL's PRM roadmap (12 ms through its solve()), and its paths are within 0.15 % of the
+// optimum where PRM's are 2.5 % longer on average (docs/benchmarks-path-planner.md).
 // - Nodes: round each convex vertex v of a no_fly polygon, where the exterior angle is θ, the
 //   rounded inflation (a circular arc of radius r about v) is replaced by k = ⌈θ / step⌉ straight
 //   pieces tangent to the circle of radius r' = margin·(1 + 1e-3) + 0.1 mm; the k corners of that
 //   circumscribed chain, at distance r' / cos(θ / 2k) from v, are the nodes (step = π/8 by default:
-//   a path wrapping a 90° corner pays at most r'·(2k·tan(θ/2k) − θ) = 4.1 cm for r' = 2 m). Where
+//   a path wrapping a 90° corner pays at most r'·(2k·tan(θ/2k) − θ) = 4.1 cm for r' = 2 m; one
+//   node per corner, on its bisector, made short paths up to 6.6 % longer). Where
 //   the inflated outline leaves the world bounds, its crossings with them are nodes too (a path
 //   squeezing between an obstacle and the edge of the world bends there). Nodes closer than the
 //   margin to another obstacle, or outside the bounds, are dropped. Reflex vertices get no node: a
-//   shortest path never bends at one.
+//   shortest path never bends at one. A gap between two obstacles wider than 2·margin but
+//   narrower than about 2·r'/cos(step/2) (4.08 m for a 2 m margin) may be missed where a path
+//   must bend inside it.
 // - Edges: between two nodes when the line through them is tangent to the inflated outline at both
 //   (the only edges a shortest path can use) and the segment is free with the margin, checked with
 //   FCL (CollisionWorld::is_segment_free).
 // - Query (`plan`): the straight segment a–b when it is free; otherwise a and b are joined to the
-//   nodes they see along a tangent line, and A* (Euclidean heuristic) finds the shortest path. The
+//   nodes they see along a tangent line (to every node they see of an obstacle they are within
+//   the outline of), and A* (Euclidean heuristic) finds the shortest path. The
 //   query's segment checks use exact 2D segment–polygon distances with a bounding-box cull (4–12x
 //   faster than FCL here, docs/benchmarks.md), as does `is_free`. Both decide "free" as distance
 //   ≥ margin; FCL's answer differs only within about 1e-6 m of the margin.
