@@ -163,8 +163,12 @@ class Search {
         figures_(figures) {
     edge_lengths_.reserve(problem.edges.size());
     for (const ProblemEdge& edge : problem.edges) edge_lengths_.push_back(polyline_length(edge.path.waypoints));
+    one_try_probability_.assign(mission_.agents.size(), 0.0);
     for (std::size_t i = 0; i < mission_.agents.size(); ++i) {
-      if (mission_.agents[i].kind == AgentKind::target) targets_.push_back(i);
+      const AgentSpec& agent = mission_.agents[i];
+      if (agent.kind != AgentKind::target) continue;
+      targets_.push_back(i);
+      one_try_probability_[i] = -std::expm1(-agent.lambda_max_per_s * options.classify_duration_s);
     }
     utility_progress_.classified.assign(mission_.agents.size(), true);
     utility_progress_.finished = true;  // F carries the finish term
@@ -206,10 +210,25 @@ class Search {
   void actions_at(const State& state, std::vector<PlanAction>& actions) const {
     actions.clear();
     for (const int e : problem_.edges_from[state.node]) actions.push_back({ActionKind::fly, e, -1});
+    const Vec2& position = problem_.nodes[state.node];
     for (const std::size_t t : targets_) {
-      if (state.unclassified[t] > 0.0) actions.push_back({ActionKind::classify, -1, static_cast<int>(t)});
+      if (state.unclassified[t] > 0.0 && can_classify(state.belief[t], mission_.agents[t], position)) {
+        actions.push_back({ActionKind::classify, -1, static_cast<int>(t)});
+      }
     }
     if (finish_reward(state.node)) actions.push_back({ActionKind::finish, -1, -1});
+  }
+
+  // Whether classifying from `position` can make progress: some particle within Cl_R in sight.
+  bool can_classify(const ParticleSet& set, const AgentSpec& agent, const Vec2& position) const {
+    const double radius_sq = agent.classification_radius_m * agent.classification_radius_m;
+    const double range_sq = mission_.vehicle.camera_range_m * mission_.vehicle.camera_range_m;
+    for (std::size_t j = 0, n = set.size(); j < n; ++j) {
+      const Vec2 p(set.x[j], set.y[j]);
+      const double d_sq = (p - position).squaredNorm();
+      if (d_sq < radius_sq && d_sq <= range_sq && model_.sight_blockers->clear(position, p)) return true;
+    }
+    return false;
   }
 
   // The largest reward of the finish areas containing the node; nothing when there is none.
@@ -421,15 +440,16 @@ class Search {
   double belief_term(const State& state) {
     if (!model_.point_utility) return 0.0;
     const Vec2& p = problem_.nodes[state.node];
-    for (const std::size_t t : targets_) utility_progress_.classified[t] = state.unclassified[t] < 1.0;
-    const double base = point_utility(state, p);
-    double value = base;
+    for (const std::size_t t : targets_) utility_progress_.classified[t] = true;
+    const double dangers = point_utility(state, p);
+    double value = options_.classify_duration_s * dangers;
     for (const std::size_t t : targets_) {
       const double q = state.unclassified[t];
-      if (!(q > 0.0 && q < 1.0)) continue;
+      if (!(q > 0.0)) continue;
       utility_progress_.classified[t] = false;
-      value += q * (point_utility(state, p) - base);
+      const double with_target = point_utility(state, p);
       utility_progress_.classified[t] = true;
+      value += one_try_probability_[t] * q * (with_target - dangers);
     }
     return value;
   }
@@ -447,6 +467,8 @@ class Search {
   PlanFigures& figures_;
   std::vector<double> edge_lengths_;
   std::vector<std::size_t> targets_;
+  // Per agent: 1 − exp(−λ_max · classify_duration_s) for targets, the weight of U_ot in B.
+  std::vector<double> one_try_probability_;
 
   // Working storage, sized once and reused, so the search allocates little after its first node.
   std::vector<State> states_;                     // states_[level]: the node searched at level

@@ -244,9 +244,18 @@ TEST(PlanningForwardSearch, HeuristicWeighsATargetsPointUtilityByItsUnclassified
   const RootActionValue* classify = find_root(result, ActionKind::classify, 0);
   ASSERT_NE(classify, nullptr);
   const double p = c.classification_probability();
-  EXPECT_NEAR(classify->value, 50.0 * p - 0.2 + c.finish_term_after(1.0) + 10.0 * (1.0 - p), 1e-9);
-  // Per sequence: the flight's leaf has q = 1 (one call), the classify leaf 0 < q < 1 (two calls).
-  EXPECT_EQ(result.figures.utility_evaluations, 2u * (1u + 2u));
+  const double one_try = 1.0 - std::exp(-0.5 * 1.0);  // κ = 1 − exp(−λ_max T_cl)
+  EXPECT_NEAR(classify->value,
+              50.0 * p - 0.2 + c.finish_term_after(1.0) + one_try * (1.0 - p) * 10.0, 1e-9);
+  const RootActionValue* fly = find_root(result, ActionKind::fly, 0);
+  ASSERT_NE(fly, nullptr);
+  // The flight to node 1 (141 m) pays its time; there F is the area 28 m away, and B = κ · 1 · 10
+  // (the stand-in ignores distance).
+  const double flight_s = std::sqrt(2.0) * 100.0 / 8.0;
+  const double finish_from_node_1 = 20.0 - 0.2 * std::sqrt(2.0) * 20.0 / 8.0;
+  EXPECT_NEAR(fly->value, -0.2 * flight_s + finish_from_node_1 + one_try * 10.0, 1e-9);
+  // Per sequence and leaf: one call for the dangers, one for the unclassified target.
+  EXPECT_EQ(result.figures.utility_evaluations, 2u * (2u + 2u));
 }
 
 TEST(PlanningForwardSearch, FinishesWhenInsideAFinishAreaWithNothingLeftToGain) {
@@ -266,7 +275,7 @@ TEST(PlanningForwardSearch, FinishesWhenInsideAFinishAreaWithNothingLeftToGain) 
 
 TEST(PlanningForwardSearch, CountsMatchAHandCountOnATinyProblem) {
   // One 40 m edge at v = 8 m/s, τ_plan = 1 s: 5 steps a flight; classify: 1 step. N_obs = 2,
-  // depth 1, one target in reach (so its leaf is partly classified: 2 utility calls).
+  // depth 1, one unclassified target: 2 utility calls per leaf (dangers, then the target).
   Mission mission = empty_mission();
   mission.agents.push_back(static_agent("t1", AgentKind::target, {60, 50}));
   World world(mission);
@@ -277,7 +286,7 @@ TEST(PlanningForwardSearch, CountsMatchAHandCountOnATinyProblem) {
   const SearchResult result = forward_search(model, problem, root_of(mission, {cloud({60, 50}, 1.0)}),
                                              options_at(1, 2), Deadline::never(), rng);
   EXPECT_EQ(result.figures.simulation_steps, 2u * 5u + 2u * 1u);
-  EXPECT_EQ(result.figures.utility_evaluations, 2u * 1u + 2u * 2u);
+  EXPECT_EQ(result.figures.utility_evaluations, 2u * 2u + 2u * 2u);
   EXPECT_EQ(result.figures.nodes_expanded, 1u);
   EXPECT_EQ(result.figures.depth_reached, 1);
   EXPECT_EQ(result.root_values.size(), 2u);

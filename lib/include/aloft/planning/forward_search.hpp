@@ -12,8 +12,12 @@
 //
 // Actions at a node (in this order, which also breaks ties: the first best wins):
 //  - fly(edge) for every problem edge leaving the node;
-//  - classify(target) for every target whose unclassified probability is > 0: hover at the node
-//    for classify_duration_s;
+//  - classify(target) for every target whose unclassified probability is > 0 and that some of its
+//    particles say could be classified from the node (within Cl_R, in camera range, in sight):
+//    hover at the node for classify_duration_s. Elsewhere it could gain nothing and would be a
+//    plain hover, which the domain does not offer; allowed, it let a depth-1 search wait beside a
+//    danger (one hovered second looks cheaper than the flight away, and the heuristic charges only
+//    one second of the danger at a node);
 //  - finish, when the node is inside a finish area: worth the largest R_fa of the areas containing
 //    it, ends the episode, deterministic (simulated once, no observations).
 // Flights and hovers are simulated in steps of τ_plan (the last one shorter). One step of dt:
@@ -42,14 +46,21 @@
 //      until the episode ends, so "never finish" is worth −c_t T_left, not 0: with that baseline
 //      every branch is charged for the whole episode and branches of different durations compare
 //      fairly. Straight lines keep it cheap (no path planning) and optimistic.
-//  B = the expected point utility of the node (MODEL.md §5.1, SearchModel::point_utility) with the
-//      finish term off (F has it) and each target's term weighted by its unclassified probability
-//      q_t: B = B_1 + Σ_{0<q_t<1} q_t (B_t − B_1), where B_1 counts the targets with q_t = 1 and
-//      B_t counts them and t. One call when no target has been partly classified in the branch
-//      (the usual case), one more per partly classified target; each call is one counted
-//      utility_evaluations. Unscaled, as §5.1 adds its terms: it says how good the node is to be
-//      at (near a target worth classifying, away from dangers), which is what the search has not
-//      looked at beyond the cutoff.
+//  B = what one more classify action at the node would be worth, with the expected point utility
+//      of MODEL.md §5.1 (SearchModel::point_utility, finish term off: F has it) giving the shape:
+//      B = T_cl · U_d + Σ_t κ_t q_t U_t, where T_cl = classify_duration_s, U_d is the dangers' part
+//      (a cost per second, so charged for T_cl), U_t target t's U_ot, q_t its unclassified
+//      probability and κ_t = 1 − exp(−λ_max T_cl), the chance that one classify action at the
+//      best intensity succeeds (U_ot is R_cl λ_d / λ_max, so κ_t U_t ≈ R_cl (1 − exp(−λ_d T_cl))).
+//      Why not U_ot unscaled: it credits a node near a target with the whole R_cl, as if the
+//      target were already classified, so hovering near it by flying between nearby points was
+//      worth as much as classifying, and a depth-1 search put classification off indefinitely
+//      (in a closed-loop trial against the simulator: 40 s circling a target beside a danger). With κ_t,
+//      classifying now beats flying near by q_t P (R_cl − κ_t U_t) > 0, while nodes near a target
+//      still draw the agent from afar.
+//      U_d and each U_t come from separate calls (targets switched on one at a time in the
+//      progress passed): 1 + (targets with q_t > 0) calls per evaluation, each one counted
+//      utility_evaluations.
 //
 // Anytime: with iterative deepening the search runs depth 1, 2, … up to the requested depth, and
 // checks the deadline at every node expansion and every simulation step, abandoning an unfinished
