@@ -65,6 +65,70 @@ void find_edge_hit(const std::vector<Polygon>& polygons, const Vec2& a, const Ve
   }
 }
 
+// FreeMotion::predict's fast path. Its test must be exact, not merely likely: a move it passes
+// must be one on which the bounce search finds no hit and the end point is valid, so that skipping
+// them changes nothing.
+//
+// One batch's states sit in a small region, and each moves at most about v_max dt, so only the
+// no_fly polygons near the batch matter: the batch's `reach` is the bounding box of its start
+// points grown by a margin, and only the bounding boxes of polygons that overlap it are kept, in a
+// small array on the stack (structure of arrays, so the test is a short branch-free loop). A move
+// that the fast path takes must lie inside the reach (checked exactly, move by move, so the margin
+// need not bound the move's rounding); a polygon box left out is then disjoint from the move's box.
+class FastPath {
+ public:
+  static constexpr int kCapacity = 16;
+
+  // False when more than kCapacity polygons' boxes overlap the reach: no fast path then.
+  bool gather(std::span<const double> x, std::span<const double> y, double margin,
+              const std::vector<Polygon>* polygons) {
+    double lo_x = std::numeric_limits<double>::infinity(), hi_x = -lo_x;
+    double lo_y = lo_x, hi_y = hi_x;
+    for (std::size_t i = 0, n = x.size(); i < n; ++i) {
+      lo_x = std::min(lo_x, x[i]);
+      hi_x = std::max(hi_x, x[i]);
+      lo_y = std::min(lo_y, y[i]);
+      hi_y = std::max(hi_y, y[i]);
+    }
+    // Unclamped speeds (v_max infinite or NaN) give an infinite or NaN margin: then the reach
+    // holds everything or nothing, and either is correct.
+    reach_.min = Vec2(lo_x - margin, lo_y - margin);
+    reach_.max = Vec2(hi_x + margin, hi_y + margin);
+    count_ = 0;
+    if (polygons == nullptr) return true;
+    for (const Polygon& polygon : *polygons) {
+      const Box& box = polygon.bounds();
+      if (!move_overlaps(box, reach_.min, reach_.max)) continue;
+      if (count_ == kCapacity) return false;
+      min_x_[count_] = box.min.x();
+      min_y_[count_] = box.min.y();
+      max_x_[count_] = box.max.x();
+      max_y_[count_] = box.max.y();
+      ++count_;
+    }
+    return true;
+  }
+
+  // The move a → b, with b strictly inside the bounds (so neither is NaN), lies in the reach and
+  // overlaps (as move_overlaps) no kept box, hence no polygon's box.
+  bool clear(const Vec2& a, const Vec2& b) const {
+    const double lo_x = std::min(a.x(), b.x()), hi_x = std::max(a.x(), b.x());
+    const double lo_y = std::min(a.y(), b.y()), hi_y = std::max(a.y(), b.y());
+    bool blocked = !(lo_x >= reach_.min.x() && hi_x <= reach_.max.x() &&
+                     lo_y >= reach_.min.y() && hi_y <= reach_.max.y());
+    for (int k = 0; k < count_; ++k) {
+      blocked |= (hi_x >= min_x_[k]) & (lo_x <= max_x_[k]) & (hi_y >= min_y_[k]) &
+                 (lo_y <= max_y_[k]);
+    }
+    return !blocked;
+  }
+
+ private:
+  Box reach_;
+  double min_x_[kCapacity], min_y_[kCapacity], max_x_[kCapacity], max_y_[kCapacity];
+  int count_ = 0;
+};
+
 }  // namespace
 
 bool FreeMotion::is_valid_position(const Vec2& p) const {
@@ -82,6 +146,9 @@ void FreeMotion::predict(std::span<double> x, std::span<double> y, std::span<dou
   const double velocity_sigma = accel_sigma * std::sqrt(dt_s);
   const double max_speed_sq = max_speed_mps * max_speed_mps;
   const bool has_obstacles = no_fly != nullptr && !no_fly->empty();
+  // The margin only needs to cover the typical move, |v| dt <= v_max dt (see FastPath).
+  FastPath fast_path;
+  const bool fast = fast_path.gather(x, y, 2.0 * max_speed_mps * dt_s, no_fly);
 
   for (std::size_t i = 0, n = x.size(); i < n; ++i) {
     Vec2 v(vx[i] + velocity_sigma * rng.normal(), vy[i] + velocity_sigma * rng.normal());
@@ -90,28 +157,36 @@ void FreeMotion::predict(std::span<double> x, std::span<double> y, std::span<dou
     const Vec2 drawn_velocity = v;
 
     const Vec2 start(x[i], y[i]);
-    Vec2 from = start;
     Vec2 to = start + v * dt_s;
-    Hit last;
-    bool settled = false;
-    for (int bounce = 0; bounce <= kMaxBounces; ++bounce) {
-      Hit hit;
-      find_wall_hit(bounds, from, to, last, hit);
-      if (has_obstacles) find_edge_hit(*no_fly, from, to, last, hit);
-      if (hit.polygon == -2) {
-        settled = true;
-        break;
+    // Fast path: an end point strictly inside the bounds crosses no wall inwards, and a move whose
+    // bounding box meets no obstacle's bounding box crosses no edge, so the bounce search below
+    // would find nothing; nor can the end point lie in the bounds of (hence in) a no_fly polygon.
+    // The bounce search would leave `to` and `v` as they are: write them directly.
+    const bool strictly_inside = to.x() > bounds.min.x() && to.x() < bounds.max.x() &&
+                                 to.y() > bounds.min.y() && to.y() < bounds.max.y();
+    if (!(fast && strictly_inside && fast_path.clear(start, to))) {
+      Vec2 from = start;
+      Hit last;
+      bool settled = false;
+      for (int bounce = 0; bounce <= kMaxBounces; ++bounce) {
+        Hit hit;
+        find_wall_hit(bounds, from, to, last, hit);
+        if (has_obstacles) find_edge_hit(*no_fly, from, to, last, hit);
+        if (hit.polygon == -2) {
+          settled = true;
+          break;
+        }
+        if (bounce == kMaxBounces) break;
+        const Vec2 contact = from + hit.t * (to - from);
+        to -= 2.0 * (to - contact).dot(hit.normal) * hit.normal;
+        v -= 2.0 * v.dot(hit.normal) * hit.normal;
+        from = contact;
+        last = hit;
       }
-      if (bounce == kMaxBounces) break;
-      const Vec2 contact = from + hit.t * (to - from);
-      to -= 2.0 * (to - contact).dot(hit.normal) * hit.normal;
-      v -= 2.0 * v.dot(hit.normal) * hit.normal;
-      from = contact;
-      last = hit;
-    }
-    if (!settled || !is_valid_position(to)) {
-      to = start;
-      v = -drawn_velocity;
+      if (!settled || !is_valid_position(to)) {
+        to = start;
+        v = -drawn_velocity;
+      }
     }
     x[i] = to.x();
     y[i] = to.y();
