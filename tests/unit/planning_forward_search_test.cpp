@@ -258,6 +258,26 @@ TEST(PlanningForwardSearch, HeuristicWeighsATargetsPointUtilityByItsUnclassified
   EXPECT_EQ(result.figures.utility_evaluations, 2u * (2u + 2u));
 }
 
+TEST(PlanningForwardSearch, OffersClassifyOnlyWhereTheBeliefSaysItCanProgress) {
+  ClassifyCase c;
+  Rng rng(15);
+  // From node 1 (141 m away) no particle is within Cl_R = 50 m: no classify action there.
+  Problem from_far = straight_problem({{150, 150}, {50, 50}}, {{0, 1}});
+  SearchResult result =
+      forward_search(c.world.model(), from_far, c.root, options_at(1, 2), Deadline::never(), rng);
+  EXPECT_EQ(find_root(result, ActionKind::classify, 0), nullptr);
+  ASSERT_EQ(result.root_values.size(), 1u);
+  // Behind a wall: the target is 10 m away, but a building blocks every particle's sight.
+  Mission walled = ClassifyCase::make_mission();
+  walled.obstacles.push_back({Polygon({{52, 40}, {53, 40}, {53, 60}, {52, 60}}), true, true});
+  World world(walled);
+  result = forward_search(world.model(), c.problem, c.root, options_at(1, 2), Deadline::never(), rng);
+  EXPECT_EQ(find_root(result, ActionKind::classify, 0), nullptr);
+  // In the open, 5 m away, it is offered (ClassifiesATargetInReach... chooses it).
+  result = forward_search(c.world.model(), c.problem, c.root, options_at(1, 2), Deadline::never(), rng);
+  EXPECT_NE(find_root(result, ActionKind::classify, 0), nullptr);
+}
+
 TEST(PlanningForwardSearch, FinishesWhenInsideAFinishAreaWithNothingLeftToGain) {
   Mission mission = empty_mission();
   mission.finish_areas.push_back({Box{{170, 170}, {190, 190}}, 30.0});
