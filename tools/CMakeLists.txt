@@ -2,3 +2,5 @@ add_subdirectory(sim)
 if(ALOFT_BUILD_BENCHMARKS)
   add_subdirectory(microbench)
 endif()
+# aloft-pathbench: the path planner against OMPL's PRM; built only where libompl-dev is installed.
+add_subdirectory(pathbench)
