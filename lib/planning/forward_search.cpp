@@ -29,7 +29,9 @@ constexpr double kResampleFraction = 0.5;
   throw std::invalid_argument("forward_search: " + what);
 }
 
-bool positive_finite(double value) { return value > 0.0 && std::isfinite(value); }
+bool positive_finite(double value) {
+  return value > 0.0 && std::isfinite(value);
+}
 
 void check_model(const SearchModel& model) {
   if (model.mission == nullptr) reject("SearchModel::mission is null");
@@ -41,9 +43,11 @@ void check_model(const SearchModel& model) {
            " entries but the mission has " + std::to_string(agents) + " agents");
   }
   for (std::size_t i = 0; i < agents; ++i) {
-    if (model.motions[i] == nullptr) reject("SearchModel::motions[" + std::to_string(i) + "] is null");
+    if (model.motions[i] == nullptr)
+      reject("SearchModel::motions[" + std::to_string(i) + "] is null");
   }
-  if (!positive_finite(model.mission->vehicle.speed_mps)) reject("the vehicle speed is not positive");
+  if (!positive_finite(model.mission->vehicle.speed_mps))
+    reject("the vehicle speed is not positive");
 }
 
 void check_root(const SearchModel& model, const SearchRoot& root) {
@@ -63,12 +67,11 @@ void check_root(const SearchModel& model, const SearchRoot& root) {
     if (set.motion != model.motions[i]->kind) reject(where + " has the wrong motion kind");
     const std::size_t n = set.size();
     const bool road = set.motion == MotionKind::road;
-    const bool consistent = set.x.size() == n && set.y.size() == n &&
-                            set.vx.size() == (road ? 0 : n) && set.vy.size() == (road ? 0 : n) &&
-                            set.link.size() == (road ? n : 0) &&
-                            set.distance_m.size() == (road ? n : 0) &&
-                            set.speed_mps.size() == (road ? n : 0) &&
-                            set.direction.size() == (road ? n : 0);
+    const bool consistent =
+        set.x.size() == n && set.y.size() == n && set.vx.size() == (road ? 0 : n) &&
+        set.vy.size() == (road ? 0 : n) && set.link.size() == (road ? n : 0) &&
+        set.distance_m.size() == (road ? n : 0) && set.speed_mps.size() == (road ? n : 0) &&
+        set.direction.size() == (road ? n : 0);
     if (!consistent) reject(where + ": its arrays disagree in length");
   }
   if (!std::isfinite(root.time_s)) reject("the root time is not finite");
@@ -78,18 +81,20 @@ void check_problem(const Problem& problem) {
   const auto nodes = static_cast<int>(problem.nodes.size());
   if (nodes == 0) reject("the problem has no nodes (node 0 must be the agent)");
   if (problem.edges_from.size() != problem.nodes.size()) {
-    reject("problem.edges_from has " + std::to_string(problem.edges_from.size()) +
-           " lists for " + std::to_string(nodes) + " nodes");
+    reject("problem.edges_from has " + std::to_string(problem.edges_from.size()) + " lists for " +
+           std::to_string(nodes) + " nodes");
   }
   for (int node = 0; node < nodes; ++node) {
-    if (!problem.nodes[node].allFinite()) reject("problem node " + std::to_string(node) + " is not finite");
+    if (!problem.nodes[node].allFinite())
+      reject("problem node " + std::to_string(node) + " is not finite");
     for (const int e : problem.edges_from[node]) {
       const std::string where = "problem.edges_from[" + std::to_string(node) + "]";
       if (e < 0 || e >= static_cast<int>(problem.edges.size())) {
         reject(where + " names edge " + std::to_string(e) + ", which does not exist");
       }
       const ProblemEdge& edge = problem.edges[e];
-      if (edge.from != node) reject(where + " lists edge " + std::to_string(e) + ", which leaves another node");
+      if (edge.from != node)
+        reject(where + " lists edge " + std::to_string(e) + ", which leaves another node");
       if (edge.to < 0 || edge.to >= nodes) reject("edge " + std::to_string(e) + " goes to no node");
       if (edge.path.waypoints.empty()) reject("edge " + std::to_string(e) + " has an empty path");
       for (const Vec2& w : edge.path.waypoints) {
@@ -139,7 +144,8 @@ class PathCursor {
 
 double polyline_length(const std::vector<Vec2>& waypoints) {
   double length = 0.0;
-  for (std::size_t i = 1; i < waypoints.size(); ++i) length += (waypoints[i] - waypoints[i - 1]).norm();
+  for (std::size_t i = 1; i < waypoints.size(); ++i)
+    length += (waypoints[i] - waypoints[i - 1]).norm();
   return length;
 }
 
@@ -162,7 +168,8 @@ class Search {
         deadline_(deadline),
         figures_(figures) {
     edge_lengths_.reserve(problem.edges.size());
-    for (const ProblemEdge& edge : problem.edges) edge_lengths_.push_back(polyline_length(edge.path.waypoints));
+    for (const ProblemEdge& edge : problem.edges)
+      edge_lengths_.push_back(polyline_length(edge.path.waypoints));
     one_try_probability_.assign(mission_.agents.size(), 0.0);
     for (std::size_t i = 0; i < mission_.agents.size(); ++i) {
       const AgentSpec& agent = mission_.agents[i];
@@ -212,7 +219,8 @@ class Search {
     for (const int e : problem_.edges_from[state.node]) actions.push_back({ActionKind::fly, e, -1});
     const Vec2& position = problem_.nodes[state.node];
     for (const std::size_t t : targets_) {
-      if (state.unclassified[t] > 0.0 && can_classify(state.belief[t], mission_.agents[t], position)) {
+      if (state.unclassified[t] > 0.0 &&
+          can_classify(state.belief[t], mission_.agents[t], position)) {
         actions.push_back({ActionKind::classify, -1, static_cast<int>(t)});
       }
     }
@@ -226,7 +234,8 @@ class Search {
     for (std::size_t j = 0, n = set.size(); j < n; ++j) {
       const Vec2 p(set.x[j], set.y[j]);
       const double d_sq = (p - position).squaredNorm();
-      if (d_sq < radius_sq && d_sq <= range_sq && model_.sight_blockers->clear(position, p)) return true;
+      if (d_sq < radius_sq && d_sq <= range_sq && model_.sight_blockers->clear(position, p))
+        return true;
     }
     return false;
   }
@@ -235,7 +244,8 @@ class Search {
   std::optional<double> finish_reward(int node) const {
     std::optional<double> best;
     for (const FinishArea& area : mission_.finish_areas) {
-      if (area.area.contains(problem_.nodes[node])) best = std::max(best.value_or(area.reward), area.reward);
+      if (area.area.contains(problem_.nodes[node]))
+        best = std::max(best.value_or(area.reward), area.reward);
     }
     return best;
   }
@@ -257,7 +267,8 @@ class Search {
       if (value > best) {
         best = value;
         pv_[level].assign(1, action);
-        pv_[level].insert(pv_[level].end(), continuation_[level].begin(), continuation_[level].end());
+        pv_[level].insert(pv_[level].end(), continuation_[level].begin(),
+                          continuation_[level].end());
       }
     }
     return best;
@@ -323,7 +334,8 @@ class Search {
     double reward = 0.0, done_s = 0.0;
     for (long s = 1; s <= steps && !state.over; ++s) {
       if (out_of_time()) return 0.0;
-      const double target_s = s == steps ? duration_s : static_cast<double>(s) * options_.tau_plan_s;
+      const double target_s =
+          s == steps ? duration_s : static_cast<double>(s) * options_.tau_plan_s;
       double dt = target_s - done_s;
       const double left_s = mission_.duration_s - state.time_s;
       if (dt >= left_s) {
@@ -381,7 +393,8 @@ class Search {
     for (std::size_t j = 0, n = set.size(); j < n; ++j) {
       const Vec2 q(set.x[j], set.y[j]);
       const double d = (q - camera.position()).norm();
-      if (d >= agent.classification_radius_m || !camera.visible(q, *model_.sight_blockers)) continue;
+      if (d >= agent.classification_radius_m || !camera.visible(q, *model_.sight_blockers))
+        continue;
       const double lambda = agent.lambda_max_per_s * (1.0 - d / agent.classification_radius_m);
       p += set.weight[j] * -std::expm1(-lambda * dt);
     }
@@ -422,9 +435,7 @@ class Search {
     set.set_uniform_weights();
   }
 
-  double heuristic(const State& state) {
-    return finish_term(state) + belief_term(state);
-  }
+  double heuristic(const State& state) { return finish_term(state) + belief_term(state); }
 
   double finish_term(const State& state) const {
     const Vec2& p = problem_.nodes[state.node];
@@ -500,9 +511,12 @@ State root_state(const SearchRoot& root, const Mission& mission) {
 
 bool deepens(const SearchOptions& options, const Deadline& deadline) {
   switch (options.deepening) {
-    case Deepening::always: return true;
-    case Deepening::never: return false;
-    case Deepening::automatic: break;
+    case Deepening::always:
+      return true;
+    case Deepening::never:
+      return false;
+    case Deepening::automatic:
+      break;
   }
   return deadline.clock != nullptr;
 }
@@ -510,7 +524,8 @@ bool deepens(const SearchOptions& options, const Deadline& deadline) {
 // The best completed root action of an abandoned first iteration.
 void answer_from_partial(const std::vector<RootActionValue>& values, SearchResult& result) {
   if (values.empty()) return;
-  const auto best = std::max_element(values.begin(), values.end(),
+  const auto best = std::max_element(
+      values.begin(), values.end(),
       [](const RootActionValue& a, const RootActionValue& b) { return a.value < b.value; });
   result.has_action = true;
   result.action = best->action;

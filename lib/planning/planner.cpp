@@ -18,7 +18,9 @@ namespace {
 constexpr std::uint64_t kSelectionStream = 0x5E1EC7;
 constexpr std::uint64_t kSearchStream = 0x5EA6C4;
 
-[[noreturn]] void reject(const std::string& what) { throw std::invalid_argument("replan: " + what); }
+[[noreturn]] void reject(const std::string& what) {
+  throw std::invalid_argument("replan: " + what);
+}
 
 void check_input(const Mission& mission, const PlannerParameters& parameters,
                  const BeliefSnapshot& belief, const Vec2& agent_position, double time_s,
@@ -94,8 +96,8 @@ Plan replan(const PlanningContext& context, const PlannerParameters& parameters,
   Rng search_rng = rng.split(kSearchStream);
   const std::vector<ParticleSet> selection_particles =
       subsample_all(belief, parameters.n_pps, selection_rng);
-  PointSelectionResult selection = select_points(context, parameters, selection_particles,
-                                                 progress, agent_position, selection_rng);
+  PointSelectionResult selection = select_points(context, parameters, selection_particles, progress,
+                                                 agent_position, selection_rng);
   std::vector<Vec2> nodes{agent_position};
   nodes.insert(nodes.end(), selection.points.begin(), selection.points.end());
   plan.problem = generate_problem(nodes, context.path_planner(), parameters.prune_alpha);

@@ -84,7 +84,8 @@ ParticleSet cloud(const Vec2& centre, double spread_m) {
 }
 
 // Nodes joined by straight-line paths along the given directed pairs.
-Problem straight_problem(const std::vector<Vec2>& nodes, const std::vector<std::pair<int, int>>& pairs) {
+Problem straight_problem(const std::vector<Vec2>& nodes,
+                         const std::vector<std::pair<int, int>>& pairs) {
   Problem problem;
   problem.nodes = nodes;
   problem.edges_from.assign(nodes.size(), {});
@@ -148,7 +149,8 @@ struct DetourCase {
   }
   World world;
   // Edges: 0 = 0→2 (straight through the danger), 1 = 0→1, 2 = 1→2, 3 = 1→0.
-  Problem problem = straight_problem({{20, 100}, {100, 160}, {180, 100}}, {{0, 2}, {0, 1}, {1, 2}, {1, 0}});
+  Problem problem =
+      straight_problem({{20, 100}, {100, 160}, {180, 100}}, {{0, 2}, {0, 1}, {1, 2}, {1, 0}});
   SearchRoot root = root_of(world.mission, {cloud({100, 100}, 3.0)});
 };
 
@@ -203,7 +205,8 @@ struct ClassifyCase {
     const ParticleSet& set = root.belief[0];
     for (std::size_t j = 0; j < set.size(); ++j) {
       const double d = (Vec2(set.x[j], set.y[j]) - problem.nodes[0]).norm();
-      p += set.weight[j] * (1.0 - std::exp(-t.lambda_max_per_s * (1.0 - d / t.classification_radius_m)));
+      p += set.weight[j] *
+           (1.0 - std::exp(-t.lambda_max_per_s * (1.0 - d / t.classification_radius_m)));
     }
     return p;
   }
@@ -234,7 +237,8 @@ TEST(PlanningForwardSearch, HeuristicWeighsATargetsPointUtilityByItsUnclassified
   ClassifyCase c;
   SearchModel model = c.world.model();
   // 10 while t1 counts as unclassified; the finish term must be off (F carries it).
-  model.point_utility = [](std::span<const ParticleSet>, const MissionProgress& progress, const Vec2&) {
+  model.point_utility = [](std::span<const ParticleSet>, const MissionProgress& progress,
+                           const Vec2&) {
     if (!progress.finished) return std::numeric_limits<double>::quiet_NaN();
     return progress.classified[0] ? 0.0 : 10.0;
   };
@@ -271,10 +275,12 @@ TEST(PlanningForwardSearch, OffersClassifyOnlyWhereTheBeliefSaysItCanProgress) {
   Mission walled = ClassifyCase::make_mission();
   walled.obstacles.push_back({Polygon({{52, 40}, {53, 40}, {53, 60}, {52, 60}}), true, true});
   World world(walled);
-  result = forward_search(world.model(), c.problem, c.root, options_at(1, 2), Deadline::never(), rng);
+  result =
+      forward_search(world.model(), c.problem, c.root, options_at(1, 2), Deadline::never(), rng);
   EXPECT_EQ(find_root(result, ActionKind::classify, 0), nullptr);
   // In the open, 5 m away, it is offered (ClassifiesATargetInReach... chooses it).
-  result = forward_search(c.world.model(), c.problem, c.root, options_at(1, 2), Deadline::never(), rng);
+  result =
+      forward_search(c.world.model(), c.problem, c.root, options_at(1, 2), Deadline::never(), rng);
   EXPECT_NE(find_root(result, ActionKind::classify, 0), nullptr);
 }
 
@@ -283,7 +289,8 @@ TEST(PlanningForwardSearch, FinishesWhenInsideAFinishAreaWithNothingLeftToGain) 
   mission.finish_areas.push_back({Box{{170, 170}, {190, 190}}, 30.0});
   mission.finish_areas.push_back({Box{{10, 10}, {30, 30}}, 25.0});
   World world(mission);
-  const Problem problem = straight_problem({{180, 180}, {100, 100}, {20, 20}}, {{0, 1}, {0, 2}, {1, 2}});
+  const Problem problem =
+      straight_problem({{180, 180}, {100, 100}, {20, 20}}, {{0, 1}, {0, 2}, {1, 2}});
   Rng rng(5);
   const SearchResult result = forward_search(world.model(), problem, root_of(world.mission, {}),
                                              options_at(2, 3), Deadline::never(), rng);
@@ -300,11 +307,14 @@ TEST(PlanningForwardSearch, CountsMatchAHandCountOnATinyProblem) {
   mission.agents.push_back(static_agent("t1", AgentKind::target, {60, 50}));
   World world(mission);
   SearchModel model = world.model();
-  model.point_utility = [](std::span<const ParticleSet>, const MissionProgress&, const Vec2&) { return 0.0; };
+  model.point_utility = [](std::span<const ParticleSet>, const MissionProgress&, const Vec2&) {
+    return 0.0;
+  };
   const Problem problem = straight_problem({{50, 50}, {90, 50}}, {{0, 1}});
   Rng rng(6);
-  const SearchResult result = forward_search(model, problem, root_of(mission, {cloud({60, 50}, 1.0)}),
-                                             options_at(1, 2), Deadline::never(), rng);
+  const SearchResult result =
+      forward_search(model, problem, root_of(mission, {cloud({60, 50}, 1.0)}), options_at(1, 2),
+                     Deadline::never(), rng);
   EXPECT_EQ(result.figures.simulation_steps, 2u * 5u + 2u * 1u);
   EXPECT_EQ(result.figures.utility_evaluations, 2u * 2u + 2u * 2u);
   EXPECT_EQ(result.figures.nodes_expanded, 1u);
@@ -318,9 +328,9 @@ TEST(PlanningForwardSearch, TheMissionsEndCutsAFlightShortAndEndsTheBranch) {
   const Problem problem = straight_problem({{50, 50}, {90, 50}}, {{0, 1}});
   Rng rng(7);
   // 2.5 s left of a 5 s flight: steps of 1, 1 and 0.5 s, then the episode is over (no heuristic).
-  const SearchResult result = forward_search(world.model(), problem,
-                                             root_of(mission, {}, mission.duration_s - 2.5),
-                                             options_at(1, 2), Deadline::never(), rng);
+  const SearchResult result =
+      forward_search(world.model(), problem, root_of(mission, {}, mission.duration_s - 2.5),
+                     options_at(1, 2), Deadline::never(), rng);
   ASSERT_TRUE(result.has_action);
   EXPECT_EQ(result.figures.simulation_steps, 2u * 3u);
   EXPECT_NEAR(result.figures.expected_value, -0.2 * 2.5, 1e-12);
@@ -333,8 +343,9 @@ TEST(PlanningForwardSearch, NoActionWhenTheEpisodeIsAlreadyOver) {
   Rng rng(8);
   SearchRoot finished = root_of(mission, {});
   finished.progress.finished = true;
-  EXPECT_FALSE(forward_search(world.model(), problem, finished, options_at(1, 2), Deadline::never(), rng)
-                   .has_action);
+  EXPECT_FALSE(
+      forward_search(world.model(), problem, finished, options_at(1, 2), Deadline::never(), rng)
+          .has_action);
   EXPECT_FALSE(forward_search(world.model(), problem, root_of(mission, {}, mission.duration_s),
                               options_at(1, 2), Deadline::never(), rng)
                    .has_action);
@@ -358,7 +369,8 @@ TEST(PlanningForwardSearch, DeadlineIsCheckedInsideTheSearchAndTheDeepestFinishe
   CountingClock clock;
   Rng rng(9);
   const Deadline deadline{&clock, static_cast<double>(first_iteration_reads + 50)};
-  const SearchResult result = forward_search(c.world.model(), c.problem, c.root, options, deadline, rng);
+  const SearchResult result =
+      forward_search(c.world.model(), c.problem, c.root, options, deadline, rng);
   EXPECT_TRUE(result.figures.deadline_hit);
   EXPECT_EQ(result.figures.depth_reached, 1);
   // Abandoned at once: the read that found it expired, then one for time_used_s.
@@ -393,15 +405,18 @@ TEST(PlanningForwardSearch, DeadlineInsideTheFirstIterationGivesTheBestCompleted
 // A random world of the paper's family with a belief after a few seconds of ticks: free and road
 // agents, obstacles, noisy observations.
 struct RandomCase {
-  explicit RandomCase(std::uint64_t seed) : scenario(make_random_world(seed)), world(scenario.mission) {
+  explicit RandomCase(std::uint64_t seed)
+      : scenario(make_random_world(seed)), world(scenario.mission) {
     Rng rng(seed);
     Estimator estimator(world.mission, rng);
     const Vec2 start = world.mission.vehicle.start;
     const std::vector<std::optional<Vec2>> none(world.mission.agents.size());
-    for (int k = 0; k < 30; ++k) estimator.tick(0.1, Camera::omnidirectional(start, 60.0), none, rng);
+    for (int k = 0; k < 30; ++k)
+      estimator.tick(0.1, Camera::omnidirectional(start, 60.0), none, rng);
     const auto snapshot = estimator.snapshot();
     std::vector<ParticleSet> belief;
-    for (const AgentBelief& agent : snapshot->agents) belief.push_back(subsample(agent.particles, 5, rng));
+    for (const AgentBelief& agent : snapshot->agents)
+      belief.push_back(subsample(agent.particles, 5, rng));
     root = root_of(world.mission, belief, snapshot->time_s);
     std::vector<Vec2> nodes{start};
     for (const FinishArea& area : world.mission.finish_areas) nodes.push_back(area.area.center());
@@ -422,14 +437,18 @@ TEST(PlanningForwardSearch, SameEngineSameResultBitForBit) {
   RandomCase c(11);
   Rng a(12), b(12), other(13);
   const SearchOptions options = options_at(2, 3);
-  const SearchResult first = forward_search(c.world.model(), c.problem, c.root, options, Deadline::never(), a);
-  const SearchResult second = forward_search(c.world.model(), c.problem, c.root, options, Deadline::never(), b);
-  const SearchResult third = forward_search(c.world.model(), c.problem, c.root, options, Deadline::never(), other);
+  const SearchResult first =
+      forward_search(c.world.model(), c.problem, c.root, options, Deadline::never(), a);
+  const SearchResult second =
+      forward_search(c.world.model(), c.problem, c.root, options, Deadline::never(), b);
+  const SearchResult third =
+      forward_search(c.world.model(), c.problem, c.root, options, Deadline::never(), other);
   ASSERT_EQ(first.root_values.size(), second.root_values.size());
   bool any_differs_with_other_seed = false;
   for (std::size_t i = 0; i < first.root_values.size(); ++i) {
     EXPECT_EQ(first.root_values[i].value, second.root_values[i].value);
-    if (first.root_values[i].value != third.root_values[i].value) any_differs_with_other_seed = true;
+    if (first.root_values[i].value != third.root_values[i].value)
+      any_differs_with_other_seed = true;
   }
   EXPECT_TRUE(any_differs_with_other_seed);  // the values do depend on the sampled observations
   EXPECT_EQ(first.figures.simulation_steps, second.figures.simulation_steps);
@@ -444,8 +463,9 @@ TEST(PlanningForwardSearch, SameEngineSameResultBitForBit) {
 TEST(PlanningForwardSearch, RejectsBadInputNamingWhat) {
   DetourCase c;
   Rng rng(14);
-  const auto expect_error = [&](const SearchModel& model, const Problem& problem, const SearchRoot& root,
-                                const SearchOptions& options, const std::string& words) {
+  const auto expect_error = [&](const SearchModel& model, const Problem& problem,
+                                const SearchRoot& root, const SearchOptions& options,
+                                const std::string& words) {
     try {
       forward_search(model, problem, root, options, Deadline::never(), rng);
       ADD_FAILURE() << "no error for " << words;

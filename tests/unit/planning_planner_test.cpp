@@ -87,7 +87,8 @@ TEST(PlanningPlanner, SameEngineSamePlanBitForBit) {
   const Plan a = c.replan(Deadline::never(), 42);
   const Plan b = c.replan(Deadline::never(), 42);
   ASSERT_EQ(a.problem.nodes.size(), b.problem.nodes.size());
-  for (std::size_t i = 0; i < a.problem.nodes.size(); ++i) EXPECT_EQ(a.problem.nodes[i], b.problem.nodes[i]);
+  for (std::size_t i = 0; i < a.problem.nodes.size(); ++i)
+    EXPECT_EQ(a.problem.nodes[i], b.problem.nodes[i]);
   EXPECT_EQ(a.problem.edges.size(), b.problem.edges.size());
   EXPECT_EQ(a.action.kind, b.action.kind);
   EXPECT_EQ(a.action.edge, b.action.edge);
@@ -148,12 +149,14 @@ TEST(PlanningPlanner, RejectsBadInputNamingWhat) {
     return "no error";
   };
   EXPECT_NE(message([&] {
-              replan(*c.context, c.parameters, short_belief, start, 0.0, c.progress, Deadline::never(), rng);
+              replan(*c.context, c.parameters, short_belief, start, 0.0, c.progress,
+                     Deadline::never(), rng);
             }).find("snapshot"),
             std::string::npos);
   MissionProgress bad_progress;
   EXPECT_NE(message([&] {
-              replan(*c.context, c.parameters, *c.belief, start, 0.0, bad_progress, Deadline::never(), rng);
+              replan(*c.context, c.parameters, *c.belief, start, 0.0, bad_progress,
+                     Deadline::never(), rng);
             }).find("progress.classified"),
             std::string::npos);
   EXPECT_NE(message([&] {
@@ -164,7 +167,8 @@ TEST(PlanningPlanner, RejectsBadInputNamingWhat) {
   PlannerParameters no_particles = c.parameters;
   no_particles.n_pfs = 0;
   EXPECT_NE(message([&] {
-              replan(*c.context, no_particles, *c.belief, start, 0.0, c.progress, Deadline::never(), rng);
+              replan(*c.context, no_particles, *c.belief, start, 0.0, c.progress, Deadline::never(),
+                     rng);
             }).find("n_pfs"),
             std::string::npos);
 }

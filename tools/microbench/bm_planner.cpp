@@ -61,7 +61,8 @@ class ThreadCpuClock : public Clock {
 
 double percentile(std::vector<double> values, double fraction) {
   std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(values.size())));
+  const auto rank =
+      static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(values.size())));
   return values[std::max<std::size_t>(rank, 1) - 1];
 }
 
@@ -112,15 +113,17 @@ void BM_Replan(benchmark::State& state) {
     simulation_steps += static_cast<double>(plan.figures.simulation_steps);
     w = (w + 1) % worlds.size();
   }
-  state.counters["utility_evaluations"] = benchmark::Counter(utility_evaluations, benchmark::Counter::kAvgIterations);
-  state.counters["simulation_steps"] = benchmark::Counter(simulation_steps, benchmark::Counter::kAvgIterations);
+  state.counters["utility_evaluations"] =
+      benchmark::Counter(utility_evaluations, benchmark::Counter::kAvgIterations);
+  state.counters["simulation_steps"] =
+      benchmark::Counter(simulation_steps, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_Replan)->Unit(benchmark::kMillisecond);
 
 // Depth 4 (which never finishes in 20 ms) under a 20 ms deadline on the steady clock. Counters:
 // overshoot_p99_ms, the 99th percentile of (time used − 20 ms) over the iterations, its maximum,
-// the median, the mean depth reached, and gap_p99_ms: the 99th percentile over the iterations of the
-// longest interval between two clock reads within the replan (point selection and problem
+// the median, the mean depth reached, and gap_p99_ms: the 99th percentile over the iterations of
+// the longest interval between two clock reads within the replan (point selection and problem
 // generation are one stretch without reads, about 1 ms; the search reads at every step, a few µs
 // apart). When gap_p99_ms is as large as the overshoot, the overshoot is the thread waiting for a
 // core (a shared machine), not the search's granularity; BM_PlanDeadlineThreadCpu measures that.
@@ -152,7 +155,9 @@ void plan_under_deadline(benchmark::State& state, const ClockType& clock) {
   if (!gap_ms.empty()) state.counters["gap_p99_ms"] = percentile(gap_ms, 0.99);
   state.counters["depth_reached"] = depth_reached / static_cast<double>(overshoot_ms.size());
 }
-void BM_PlanDeadline(benchmark::State& state) { plan_under_deadline(state, SteadyClock()); }
+void BM_PlanDeadline(benchmark::State& state) {
+  plan_under_deadline(state, SteadyClock());
+}
 BENCHMARK(BM_PlanDeadline)->Unit(benchmark::kMillisecond)->Iterations(200);
 
 // The same on this thread's CPU-time clock: the search's own overshoot, without the scheduler's.

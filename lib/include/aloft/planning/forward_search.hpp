@@ -26,8 +26,8 @@
 //     −c_t dt; − dt Σ_j w_j C_max max(0, 1 − d_j / C_R) over danger particles j that see the agent
 //     (line of sight only, as the truth's cost); and during classify(t) only, with
 //     P = Σ_j w_j (1 − exp(−λ_d,j dt)) over t's particles visible in the omnidirectional camera of
-//     radius V_max (λ_d = λ_max max(0, 1 − d / Cl_R)), the expected reward R_cl · P · q_t, after which
-//     the unclassified probability q_t becomes q_t (1 − P) (the belief's spread is treated as
+//     radius V_max (λ_d = λ_max max(0, 1 − d / Cl_R)), the expected reward R_cl · P · q_t, after
+//     which the unclassified probability q_t becomes q_t (1 − P) (the belief's spread is treated as
 //     independent between steps: the usual mean-field shortcut);
 //  3. per agent, an observation is sampled: a particle picked at random by weight, and an
 //     observation drawn from it by ObservationModel::draw through the omnidirectional camera; the
@@ -55,12 +55,11 @@
 //      Why not U_ot unscaled: it credits a node near a target with the whole R_cl, as if the
 //      target were already classified, so hovering near it by flying between nearby points was
 //      worth as much as classifying, and a depth-1 search put classification off indefinitely
-//      (in a closed-loop trial against the simulator: 40 s circling a target beside a danger). With κ_t,
-//      classifying now beats flying near by q_t P (R_cl − κ_t U_t) > 0, while nodes near a target
-//      still draw the agent from afar.
-//      U_d and each U_t come from separate calls (targets switched on one at a time in the
-//      progress passed): 1 + (targets with q_t > 0) calls per evaluation, each one counted
-//      utility_evaluations.
+//      (in a closed-loop trial against the simulator: 40 s circling a target beside a danger). With
+//      κ_t, classifying now beats flying near by q_t P (R_cl − κ_t U_t) > 0, while nodes near a
+//      target still draw the agent from afar. U_d and each U_t come from separate calls (targets
+//      switched on one at a time in the progress passed): 1 + (targets with q_t > 0) calls per
+//      evaluation, each one counted utility_evaluations.
 //
 // Anytime: with iterative deepening the search runs depth 1, 2, … up to the requested depth, and
 // checks the deadline at every node expansion and every simulation step, abandoning an unfinished
@@ -117,7 +116,7 @@ struct SearchRoot {
 enum class Deepening {
   automatic,  // iterative deepening when the deadline has a clock, else only the requested depth
   always,
-  never,      // only the requested depth (the bench's counted operations are one search's)
+  never,  // only the requested depth (the bench's counted operations are one search's)
 };
 
 struct SearchOptions {
