@@ -230,6 +230,7 @@ TEST(PlanningForwardSearch, ClassifiesATargetInReachWithItsExactExpectedReward) 
   EXPECT_EQ(result.action.target, 0);
   // Static particles: every sequence gives R_cl · P − c_t · 1 s + F, whatever it observes.
   const double expected = 50.0 * c.classification_probability() - 0.2 + c.finish_term_after(1.0);
+  // The same arithmetic in another order: equal up to a few ulps of values ≈ 50 (≪ 1e-9).
   EXPECT_NEAR(result.figures.expected_value, expected, 1e-9);
 }
 
@@ -333,6 +334,7 @@ TEST(PlanningForwardSearch, TheMissionsEndCutsAFlightShortAndEndsTheBranch) {
                      options_at(1, 2), Deadline::never(), rng);
   ASSERT_TRUE(result.has_action);
   EXPECT_EQ(result.figures.simulation_steps, 2u * 3u);
+  // Three steps' time costs summed: rounding of three additions of values ≈ 0.2 (≪ 1e-12).
   EXPECT_NEAR(result.figures.expected_value, -0.2 * 2.5, 1e-12);
 }
 
