@@ -8,6 +8,18 @@
 
 namespace aloft {
 
+// How the triple rule of §5.2 is read. For distinct (a, b, c) with paths a→b, b→c and a→c:
+// - literal: a→c is removed when l_ab + l_bc < α · l_ac, the paper's words.
+// - shorter_detours (aloft's default): the same, and only when both legs are shorter than the
+//   direct path, l_ab < l_ac and l_bc < l_ac.
+// Why: the literal rule, applied to the lengths before pruning, removes both a→c and b→c when a and
+// b are close together (each "goes through" the other), and then c cannot be reached from either:
+// two points 10 m apart lose their direct paths to every node more than about 100 m away, which
+// point selection's clusters (r_div = 30 m) produce often. With shorter legs the removals are
+// ordered by length, so every removed path has a surviving detour and the pruned problem reaches
+// exactly the nodes the unpruned one does; every other triple is decided as the paper says.
+enum class PruneRule { shorter_detours, literal };
+
 struct PlannerParameters {
   // Table 1.
   int n_pg = 7;
@@ -22,6 +34,7 @@ struct PlannerParameters {
   double diversity_radius_m = 30.0;  // r_div
   // §5.2 problem generation.
   double prune_alpha = 1.1;          // α_prune
+  PruneRule prune_rule = PruneRule::shorter_detours;
   double safety_margin_m = 2.0;      // kept from no_fly obstacles by every planned path
   // §7 forward search.
   double tau_plan_s = 1.0;           // τ_plan: the search's simulation step

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "aloft/geometry/vec2.hpp"
+#include "aloft/planning/parameters.hpp"
 #include "aloft/planning/path_planner.hpp"
 
 #include <functional>
@@ -32,17 +33,7 @@ struct Problem {
 
 class PathPlanner;
 
-// How the triple rule of §5.2 is read. For distinct (a, b, c) with paths a→b, b→c and a→c:
-// - literal: a→c is removed when l_ab + l_bc < α · l_ac, the paper's words.
-// - shorter_detours (aloft's default): the same, and only when both legs are shorter than the
-//   direct path, l_ab < l_ac and l_bc < l_ac.
-// Why: the literal rule, applied to the lengths before pruning, removes both a→c and b→c when a and
-// b are close together (each "goes through" the other), and then c cannot be reached from either:
-// two points 10 m apart lose their direct paths to every node more than about 100 m away, which
-// point selection's clusters (r_div = 30 m) produce often. With shorter legs the removals are
-// ordered by length, so every removed path has a surviving detour and the pruned problem reaches
-// exactly the nodes the unpruned one does; every other triple is decided as the paper says.
-enum class PruneRule { shorter_detours, literal };
+// PruneRule (how the triple rule of §5.2 is read) is in planning/parameters.hpp.
 
 // The triple rule on a matrix of planned lengths: lengths_m[a][b] is the length of the path a→b,
 // +infinity when there is none (the diagonal is ignored). Returns removed[a][c], true for each
@@ -67,9 +58,10 @@ Problem generate_problem(const std::vector<Vec2>& nodes, const PathFunction& pla
 // The planner's form, with the PathPlanner's paths. Inline, so that code using only the form above
 // does not need the path planner linked in.
 inline Problem generate_problem(const std::vector<Vec2>& nodes, const PathPlanner& planner,
-                                double prune_alpha) {
+                                double prune_alpha, PruneRule rule = PruneRule::shorter_detours) {
   return generate_problem(
-      nodes, [&planner](const Vec2& a, const Vec2& b) { return planner.plan(a, b); }, prune_alpha);
+      nodes, [&planner](const Vec2& a, const Vec2& b) { return planner.plan(a, b); }, prune_alpha,
+      rule);
 }
 
 }  // namespace aloft
