@@ -1,6 +1,7 @@
 #include "aloft/planning/path_planner.hpp"
 
 #include "aloft/geometry/collision_world.hpp"
+#include "aloft/geometry/segment.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -27,26 +28,6 @@ Vec2 outward_normal(const Vec2& t) { return {t.y(), -t.x()}; }
 
 // The direction of travel, counter-clockwise round a circle, at the point at angle `angle_rad`.
 Vec2 travel_direction(double angle_rad) { return {-std::sin(angle_rad), std::cos(angle_rad)}; }
-
-double squared_distance_point_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double length_sq = ab.squaredNorm();
-  const double t = length_sq > 0.0 ? std::clamp((p - a).dot(ab) / length_sq, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).squaredNorm();
-}
-
-// Exact: 0 when the closed segments cross; otherwise the nearest pair involves an endpoint (a
-// touching endpoint gives 0 there as well).
-double squared_distance_segments(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const double o1 = orientation(a, b, c);
-  const double o2 = orientation(a, b, d);
-  const double o3 = orientation(c, d, a);
-  const double o4 = orientation(c, d, b);
-  if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
-    return 0.0;
-  return std::min({squared_distance_point_segment(a, c, d), squared_distance_point_segment(b, c, d),
-                   squared_distance_point_segment(c, a, b), squared_distance_point_segment(d, a, b)});
-}
 
 bool boxes_overlap(const Box& u, const Box& v) {
   return u.min.x() <= v.max.x() && v.min.x() <= u.max.x() && u.min.y() <= v.max.y() &&
@@ -206,7 +187,7 @@ bool PathPlanner::Impl::point_free(const Vec2& p, double clearance_m) const {
     if (!grown(polygon.bounds(), clearance_m).contains(p)) continue;
     if (polygon.contains(p)) return false;
     for (std::size_t i = 0; i < polygon.size(); ++i) {
-      if (squared_distance_point_segment(p, polygon.vertex(i), polygon.edge_end(i)) < clearance_sq)
+      if (squared_distance_point_to_segment(p, polygon.vertex(i), polygon.edge_end(i)) < clearance_sq)
         return false;
     }
   }
@@ -222,7 +203,7 @@ bool PathPlanner::Impl::segment_free(const Vec2& a, const Vec2& b) const {
     if (!boxes_overlap(span, no_fly_boxes[k])) continue;
     const Polygon& polygon = no_fly[k];
     for (std::size_t i = 0; i < polygon.size(); ++i) {
-      const double d_sq = squared_distance_segments(a, b, polygon.vertex(i), polygon.edge_end(i));
+      const double d_sq = squared_distance_segment_to_segment(a, b, polygon.vertex(i), polygon.edge_end(i));
       if (d_sq < margin_sq || d_sq == 0.0) return false;
     }
   }

@@ -1,5 +1,7 @@
 #include "aloft/sim/scripted_pilot.hpp"
 
+#include "aloft/geometry/segment.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -25,25 +27,6 @@ constexpr double kTargetLimit_s = 90.0;
 constexpr double kFinishSlack_s = 10.0;
 constexpr double kClassifyStandoff_m = 10.0;
 
-double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double length_sq = ab.squaredNorm();
-  const double t = length_sq > 0.0 ? std::clamp((p - a).dot(ab) / length_sq, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
-bool segments_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const double o1 = orientation(a, b, c), o2 = orientation(a, b, d);
-  const double o3 = orientation(c, d, a), o4 = orientation(c, d, b);
-  return ((o1 > 0) != (o2 > 0)) && ((o3 > 0) != (o4 > 0)) && o1 != 0 && o2 != 0 && o3 != 0 &&
-         o4 != 0;
-}
-
-double segment_distance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  if (segments_cross(a, b, c, d)) return 0.0;
-  return std::min({distance_to_segment(a, c, d), distance_to_segment(b, c, d),
-                   distance_to_segment(c, a, b), distance_to_segment(d, a, b)});
-}
 
 // Straight-segment routes that keep a clearance from the no_fly obstacles.
 class Router {
@@ -83,7 +66,7 @@ class Router {
         continue;
       if (polygon.contains(a) || polygon.contains(b)) return false;
       for (std::size_t e = 0; e < polygon.size(); ++e) {
-        if (segment_distance(a, b, polygon.vertex(e), polygon.edge_end(e)) < margin_m) return false;
+        if (distance_segment_to_segment(a, b, polygon.vertex(e), polygon.edge_end(e)) < margin_m) return false;
       }
     }
     return true;

@@ -12,6 +12,12 @@ bool on_segment(const Vec2& a, const Vec2& b, const Vec2& p);
 // The closed segments ab and cd share at least one point (crossing, touching or overlapping).
 bool segments_touch(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 
+// The closed segments ab and cd cross at one point interior to both (every orientation non-zero).
+bool segments_cross_properly(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+// Squared distances, for comparisons against a squared clearance without a square root.
+double squared_distance_point_to_segment(const Vec2& p, const Vec2& a, const Vec2& b);
+double squared_distance_segment_to_segment(const Vec2& a, const Vec2& b, const Vec2& c,
+                                           const Vec2& d);
 // Euclidean distance from p to the closed segment ab (ab may have zero length).
 double distance_point_to_segment(const Vec2& p, const Vec2& a, const Vec2& b);
 
