@@ -27,7 +27,7 @@ struct World {
   int add(AgentKind kind, std::vector<Vec2> points, std::vector<double> weights = {}) {
     AgentSpec spec;
     spec.kind = kind;
-    spec.id = kind == AgentKind::danger ? "d" : "t";
+    spec.id.assign(1, kind == AgentKind::danger ? 'd' : 't');
     spec.id += std::to_string(mission.agents.size());
     mission.agents.push_back(spec);
     AgentBelief agent;
