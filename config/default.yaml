@@ -1,0 +1,57 @@
+# aloft's default configuration: every tunable of the core and the daemon, with the paper's
+# Table 1 (Nyblom, §7) as the planner's defaults. Read by aloftd and aloft-bench; every key is
+# optional, a missing one takes the default below (which is also AloftConfig's default: a unit
+# test holds the two equal). Change any key on a command line with `--set key=value`, the key
+# given in full (planner.n_obs) or by its last part (n_obs). config/README.md is the reference.
+# Units are SI and in the key's name (_s seconds, _m metres, _hz per second).
+
+planner:            # problem generation and forward search (MODEL.md §5-7, §10)
+  n_pg: 7           # N_pg, points generated per problem; integer 1-1000 (Table 1)
+  depth: 1          # d, forward-search depth in actions; integer 1-20 (Table 1; Table 2 varies it)
+  n_obs: 8          # N_obs, sampled observation sequences per action; integer 1-10000 (Table 1)
+  replan_period_s: 2.0   # T_r, a new problem every T_r seconds; s, > 0 (Table 1)
+  n_pfs: 5          # N_pfs, particles per agent in the forward search; integer >= 1 (Table 1)
+  n_pps: 5          # N_pps, particles per agent in point selection; integer >= 1 (Table 1)
+  tau_plan_s: 1.0   # tau_plan, the search's simulation step and classify duration; s, > 0 (§7)
+  hill_climb_restarts: 10   # random restarts of point selection's hill climb; integer >= 1 (§5.1)
+  diversity_penalty: 20.0   # P_div, penalty near already selected points; utility, >= 0 (§5.1)
+  diversity_radius_m: 30.0  # r_div, reach of the diversity penalty; m, > 0 (§5.1)
+  prune_alpha: 1.1          # alpha_prune, a->c goes when l_ab + l_bc < alpha l_ac; >= 0 (§5.2)
+  prune_rule: shorter_detours  # shorter_detours (also needs both legs shorter than l_ac) | literal (as printed); docs/model.md
+  safety_margin_m: 2.0      # clearance of every planned path from no-fly obstacles; m, >= 0
+  classify_duration_s: 1.0  # one classify(ot) action lasts this long (tau_plan); s, > 0 (§7)
+
+filter:             # the particle filter of each external agent (MODEL.md §4)
+  particles: 500    # N, particles per agent; integer 1-1000000 (the paper's figure)
+  resample_fraction: 0.5  # resample when ESS < fraction * N; 0 < f <= 1 (N/2 in §4)
+  max_prior_redraws: 32   # redraws of a free prior draw outside the world or in a no-fly zone; integer >= 0
+  regularise: true  # shrinkage kernel after resampling; false is the plain SIR filter of §4 (docs/model.md)
+
+simulated_dynamics: # how deliberation time is charged in the bench (MODEL.md §9; the paper's SD)
+  sd: counted       # off (deliberation is free) | counted (the paper's SD = yes) | measured (CPU time)
+  utility_evaluation_cost_s: 1.0e-4  # counted model: s per point-utility evaluation, >= 0; placeholder until the bench calibrates it
+  simulation_step_cost_s: 1.0e-4     # counted model: s per search simulation step, >= 0; placeholder until the bench calibrates it
+  plan_while_flying: false  # false: hover while deliberating (the paper); true: keep flying the plan
+
+execution:          # the executor (MODEL.md §8)
+  arrival_tolerance_m: 0.5  # a waypoint is reached within this distance; m, > 0
+  camera_directions: 36     # candidate camera headings, evenly spaced (§6.3); integer 1-3600
+
+daemon:             # aloftd's threads and I/O (ARCHITECTURE.md)
+  estimator_rate_hz: 10.0   # estimator thread's fixed rate, the sensor's 10 Hz; Hz, > 0
+  executor_rate_hz: 20.0    # executor thread's fixed rate; Hz, > 0
+  planner_deadline_s: 0.5   # the anytime planner's budget per replanning; s, > 0, keep well under T_r
+  vehicle_stale_s: 0.5      # no vehicle state for this long: failsafe (hover); s, > 0
+  plan_stale_s: 5.0         # no new plan for this long (2.5 T_r): failsafe; s, > 0
+  hover_while_planning: true  # hover from snapshot to plan, as the paper's agent does
+  lcm_url: ""       # LCM provider URL; empty: LCM's default (LCM_DEFAULT_URL or its built-in)
+  channels:         # LCM channel names (ARCHITECTURE.md); non-empty printable ASCII, no spaces
+    mission: ALOFT_MISSION
+    vehicle_state: ALOFT_VEHICLE_STATE
+    detections: ALOFT_DETECTIONS
+    classification: ALOFT_CLASSIFICATION
+    command: ALOFT_COMMAND
+    belief: ALOFT_BELIEF
+    plan: ALOFT_PLAN
+    status: ALOFT_STATUS
+    score: ALOFT_SCORE

@@ -1,0 +1,141 @@
+// AloftConfig: every tunable of aloft's core and daemon in one plain value, with the YAML parser
+// for config/default.yaml and the `--set key=value` overrides (config/README.md is the reference).
+// Pure functions of their arguments (load_config_file reads the one file it is given); any thread
+// may call them. The caller owns every result; nothing here keeps state between calls.
+//
+// Errors: every problem is reported, one per ConfigError, as `FILE:LINE: key.path: reason` (the
+// format of world/scenario_loader.hpp); an override's problem as `--set KEY=VALUE: key.path: reason`.
+// A result with any error carries no config, so a half-read file is never flown.
+#pragma once
+
+#include "aloft/belief/particle_filter.hpp"
+#include "aloft/planning/parameters.hpp"
+#include "aloft/planning/problem.hpp"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace aloft {
+
+// MODEL.md §9: how deliberation time is charged in the bench's lock-step episodes.
+enum class SimulatedDynamicsMode {
+  off,      // deliberation is free (the paper's "SD = no")
+  counted,  // counted operations × unit costs (the paper's model, "SD = yes")
+  measured, // the CPU time the planner really took
+};
+
+struct SimulatedDynamics {
+  SimulatedDynamicsMode sd = SimulatedDynamicsMode::counted;  // Table 1: SD = yes, counted
+  // The counted model's unit costs (§7.1). Placeholders until the bench issue calibrates them
+  // against the measured model; what matters for Tables 2–3 is their ratio to T_r and c_t.
+  double utility_evaluation_cost_s = 1e-4;  // per point-utility evaluation
+  double simulation_step_cost_s = 1e-4;     // per forward-search simulation step
+  // false: the agent hovers while it deliberates (the paper); true: it keeps flying its plan.
+  bool plan_while_flying = false;
+};
+
+// The executor's knobs (MODEL.md §8). Kept here until lib/execution has its own options struct;
+// then this group maps onto it field by field.
+struct ExecutionSettings {
+  double arrival_tolerance_m = 0.5;  // a waypoint counts as reached within this distance
+  int camera_directions = 36;        // candidate camera headings, evenly spaced (§6.3)
+};
+
+// LCM channel names (ARCHITECTURE.md, LCM channels).
+struct ChannelNames {
+  std::string mission = "ALOFT_MISSION";
+  std::string vehicle_state = "ALOFT_VEHICLE_STATE";
+  std::string detections = "ALOFT_DETECTIONS";
+  std::string classification = "ALOFT_CLASSIFICATION";
+  std::string command = "ALOFT_COMMAND";
+  std::string belief = "ALOFT_BELIEF";
+  std::string plan = "ALOFT_PLAN";
+  std::string status = "ALOFT_STATUS";
+  std::string score = "ALOFT_SCORE";
+};
+
+// aloftd's threads and I/O (ARCHITECTURE.md, Threads of aloftd).
+struct DaemonSettings {
+  double estimator_rate_hz = 10.0;  // the sensor's rate (MODEL.md §3)
+  double executor_rate_hz = 20.0;
+  // The anytime planner's budget per replanning, from snapshot to plan; well inside T_r so the
+  // plan is fresh when it lands.
+  double planner_deadline_s = 0.5;
+  double vehicle_stale_s = 0.5;  // no vehicle state for this long: failsafe
+  double plan_stale_s = 5.0;     // no new plan for this long (2.5 × the default T_r): failsafe
+  bool hover_while_planning = true;  // hover from snapshot to plan, as the paper's agent does
+  std::string lcm_url;               // empty: LCM's default (LCM_DEFAULT_URL or its built-in)
+  ChannelNames channels;
+};
+
+struct AloftConfig {
+  PlannerParameters planner;
+  // Key planner.prune_rule. Lives here until PlannerParameters has a `PruneRule prune_rule`.
+  PruneRule prune_rule = PruneRule::shorter_detours;
+  FilterOptions filter;
+  SimulatedDynamics simulated_dynamics;
+  ExecutionSettings execution;
+  DaemonSettings daemon;
+};
+
+// Equal when every key has the same value (see list_config).
+bool operator==(const AloftConfig& a, const AloftConfig& b);
+
+struct ConfigError {
+  std::string file;      // the file name, or `--set KEY=VALUE` for an override
+  int line = 0;          // 1-based; 0 when there is none (a missing file, an override)
+  std::string key_path;  // e.g. "planner.n_obs"; empty for the whole file
+  std::string reason;
+
+  std::string to_string() const;  // FILE:LINE: key.path: reason (no LINE when 0, no key when empty)
+};
+
+struct ConfigResult {
+  std::optional<AloftConfig> config;  // set exactly when errors is empty
+  std::vector<ConfigError> errors;    // in file order
+};
+
+// Reads the file at `path`; every key is optional and a missing one keeps its default.
+ConfigResult load_config_file(const std::string& path);
+// Parses YAML text; `file_name` is used in error messages. Keys not given keep their values in
+// `base` (the defaults unless told otherwise).
+ConfigResult parse_config(const std::string& yaml_text, const std::string& file_name,
+                          const AloftConfig& base = AloftConfig{});
+
+// Applies `KEY=VALUE` overrides in order (a later one wins). KEY is a full path
+// ("planner.n_obs") or any unambiguous dotted tail of one ("n_obs", "channels.plan"). VALUE is
+// the text after the first '=', read as the key's type (strings verbatim, no quotes).
+ConfigResult apply_overrides(const AloftConfig& base, const std::vector<std::string>& overrides);
+
+// The range and type checks of the parser, for a config built in code. Errors carry key paths
+// but no file or line.
+std::vector<ConfigError> validate_config(const AloftConfig& config);
+
+struct ConfigEntry {
+  std::string key;    // full path, e.g. "simulated_dynamics.sd"
+  std::string value;  // canonical text: shortest round-trip numbers, enum names, raw strings
+};
+// Every key with its value, in the order of config/default.yaml (stable: the bench's CSV columns).
+std::vector<ConfigEntry> list_config(const AloftConfig& config);
+
+struct ConfigKeyInfo {
+  std::string key;         // full path
+  std::string type;        // "integer", "number", "boolean", "string" or "off | counted | ..."
+  std::string constraint;  // e.g. ">= 1", "> 0 and <= 1"; empty when any value of the type goes
+};
+// Every key's type and constraint, in list_config's order (for --help and the README's check).
+std::vector<ConfigKeyInfo> config_keys();
+
+// YAML that parse_config reads back to exactly `config` (all keys, grouped, no comments).
+std::string config_to_yaml(const AloftConfig& config);
+
+// Resolves a key as overrides do: `name` matches a candidate equal to it or ending in "." + name.
+// Returns the one match; otherwise nothing, with `reason` saying why (unknown, with a suggestion
+// within two edits; ambiguous, with the matches). Exposed for drivers' own keys and for tests.
+std::optional<std::string> resolve_config_key(std::string_view name,
+                                              const std::vector<std::string>& candidates,
+                                              std::string& reason);
+
+}  // namespace aloft
