@@ -69,6 +69,15 @@ TEST(ConfigDefaults, DefaultFileSetsEveryKeyExplicitly) {
   }
 }
 
+TEST(ConfigDefaults, ReadmeHasARowForEveryKey) {
+  // A row starts "| `key` |", the key without its group (channels keep "channels.").
+  const std::string text = read_text(std::string(ALOFT_SOURCE_DIR) + "/config/README.md");
+  for (const ConfigKeyInfo& key : config_keys()) {
+    const std::string row = "| `" + key.key.substr(key.key.find('.') + 1) + "` |";
+    EXPECT_NE(text.find(row), std::string::npos) << key.key;
+  }
+}
+
 TEST(ConfigDefaults, TableOneValues) {
   const AloftConfig config;
   EXPECT_EQ(config.planner.n_pg, 7);
@@ -212,6 +221,15 @@ TEST(ConfigErrors, AllErrorsReportedInLineOrder) {
                 "all.yaml:6: filter.regularize: unknown key 'regularize' (did you mean 'regularise'?)",
                 "all.yaml:9: daemon.channels.bogus: unknown key 'bogus'; known here: mission, "
                 "vehicle_state, detections, classification, command, belief, plan, status, score"}));
+}
+
+TEST(ConfigErrors, FileErrorsNameTheFile) {
+  const std::string path = std::string(ALOFT_TEST_DATA_DIR) + "/config/two_mistakes.yaml";
+  const ConfigResult result = load_config_file(path);
+  EXPECT_EQ(messages(result),
+            (std::vector<std::string>{
+                path + ":3: planner.n_obs: must be 1 to 10000, got 0",
+                path + ":5: simulated_dynamics.sd: expected one of off | counted | measured, got 'yes'"}));
 }
 
 TEST(ConfigErrors, MissingFileAndDirectory) {
