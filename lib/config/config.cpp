@@ -646,7 +646,7 @@ bool operator==(const AloftConfig& a, const AloftConfig& b) {
 std::string ConfigError::to_string() const {
   std::string out = file;
   if (line > 0) out += ":" + std::to_string(line);
-  out += ": ";
+  if (!out.empty()) out += ": ";
   if (!key_path.empty()) out += key_path + ": ";
   return out + reason;
 }

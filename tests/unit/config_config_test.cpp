@@ -339,7 +339,7 @@ TEST(ConfigValidate, CatchesValuesSetInCode) {
   config.daemon.channels.belief = "";
   const auto errors = validate_config(config);
   ASSERT_EQ(errors.size(), 3u);
-  EXPECT_EQ(errors[0].to_string(), ": planner.depth: must be 1 to 20, got 0");
+  EXPECT_EQ(errors[0].to_string(), "planner.depth: must be 1 to 20, got 0");
   EXPECT_EQ(errors[1].key_path, "filter.resample_fraction");
   EXPECT_EQ(errors[1].reason, "must be finite, got .nan");
   EXPECT_EQ(errors[2].key_path, "daemon.channels.belief");

@@ -89,7 +89,8 @@ struct ConfigError {
   std::string key_path;  // e.g. "planner.n_obs"; empty for the whole file
   std::string reason;
 
-  std::string to_string() const;  // FILE:LINE: key.path: reason (no LINE when 0, no key when empty)
+  // FILE:LINE: key.path: reason, each part left out when it is empty (LINE when 0).
+  std::string to_string() const;
 };
 
 struct ConfigResult {
