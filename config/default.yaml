@@ -34,8 +34,9 @@ simulated_dynamics: # how deliberation time is charged in the bench (MODEL.md §
   plan_while_flying: false  # false: hover while deliberating (the paper); true: keep flying the plan
 
 execution:          # the executor (MODEL.md §8)
-  arrival_tolerance_m: 0.5  # a waypoint is reached within this distance; m, > 0
+  arrival_tolerance_m: 1.0  # a waypoint is passed, a flight complete, within this distance; m, > 0
   camera_directions: 36     # candidate camera headings, evenly spaced (§6.3); integer 1-3600
+  continue_sequence: false  # true: go on with the plan's next action while a replan is asked for
 
 daemon:             # aloftd's threads and I/O (ARCHITECTURE.md)
   estimator_rate_hz: 10.0   # estimator thread's fixed rate, the sensor's 10 Hz; Hz, > 0

@@ -288,7 +288,7 @@ std::vector<KeySpec> build_key_table() {
   keys.push_back(real_key("planner.diversity_penalty", ALOFT_FIELD(planner.diversity_penalty), at_least(0)));
   keys.push_back(real_key("planner.diversity_radius_m", ALOFT_FIELD(planner.diversity_radius_m), above(0)));
   keys.push_back(real_key("planner.prune_alpha", ALOFT_FIELD(planner.prune_alpha), at_least(0)));
-  keys.push_back(choice_key<PruneRule>("planner.prune_rule", ALOFT_FIELD(prune_rule),
+  keys.push_back(choice_key<PruneRule>("planner.prune_rule", ALOFT_FIELD(planner.prune_rule),
                                        {{PruneRule::shorter_detours, "shorter_detours"},
                                         {PruneRule::literal, "literal"}}));
   keys.push_back(real_key("planner.safety_margin_m", ALOFT_FIELD(planner.safety_margin_m), at_least(0)));
@@ -314,6 +314,7 @@ std::vector<KeySpec> build_key_table() {
   // execution (MODEL.md §8).
   keys.push_back(real_key("execution.arrival_tolerance_m", ALOFT_FIELD(execution.arrival_tolerance_m), above(0)));
   keys.push_back(integer_key("execution.camera_directions", ALOFT_FIELD(execution.camera_directions), 1, 3600));
+  keys.push_back(bool_key("execution.continue_sequence", ALOFT_FIELD(execution.continue_sequence)));
   // daemon (ARCHITECTURE.md).
   keys.push_back(real_key("daemon.estimator_rate_hz", ALOFT_FIELD(daemon.estimator_rate_hz), above(0)));
   keys.push_back(real_key("daemon.executor_rate_hz", ALOFT_FIELD(daemon.executor_rate_hz), above(0)));

@@ -95,7 +95,7 @@ TEST(ConfigDefaults, StructsHaveNoFieldsTheTableMisses) {
   // lib/config/config.cpp's table, a line in config/default.yaml and a row in config/README.md.
   EXPECT_EQ(sizeof(PlannerParameters), 96u) << "PlannerParameters changed: give the new field a key";
   EXPECT_EQ(sizeof(FilterOptions), 24u) << "FilterOptions changed: give the new field a key";
-  EXPECT_EQ(config_keys().size(), 40u);
+  EXPECT_EQ(config_keys().size(), 41u);
 }
 
 TEST(ConfigParse, EmptyAndCommentOnlyFilesGiveTheDefaults) {
@@ -114,7 +114,7 @@ TEST(ConfigParse, GivenKeysChangeOnlyThemselves) {
   ASSERT_TRUE(result.config.has_value()) << ::testing::PrintToString(messages(result));
   const AloftConfig& c = *result.config;
   EXPECT_EQ(c.planner.n_obs, 3);
-  EXPECT_EQ(c.prune_rule, PruneRule::literal);
+  EXPECT_EQ(c.planner.prune_rule, PruneRule::literal);
   EXPECT_EQ(c.simulated_dynamics.sd, SimulatedDynamicsMode::measured);
   EXPECT_EQ(c.daemon.lcm_url, "udpm://239.255.76.67:7700?ttl=0");
   EXPECT_EQ(c.daemon.channels.plan, "MY_PLAN");
@@ -255,7 +255,7 @@ TEST(ConfigOverrides, ShortAndLongKeys) {
   EXPECT_EQ(c.daemon.lcm_url, "udpm://239.255.76.67:7701?ttl=0");  // '=' after the first is kept
   EXPECT_FALSE(c.filter.regularise);
   EXPECT_EQ(c.simulated_dynamics.utility_evaluation_cost_s, 2.5e-5);
-  EXPECT_EQ(c.prune_rule, PruneRule::literal);
+  EXPECT_EQ(c.planner.prune_rule, PruneRule::literal);
   EXPECT_EQ(c.planner.n_pg, 7);
 }
 
@@ -351,7 +351,7 @@ TEST(ConfigRoundTrip, ToYamlParsesBackToTheSameConfig) {
   config.planner.n_pg = 13;
   config.planner.replan_period_s = 0.1 + 0.2;  // not a short decimal
   config.planner.diversity_penalty = 1e-300;
-  config.prune_rule = PruneRule::literal;
+  config.planner.prune_rule = PruneRule::literal;
   config.filter.particles = 1000000;
   config.filter.regularise = false;
   config.simulated_dynamics.sd = SimulatedDynamicsMode::off;
@@ -375,7 +375,7 @@ TEST(ConfigRoundTrip, EveryKeyRoundTripsAChangedValue) {
   const std::vector<std::pair<std::string, std::string>> changes = {
       {"n_pg", "9"}, {"hill_climb_restarts", "3"}, {"diversity_radius_m", "12.5"},
       {"prune_alpha", "1.25"}, {"safety_margin_m", "0"}, {"classify_duration_s", "0.5"},
-      {"max_prior_redraws", "4"}, {"plan_while_flying", "true"}, {"arrival_tolerance_m", "0.25"},
+      {"max_prior_redraws", "4"}, {"plan_while_flying", "true"}, {"arrival_tolerance_m", "0.25"}, {"continue_sequence", "true"},
       {"estimator_rate_hz", "5"}, {"executor_rate_hz", "50"}, {"planner_deadline_s", "0.2"},
       {"vehicle_stale_s", "1"}, {"plan_stale_s", "9"}, {"hover_while_planning", "false"},
       {"mission", "M"}, {"vehicle_state", "V"}, {"detections", "D"}, {"classification", "C"},

@@ -36,11 +36,14 @@ struct SimulatedDynamics {
   bool plan_while_flying = false;
 };
 
-// The executor's knobs (MODEL.md §8). Kept here until lib/execution has its own options struct;
-// then this group maps onto it field by field.
+// The executor's knobs (MODEL.md §8), mapped onto ExecutorOptions (execution/executor.hpp) by
+// `executor_options`; T_r and the classify duration come from the planner group.
 struct ExecutionSettings {
-  double arrival_tolerance_m = 0.5;  // a waypoint counts as reached within this distance
-  int camera_directions = 36;        // candidate camera headings, evenly spaced (§6.3)
+  // A waypoint is passed, and a fly action complete, within this distance: a real vehicle needs
+  // slack, and a 1 m corner cut stays inside the planner's 2 m safety margin.
+  double arrival_tolerance_m = 1.0;
+  int camera_directions = 36;      // candidate camera headings, evenly spaced (§6.3)
+  bool continue_sequence = false;  // go on with the plan's next action while a replan is asked for
 };
 
 // LCM channel names (ARCHITECTURE.md, LCM channels).
@@ -72,8 +75,6 @@ struct DaemonSettings {
 
 struct AloftConfig {
   PlannerParameters planner;
-  // Key planner.prune_rule. Lives here until PlannerParameters has a `PruneRule prune_rule`.
-  PruneRule prune_rule = PruneRule::shorter_detours;
   FilterOptions filter;
   SimulatedDynamics simulated_dynamics;
   ExecutionSettings execution;
