@@ -765,4 +765,12 @@ std::string config_to_yaml(const AloftConfig& config) {
   return out;
 }
 
+ExecutorOptions executor_options(const AloftConfig& config) {
+  ExecutorOptions options = ExecutorOptions::from(config.planner);
+  options.arrival_tolerance_m = config.execution.arrival_tolerance_m;
+  options.camera_candidates = config.execution.camera_directions;
+  options.continue_sequence = config.execution.continue_sequence;
+  return options;
+}
+
 }  // namespace aloft

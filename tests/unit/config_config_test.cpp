@@ -429,5 +429,24 @@ TEST(ConfigRobustness, MutantsOfTheDefaultFileNeverThrow) {
   EXPECT_LT(parsed, 2900);
 }
 
+TEST(ConfigExecutor, ExecutorOptionsComeFromTheExecutionAndPlannerGroups) {
+  const ConfigResult result =
+      apply_overrides(AloftConfig{}, {"replan_period_s=3.5", "classify_duration_s=2",
+                                      "arrival_tolerance_m=0.25", "camera_directions=72",
+                                      "continue_sequence=true"});
+  ASSERT_TRUE(result.config);
+  const ExecutorOptions options = executor_options(*result.config);
+  EXPECT_EQ(options.replan_period_s, 3.5);
+  EXPECT_EQ(options.classify_duration_s, 2.0);
+  EXPECT_EQ(options.arrival_tolerance_m, 0.25);
+  EXPECT_EQ(options.camera_candidates, 72);
+  EXPECT_TRUE(options.continue_sequence);
+  // The defaults agree with the executor's own.
+  const ExecutorOptions defaults = executor_options(AloftConfig{});
+  EXPECT_EQ(defaults.arrival_tolerance_m, ExecutorOptions{}.arrival_tolerance_m);
+  EXPECT_EQ(defaults.camera_candidates, ExecutorOptions{}.camera_candidates);
+  EXPECT_EQ(defaults.continue_sequence, ExecutorOptions{}.continue_sequence);
+}
+
 }  // namespace
 }  // namespace aloft

@@ -9,8 +9,8 @@
 #pragma once
 
 #include "aloft/belief/particle_filter.hpp"
+#include "aloft/execution/executor.hpp"
 #include "aloft/planning/parameters.hpp"
-#include "aloft/planning/problem.hpp"
 
 #include <optional>
 #include <string>
@@ -132,6 +132,10 @@ std::vector<ConfigKeyInfo> config_keys();
 
 // YAML that parse_config reads back to exactly `config` (all keys, grouped, no comments).
 std::string config_to_yaml(const AloftConfig& config);
+
+// The executor's options of a configuration: the execution group, with T_r and the classify
+// duration from the planner group.
+ExecutorOptions executor_options(const AloftConfig& config);
 
 // Resolves a key as overrides do: `name` matches a candidate equal to it or ending in "." + name.
 // Returns the one match; otherwise nothing, with `reason` saying why (unknown, with a suggestion
