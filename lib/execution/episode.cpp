@@ -1,0 +1,290 @@
+#include "aloft/execution/episode.hpp"
+
+#include "aloft/belief/estimator.hpp"
+#include "aloft/core/random.hpp"
+#include "aloft/execution/executor.hpp"
+#include "aloft/planning/mission_progress.hpp"
+#include "aloft/planning/planner.hpp"
+#include "aloft/planning/planning_context.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace aloft {
+namespace {
+
+// Streams split from the episode seed (header: Randomness and determinism).
+constexpr std::uint64_t kEstimatorStream = 1;
+constexpr std::uint64_t kPlannerStream = 2;
+// A deliberation of exactly k steps, up to rounding in the unit costs' products, is k steps.
+constexpr double kStepRounding = 1e-9;
+// The greedy goal lies this much further inside its finish area than the executor's arrival
+// tolerance, so wherever the executor declares arrival the vehicle is inside the area.
+constexpr double kGoalMargin_m = 1.0;
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("run_episode: " + what);
+}
+
+void check_options(const EpisodeOptions& options, const Clock* cpu_clock) {
+  require(
+      std::isfinite(options.dynamics.utility_evaluation_cost_s) &&
+          options.dynamics.utility_evaluation_cost_s >= 0.0,
+      "utility_evaluation_cost_s = " + std::to_string(options.dynamics.utility_evaluation_cost_s) +
+          "; it must be non-negative and finite");
+  require(std::isfinite(options.dynamics.simulation_step_cost_s) &&
+              options.dynamics.simulation_step_cost_s >= 0.0,
+          "simulation_step_cost_s = " + std::to_string(options.dynamics.simulation_step_cost_s) +
+              "; it must be non-negative and finite");
+  require(options.planning_budget_s > 0.0 && !std::isnan(options.planning_budget_s),
+          "planning_budget_s = " + std::to_string(options.planning_budget_s) +
+              "; it must be positive (infinite: no deadline)");
+  require(options.dynamics.sd != SimulatedDynamicsMode::measured || cpu_clock != nullptr,
+          "the measured deliberation model needs a cpu_clock (nullptr given)");
+}
+
+// Whole executor steps a deliberation of `seconds` occupies: rounded up, 0 only for 0.
+long charged_steps(double seconds) {
+  if (!(seconds > 0.0)) return 0;
+  return std::max(1L, static_cast<long>(std::ceil(seconds / kEpisodeStep_s - kStepRounding)));
+}
+
+// The oracle's belief: one weight-1 particle per agent holding its true state (header).
+std::shared_ptr<const BeliefSnapshot> truth_snapshot(const Simulator& sim) {
+  auto snapshot = std::make_shared<BeliefSnapshot>();
+  snapshot->time_s = sim.time_s();
+  const Mission& mission = sim.mission();
+  snapshot->agents.reserve(mission.agents.size());
+  for (std::size_t i = 0; i < mission.agents.size(); ++i) {
+    const AgentSpec& spec = mission.agents[i];
+    AgentBelief agent;
+    agent.id = spec.id;
+    agent.kind = spec.kind;
+    ParticleSet& set = agent.particles;
+    set.motion = spec.motion;
+    set.resize(1);
+    const Vec2 position = sim.agent_position(i);
+    const Vec2 velocity = sim.agent_velocity(i);
+    if (spec.motion == MotionKind::free) {
+      set.x[0] = position.x();
+      set.y[0] = position.y();
+      set.vx[0] = velocity.x();
+      set.vy[0] = velocity.y();
+    } else {
+      const RoadNetwork& roads = mission.roads;
+      const RoadNetwork::Projection on_road = roads.project(position);
+      const RoadLink& link = roads.link(on_road.link);
+      const Vec2 along = roads.node_position(link.to) - roads.node_position(link.from);
+      set.link[0] = on_road.link;
+      set.distance_m[0] = on_road.distance_m;
+      set.speed_mps[0] = velocity.norm();
+      set.direction[0] = velocity.dot(along) < 0.0 ? std::int8_t{-1} : std::int8_t{1};
+      set.refresh_road_positions(roads);
+    }
+    set.weight[0] = 1.0;
+    agent.moments = position_moments(set);
+    agent.effective_sample_size = 1.0;
+    snapshot->agents.push_back(std::move(agent));
+  }
+  return snapshot;
+}
+
+// The point of `area` nearest p, `inset_m` inside (the middle along a thinner axis).
+Vec2 goal_in(const Box& area, const Vec2& p, double inset_m) {
+  const Vec2 size = area.size();
+  const double inset_x = std::min(inset_m, 0.5 * size.x());
+  const double inset_y = std::min(inset_m, 0.5 * size.y());
+  const Box inner{{area.min.x() + inset_x, area.min.y() + inset_y},
+                  {area.max.x() - inset_x, area.max.y() - inset_y}};
+  return inner.clamp(p);
+}
+
+// The greedy policy's plan (header, PlannerKind::greedy).
+Plan greedy_plan(const PlanningContext& context, const Vec2& vehicle, double time_s,
+                 double arrival_tolerance_m) {
+  const Mission& mission = context.mission();
+  Plan plan;
+  plan.problem.nodes = {vehicle};
+  plan.problem.edges_from = {{}};
+  for (const FinishArea& area : mission.finish_areas) {
+    if (area.area.contains(vehicle)) {
+      plan.has_action = true;
+      plan.action = {ActionKind::finish, -1, -1};
+      plan.sequence = {plan.action};
+      plan.figures.expected_value = area.reward;
+      return plan;
+    }
+  }
+  const double time_left_s = mission.duration_s - time_s;
+  std::optional<Path> best_path;
+  double best_value = -std::numeric_limits<double>::infinity();
+  for (const FinishArea& area : mission.finish_areas) {
+    std::optional<Path> path = context.path_planner().plan(
+        vehicle, goal_in(area.area, vehicle, arrival_tolerance_m + kGoalMargin_m));
+    if (!path) continue;
+    const double flight_s = path->length_m / mission.vehicle.speed_mps;
+    if (flight_s > time_left_s) continue;
+    const double value = area.reward - mission.time_cost_per_s * flight_s;
+    if (value > best_value) {
+      best_value = value;
+      best_path = std::move(path);
+    }
+  }
+  if (!best_path) return plan;
+  plan.problem.nodes.push_back(best_path->waypoints.back());
+  plan.problem.edges.push_back({0, 1, std::move(*best_path)});
+  plan.problem.edges_from = {{0}, {}};
+  plan.problem.planned_paths = 1;
+  plan.has_action = true;
+  plan.action = {ActionKind::fly, 0, -1};
+  plan.sequence = {plan.action};
+  plan.figures.expected_value = best_value;
+  return plan;
+}
+
+MissionProgress progress_of(const Simulator& sim) {
+  MissionProgress progress;
+  progress.classified.resize(sim.agent_count());
+  for (std::size_t i = 0; i < sim.agent_count(); ++i) progress.classified[i] = sim.classified(i);
+  progress.finished = sim.episode_end() == EpisodeEnd::finished;
+  return progress;
+}
+
+struct PendingPlan {
+  std::shared_ptr<const Plan> plan;
+  long effect_step = 0;
+  std::size_t record = 0;  // index into EpisodeResult::plans
+};
+
+}  // namespace
+
+EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& options,
+                          std::uint64_t seed, const Clock* cpu_clock) {
+  check_options(options, cpu_clock);
+  Simulator sim(scenario);
+  const Mission& mission = sim.mission();
+  Rng root(seed);
+  Rng estimator_rng = root.split(kEstimatorStream);
+  Rng planner_rng = root.split(kPlannerStream);
+  Estimator estimator(mission, estimator_rng);
+  const PlanningContext context(mission, options.parameters);
+  ExecutorOptions executor_options = options.executor;
+  executor_options.replan_period_s = options.parameters.replan_period_s;
+  executor_options.classify_duration_s = options.parameters.classify_duration_s;
+  Executor executor(mission, executor_options);
+
+  EpisodeResult result;
+  std::shared_ptr<const BeliefSnapshot> belief = estimator.snapshot();
+  double last_frame_s = 0.0;
+  std::optional<PendingPlan> pending;
+  const bool oracle = options.planner == PlannerKind::oracle;
+
+  for (long step = 0; !sim.ended(); ++step) {
+    const double time_s = sim.time_s();
+    const Vec2 vehicle = sim.vehicle_position();
+    const MissionProgress progress = progress_of(sim);
+    if (pending && step >= pending->effect_step) {
+      executor.set_plan(pending->plan, time_s);
+      EpisodePlanRecord& record = result.plans[pending->record];
+      record.took_effect = true;
+      record.position_at_effect = vehicle;
+      ++result.plans_applied;
+      pending.reset();
+    }
+    const std::shared_ptr<const BeliefSnapshot> seen = oracle ? truth_snapshot(sim) : belief;
+    ExecutorOutput out = executor.tick(time_s, vehicle, *seen, progress);
+
+    if (!pending && out.status.needs_replan) {
+      const double start_s = cpu_clock != nullptr ? cpu_clock->now_s() : 0.0;
+      Plan plan;
+      if (options.planner == PlannerKind::greedy) {
+        plan = greedy_plan(context, vehicle, time_s, options.executor.arrival_tolerance_m);
+      } else {
+        const Deadline deadline = options.dynamics.sd == SimulatedDynamicsMode::measured &&
+                                          std::isfinite(options.planning_budget_s)
+                                      ? Deadline::after(*cpu_clock, options.planning_budget_s)
+                                      : Deadline::never();
+        plan = replan(context, options.parameters, *seen, vehicle, time_s, progress, deadline,
+                      planner_rng);
+      }
+      const double end_s = cpu_clock != nullptr ? cpu_clock->now_s() : 0.0;
+
+      EpisodePlanRecord record;
+      record.requested_s = time_s;
+      record.position_at_request = vehicle;
+      record.figures = plan.figures;
+      record.has_action = plan.has_action;
+      record.action = plan.action;
+      switch (options.dynamics.sd) {
+        case SimulatedDynamicsMode::off:
+          record.deliberation_s = 0.0;
+          break;
+        case SimulatedDynamicsMode::counted:
+          record.deliberation_s = static_cast<double>(plan.figures.utility_evaluations) *
+                                      options.dynamics.utility_evaluation_cost_s +
+                                  static_cast<double>(plan.figures.simulation_steps) *
+                                      options.dynamics.simulation_step_cost_s;
+          break;
+        case SimulatedDynamicsMode::measured:
+          record.deliberation_s = end_s - start_s;
+          break;
+      }
+      const long steps = charged_steps(record.deliberation_s);
+      record.charged_s = static_cast<double>(steps) * kEpisodeStep_s;
+      record.effect_s = time_s + record.charged_s;
+
+      auto shared = std::make_shared<const Plan>(std::move(plan));
+      result.plans.push_back(record);
+      if (steps == 0) {
+        executor.set_plan(std::move(shared), time_s);
+        result.plans.back().took_effect = true;
+        result.plans.back().position_at_effect = vehicle;
+        ++result.plans_applied;
+      } else {
+        pending = PendingPlan{std::move(shared), step + steps, result.plans.size() - 1};
+        // No plan: the executor hovers with its greedy camera until the plan takes effect.
+        if (!options.dynamics.plan_while_flying) executor.set_plan(nullptr, time_s);
+      }
+      out = executor.tick(time_s, vehicle, *seen, progress);
+    }
+
+    const StepResult stepped = sim.step(kEpisodeStep_s, out.command);
+    if (!stepped.frames.empty()) {
+      for (const SensorFrame& frame : stepped.frames) {
+        estimator.tick(frame.time_s - last_frame_s, frame.camera, frame.detections, estimator_rng);
+        last_frame_s = frame.time_s;
+      }
+      belief = estimator.snapshot();
+    }
+  }
+
+  result.score = sim.score();
+  result.value = result.score.value();
+  result.end = sim.episode_end();
+  result.finished = result.end == EpisodeEnd::finished;
+  result.classified = sim.classified_count();
+  result.sim_time_s = sim.time_s();
+  result.refused_commands = sim.refused_commands();
+  result.plans_made = static_cast<int>(result.plans.size());
+  double charged_sum_s = 0.0;
+  double depth_sum = 0.0;
+  for (const EpisodePlanRecord& record : result.plans) {
+    charged_sum_s += record.charged_s;
+    result.max_deliberation_s = std::max(result.max_deliberation_s, record.charged_s);
+    depth_sum += record.figures.depth_reached;
+    result.utility_evaluations += record.figures.utility_evaluations;
+    result.simulation_steps += record.figures.simulation_steps;
+  }
+  if (!result.plans.empty()) {
+    const auto n = static_cast<double>(result.plans.size());
+    result.mean_deliberation_s = charged_sum_s / n;
+    result.mean_depth_reached = depth_sum / n;
+  }
+  return result;
+}
+
+}  // namespace aloft

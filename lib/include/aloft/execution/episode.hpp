@@ -1,0 +1,135 @@
+// Lock-step episodes: the truth Simulator, the Estimator, the planner and the Executor of one
+// mission run together in one thread, faster than real time — what aloft-bench measures
+// (ARCHITECTURE.md, "aloft-bench"). `run_episode` owns everything it builds and returns only
+// plain figures; it keeps no state between calls, so any number of threads may run episodes side
+// by side, each with its own arguments. The optional CPU clock is read by the calling thread only.
+//
+// One executor step is kStep_s = 0.05 s (20 Hz); per step, in this order:
+//   1. a plan whose deliberation has ended takes effect (Executor::set_plan at this step's time);
+//   2. the executor ticks (sim time, true vehicle position — the pose is known exactly —, the
+//      latest belief, the progress the simulator has reported);
+//   3. when the executor says needs_replan and no deliberation is under way, the planner runs on
+//      the belief of this moment (see PlannerKind); its deliberation time is charged by the
+//      DeliberationModel (MODEL.md §9), and the executor ticks again at the same time so the
+//      step's command already reflects the plan (off) or the hover (charged, not flying);
+//   4. Simulator::step(kStep_s, command); every sensor frame it returns is fed to the estimator
+//      (dt = the frame's time − the previous frame's; the first frame's from time 0).
+// Progress (classified targets, finished) is what the simulator reports: the daemon hears of a
+// classification on ALOFT_CLASSIFICATION, so the planner and executor may know it exactly.
+//
+// Charged deliberation (counted, measured): from the request at time t the agent hovers (the
+// executor is given no plan, so it commands hover with its greedy camera), or with
+// plan_while_flying keeps following its previous plan, while the world, the simulator and the
+// estimator move on; the plan — made from the belief at t — takes effect at t + the charged time.
+// The charged time is the deliberation time rounded UP to whole executor steps (a plan can only
+// take effect at a step), so any non-zero deliberation costs at least one step; zero costs nothing.
+// "As charged" figures below are these rounded times. A deliberation still running when the
+// episode ends is counted in plans_made but never takes effect.
+//
+// Randomness and determinism: the Simulator draws only from engines derived from
+// scenario.seed (the world's noise: agents' motion, sensing, classification), so the truth's agent
+// trajectories are the same for every episode seed and every policy — policies compare on common
+// truth. The episode seed drives the agent's side: Rng(seed).split(1) for the estimator
+// (initialisation and ticks), .split(2) for the planner. Under off and counted one
+// (scenario, options, seed) gives the same EpisodeResult bit for bit; measured depends on the
+// clock.
+#pragma once
+
+#include "aloft/config/config.hpp"
+#include "aloft/execution/executor.hpp"
+#include "aloft/planning/deadline.hpp"
+#include "aloft/planning/parameters.hpp"
+#include "aloft/planning/plan.hpp"
+#include "aloft/sim/simulator.hpp"
+#include "aloft/world/scenario.hpp"
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace aloft {
+
+enum class PlannerKind {
+  // The real planner (`replan`) on the estimator's belief.
+  aloft,
+  // The same planner fed the truth as its belief: each agent's particle set is ONE particle with
+  // weight 1 holding its true state (the planner's subsamples then are N copies of it). Free
+  // agents: position and velocity. Road agents: the simulator exposes position and velocity, so
+  // the state is the nearest point of the roads (RoadNetwork::project: at a node, one of its
+  // links), speed |v|, direction the sign of v along the link (+1 at rest). The executor points
+  // the camera by this true snapshot too; the estimator still runs (its figures are unused).
+  oracle,
+  // No belief in planning: fly to the finish area with the best R_fa − c_t · (path length / v),
+  // among those with a planned path (PathPlanner, the planner's safety margin) short enough to
+  // fly before the episode's end, then finish. The goal is the area's point nearest the vehicle,
+  // moved executor.arrival_tolerance_m + 1 m inwards on each axis (to the middle when the area is
+  // thinner),
+  // so the executor's arrival, declared within the tolerance, is always inside the area. A plan is
+  // fly(edge 0) on
+  // a two-node problem, or finish when the vehicle is already in an area; none reachable: no
+  // action (hover). Zero counted operations; the executor's camera uses the estimator's belief.
+  greedy,
+};
+
+// The bench fills it from an AloftConfig: parameters = config.planner, dynamics =
+// config.simulated_dynamics, executor = executor_options(config).
+struct EpisodeOptions {
+  PlannerParameters parameters;  // Table 1 by default
+  PlannerKind planner = PlannerKind::aloft;
+  // MODEL.md §9: dynamics.sd is off (the plan applies at the step it was requested), counted
+  // (utility_evaluations × utility_evaluation_cost_s + simulation_steps × simulation_step_cost_s;
+  // unit costs ≥ 0 and finite) or measured (the planner's CPU time by cpu_clock);
+  // plan_while_flying: keep flying the previous plan while deliberating instead of hovering.
+  SimulatedDynamics dynamics;
+  // The executor's knobs; its replan_period_s and classify_duration_s are always replaced by
+  // `parameters`' (one T_r for the planner's horizon and the executor's clock).
+  ExecutorOptions executor;
+  // measured only: the search's budget on cpu_clock (Deadline::after). Infinite: Deadline::never,
+  // i.e. one search at the requested depth as under off and counted.
+  double planning_budget_s = std::numeric_limits<double>::infinity();
+};
+
+// One replan, for tests and the bench's traces.
+struct EpisodePlanRecord {
+  double requested_s = 0.0;     // sim time of the request (the belief's moment)
+  double effect_s = 0.0;        // requested_s + charged_s (never reached if past the episode's end)
+  double deliberation_s = 0.0;  // by the model, before rounding
+  double charged_s = 0.0;       // rounded up to whole executor steps
+  bool took_effect = false;
+  Vec2 position_at_request{0.0, 0.0};
+  Vec2 position_at_effect{0.0, 0.0};  // meaningful only when took_effect
+  PlanFigures figures;
+  bool has_action = false;
+  PlanAction action;
+};
+
+struct EpisodeResult {
+  Score score;  // the simulator's, term by term
+  double value = 0.0;
+  EpisodeEnd end = EpisodeEnd::running;
+  bool finished = false;  // reached a finish area with `finish`
+  int classified = 0;
+  double sim_time_s = 0.0;
+  int plans_made = 0;     // planner calls
+  int plans_applied = 0;  // that took effect
+  // Over plans_made, as charged (s); 0 with no plans.
+  double mean_deliberation_s = 0.0;
+  double max_deliberation_s = 0.0;
+  double mean_depth_reached = 0.0;
+  std::uint64_t utility_evaluations = 0;  // summed over plans_made
+  std::uint64_t simulation_steps = 0;
+  int refused_commands = 0;
+  std::vector<EpisodePlanRecord> plans;
+};
+
+// The executor's period in lock-step.
+inline constexpr double kEpisodeStep_s = 0.05;
+
+// Runs one episode to its end (finish or duration). Throws std::invalid_argument, naming what,
+// for negative or non-finite unit costs, a non-positive planning budget, measured without a
+// cpu_clock, and whatever the Simulator, Estimator, PlanningContext, Executor or planner refuse
+// (an invalid scenario, bad parameters).
+EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& options,
+                          std::uint64_t seed, const Clock* cpu_clock = nullptr);
+
+}  // namespace aloft
