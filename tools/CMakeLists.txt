@@ -1,4 +1,5 @@
 add_subdirectory(sim)
+add_subdirectory(bench)
 if(ALOFT_BUILD_BENCHMARKS)
   add_subdirectory(microbench)
 endif()

@@ -1,0 +1,50 @@
+# aloft-bench: lock-step episodes over random worlds or scenarios, a grid of configurations,
+# in parallel; CSV per episode, Markdown and JSON summaries (main.cpp --help).
+add_executable(aloft-bench main.cpp runner.cpp summary.cpp csv_table.cpp)
+target_link_libraries(aloft-bench PRIVATE aloft aloft_options CLI11::CLI11 Threads::Threads)
+set_target_properties(aloft-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/bench)
+
+# ctests: tiny runs (4 worlds of 20 s, about 0.1 s each), label `tool`.
+set(bench_check ${CMAKE_CURRENT_SOURCE_DIR}/bench_check.cmake)
+set(bench_work ${CMAKE_CURRENT_BINARY_DIR}/test-output)
+set(bench_tiny --worlds 4 --seed0 3 --duration 20 -q)
+
+add_test(NAME aloft_bench_help COMMAND aloft-bench --help)
+set_tests_properties(aloft_bench_help PROPERTIES PASS_REGULAR_EXPRESSION "--worlds N.*--merge CSV")
+
+add_test(NAME aloft_bench_outputs
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-bench> -DMODE=outputs
+          -DWORK=${bench_work}/outputs "-DARGS=${bench_tiny};--sweep;n_obs=2,8"
+          -DEXPECTED_ROWS=8 -DEXPECTED_WORLDS=4 -P ${bench_check})
+add_test(NAME aloft_bench_jobs_identical
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-bench> -DMODE=jobs
+          -DWORK=${bench_work}/jobs "-DARGS=${bench_tiny};--sweep;depth=1,2" -P ${bench_check})
+add_test(NAME aloft_bench_shards_merge
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-bench> -DMODE=shards
+          -DWORK=${bench_work}/shards "-DARGS=${bench_tiny};--sweep;planner=aloft,greedy"
+          -P ${bench_check})
+
+# Bad input: a clear message and exit 2.
+function(aloft_bench_expect name args regex)
+  add_test(NAME aloft_bench_${name}
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-bench> -DMODE=expect
+            -DWORK=${bench_work}/${name} "-DARGS=${args}" -DEXPECTED_EXIT=2
+            "-DEXPECTED_STDERR=${regex}" -P ${bench_check})
+  set_tests_properties(aloft_bench_${name} PROPERTIES LABELS tool)
+endfunction()
+aloft_bench_expect(bad_set "--worlds;1;--set;n_ob=2"
+  "--set n_ob=2: unknown key 'n_ob' \\(did you mean 'n_obs'\\?\\)")
+aloft_bench_expect(bad_value "--worlds;1;--set;depth=zero" "--set depth=zero: planner\\.depth")
+aloft_bench_expect(bad_sweep "--worlds;1;--sweep;depth=1,,2" "--sweep depth=1,,2: an empty value")
+aloft_bench_expect(unknown_flag "--worlds;1;--bogus" "--bogus")
+aloft_bench_expect(bad_shard "--worlds;1;--shard;2/2" "--shard 2/2: expected K/M")
+aloft_bench_expect(bad_scenario
+  "--scenario;${PROJECT_SOURCE_DIR}/tests/data/scenarios/bad_misspelt_key.yaml"
+  "bad_misspelt_key.yaml:9: agents\\[0\\]\\.cost_radus: unknown key")
+aloft_bench_expect(merge_missing "--merge;/nonexistent/none.csv" "none.csv: cannot open")
+aloft_bench_expect(merge_not_bench_csv "--merge;${PROJECT_SOURCE_DIR}/config/default.yaml"
+  "default.yaml")
+aloft_bench_expect(nothing_to_run "-q" "nothing to run")
+
+set_tests_properties(aloft_bench_help aloft_bench_outputs aloft_bench_jobs_identical
+  aloft_bench_shards_merge PROPERTIES LABELS tool)
