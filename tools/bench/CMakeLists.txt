@@ -16,6 +16,15 @@ add_test(NAME aloft_bench_outputs
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-bench> -DMODE=outputs
           -DWORK=${bench_work}/outputs "-DARGS=${bench_tiny};--sweep;n_obs=2,8"
           -DEXPECTED_ROWS=8 -DEXPECTED_WORLDS=4 -P ${bench_check})
+add_test(NAME aloft_bench_scenario_repeats
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-bench> -DMODE=outputs
+          -DWORK=${bench_work}/scenario
+          "-DARGS=--scenario;${PROJECT_SOURCE_DIR}/config/scenarios/harbour.yaml;--repeats;3;--duration;10;-q"
+          -DEXPECTED_ROWS=3 -DEXPECTED_WORLDS=3 -P ${bench_check})
+add_test(NAME aloft_bench_measured
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-bench> -DMODE=outputs
+          -DWORK=${bench_work}/measured "-DARGS=${bench_tiny};--sd;measured;--jobs;2"
+          -DEXPECTED_ROWS=4 -DEXPECTED_WORLDS=4 -P ${bench_check})
 add_test(NAME aloft_bench_jobs_identical
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-bench> -DMODE=jobs
           -DWORK=${bench_work}/jobs "-DARGS=${bench_tiny};--sweep;depth=1,2" -P ${bench_check})
@@ -46,5 +55,6 @@ aloft_bench_expect(merge_not_bench_csv "--merge;${PROJECT_SOURCE_DIR}/config/def
   "default.yaml")
 aloft_bench_expect(nothing_to_run "-q" "nothing to run")
 
-set_tests_properties(aloft_bench_help aloft_bench_outputs aloft_bench_jobs_identical
+set_tests_properties(aloft_bench_help aloft_bench_outputs aloft_bench_scenario_repeats
+  aloft_bench_measured aloft_bench_jobs_identical
   aloft_bench_shards_merge PROPERTIES LABELS tool)

@@ -7,7 +7,6 @@
 #include "summary.hpp"
 
 #include "aloft/config/config.hpp"
-#include "aloft/world/random_world.hpp"
 #include "aloft/world/scenario_loader.hpp"
 
 #include <CLI/CLI.hpp>
@@ -129,7 +128,7 @@ int main(int argc, char** argv) {
                      "Random worlds: world k (0..N-1) is make_random_world(S + k), flown once "
                      "with episode seed S + k")
           ->type_name("N")
-          ->check(CLI::Range(1, 100000000));
+          ->check(CLI::Range(1, 1000000));
   app.add_option("--seed0", seed0, "First random world's seed S (default 0)")
       ->type_name("S")
       ->needs(worlds_opt);
@@ -330,32 +329,24 @@ int main(int argc, char** argv) {
     plan.configurations.push_back(std::move(configuration));
   }
 
-  // The worlds.
-  try {
-    if (!scenario_files.empty()) {
-      bool ok = true;
-      for (const std::string& file : scenario_files) {
-        ScenarioLoadResult loaded = load_scenario_file(file);
-        if (!loaded.scenario) {
-          for (const ScenarioError& error : loaded.errors) std::cerr << error.to_string() << '\n';
-          ok = false;
-          continue;
-        }
-        plan.worlds.push_back({file, std::move(*loaded.scenario), 0});
+  // The worlds: files loaded (and checked) here; random worlds drawn by the workers.
+  if (!scenario_files.empty()) {
+    bool ok = true;
+    for (const std::string& file : scenario_files) {
+      ScenarioLoadResult loaded = load_scenario_file(file);
+      if (!loaded.scenario) {
+        for (const ScenarioError& error : loaded.errors) std::cerr << error.to_string() << '\n';
+        ok = false;
+        continue;
       }
-      if (!ok) return kExitBadInput;
-    } else {
-      for (int k = 0; k < world_count; ++k) {
-        const std::uint64_t seed = seed0 + static_cast<std::uint64_t>(k);
-        plan.worlds.push_back({"random:" + std::to_string(seed), make_random_world(seed), seed});
-      }
+      plan.worlds.push_back({file, std::move(*loaded.scenario), 0});
     }
-  } catch (const std::exception& e) {
-    return fail(std::string("cannot make the worlds: ") + e.what());
+    if (!ok) return kExitBadInput;
+  } else {
+    plan.random_worlds = world_count;
+    plan.random_seed0 = seed0;
   }
-  if (duration_s > 0.0) {
-    for (BenchWorld& world : plan.worlds) world.scenario.mission.duration_s = duration_s;
-  }
+  plan.duration_s = duration_s;
 
   std::string error;
   auto table = run_bench(plan, std::cerr, error);

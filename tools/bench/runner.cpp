@@ -1,6 +1,7 @@
 #include "runner.hpp"
 
 #include "aloft/planning/deadline.hpp"
+#include "aloft/world/random_world.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -50,10 +51,10 @@ std::vector<std::string> header_for(const AloftConfig& config) {
   return header;
 }
 
-std::vector<std::string> result_cells(const BenchWorld& world, std::uint64_t seed,
-                                      const EpisodeResult& r) {
-  return {world.name,
-          std::to_string(world.scenario.seed),
+std::vector<std::string> result_cells(const std::string& world, const Scenario& scenario,
+                                      std::uint64_t seed, const EpisodeResult& r) {
+  return {world,
+          std::to_string(scenario.seed),
           std::to_string(seed),
           format_number(r.value),
           format_number(r.score.time_cost),
@@ -102,7 +103,8 @@ std::optional<PlannerKind> parse_planner(const std::string& name) {
 
 std::optional<CsvTable> run_bench(const RunPlan& plan, std::ostream& progress,
                                   std::string& error) {
-  const long long worlds = static_cast<long long>(plan.worlds.size());
+  const long long worlds =
+      plan.worlds.empty() ? plan.random_worlds : static_cast<long long>(plan.worlds.size());
   const long long per_config = worlds * plan.repeats;
   const long long grid = per_config * static_cast<long long>(plan.configurations.size());
 
@@ -144,9 +146,18 @@ std::optional<CsvTable> run_bench(const RunPlan& plan, std::ostream& progress,
       const auto w = static_cast<std::size_t>((i % per_config) / plan.repeats);
       const auto r = static_cast<std::uint64_t>(i % plan.repeats);
       const Configuration& configuration = plan.configurations[c];
-      const BenchWorld& world = plan.worlds[w];
+      BenchWorld random_world;
+      if (plan.worlds.empty()) {
+        random_world.first_seed = plan.random_seed0 + static_cast<std::uint64_t>(w);
+        random_world.name = "random:" + std::to_string(random_world.first_seed);
+      }
+      const BenchWorld& world = plan.worlds.empty() ? random_world : plan.worlds[w];
       const std::uint64_t seed = world.first_seed + r;
       try {
+        Scenario scenario;
+        if (plan.worlds.empty()) scenario = make_random_world(world.first_seed);
+        else scenario = world.scenario;
+        if (plan.duration_s > 0.0) scenario.mission.duration_s = plan.duration_s;
         EpisodeOptions options;
         options.parameters = configuration.config.planner;
         options.planner = configuration.planner;
@@ -158,10 +169,10 @@ std::optional<CsvTable> run_bench(const RunPlan& plan, std::ostream& progress,
           options.planning_budget_s = plan.planning_budget_s;
         }
         const EpisodeResult result =
-            run_episode(world.scenario, options, seed, measured ? &cpu_clock : nullptr);
+            run_episode(scenario, options, seed, measured ? &cpu_clock : nullptr);
         std::vector<std::string> row = {std::to_string(i)};
         row.insert(row.end(), config_cells[c].begin(), config_cells[c].end());
-        const std::vector<std::string> cells = result_cells(world, seed, result);
+        const std::vector<std::string> cells = result_cells(world.name, scenario, seed, result);
         row.insert(row.end(), cells.begin(), cells.end());
         table.rows[k] = std::move(row);
       } catch (const std::exception& e) {

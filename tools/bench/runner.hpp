@@ -34,7 +34,12 @@ struct BenchWorld {
 
 struct RunPlan {
   std::vector<Configuration> configurations;
+  // Scenario files, or (when empty) random_worlds random worlds: world k is drawn in the worker
+  // that flies it, make_random_world(random_seed0 + k), episode seed random_seed0 + k.
   std::vector<BenchWorld> worlds;
+  long long random_worlds = 0;
+  std::uint64_t random_seed0 = 0;
+  double duration_s = 0.0;  // > 0: replaces every world's mission duration
   int repeats = 1;
   int shard = 0;
   int shards = 1;
