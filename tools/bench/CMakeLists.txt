@@ -53,6 +53,8 @@ aloft_bench_expect(bad_scenario
 aloft_bench_expect(merge_missing "--merge;/nonexistent/none.csv" "none.csv: cannot open")
 aloft_bench_expect(merge_not_bench_csv "--merge;${PROJECT_SOURCE_DIR}/config/default.yaml"
   "default.yaml")
+aloft_bench_expect(csv_unwritable "--worlds;1;--csv;/nonexistent/dir/out.csv"
+  "out.csv: cannot open for writing")
 aloft_bench_expect(nothing_to_run "-q" "nothing to run")
 
 set_tests_properties(aloft_bench_help aloft_bench_outputs aloft_bench_scenario_repeats

@@ -12,7 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
-#include <exception>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "aloft-bench: runs lock-step episodes (simulator, estimator, planner, executor faster than\n"
       "real time) over random worlds or scenario files for a grid of configurations, and prints\n"
-      "one Markdown row per configuration: episodes, mean value, 95 % CI (1.96 sd / sqrt n), mean\n"
+      "one Markdown row per configuration: worlds (its episodes), mean value, 95 % CI (1.96 sd / sqrt n), mean\n"
       "plan ms (deliberation as charged, plan-weighted) and mean depth reached."};
   app.set_help_flag("-h,--help", "Print this help and exit");
 
@@ -347,6 +347,11 @@ int main(int argc, char** argv) {
     plan.random_seed0 = seed0;
   }
   plan.duration_s = duration_s;
+
+  // An unwritable --csv is found before the episodes are run, not after.
+  if (!csv_path.empty() && !std::ofstream(csv_path, std::ios::app)) {
+    return fail(csv_path + ": cannot open for writing");
+  }
 
   std::string error;
   auto table = run_bench(plan, std::cerr, error);
