@@ -4,28 +4,23 @@
 // all walks of that table, so a key cannot be known to one and missing from another.
 #include "aloft/config/config.hpp"
 
+#include "aloft/config/yaml_reading.hpp"
+
 #include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <functional>
-#include <limits>
 #include <map>
-#include <set>
-#include <sstream>
 #include <utility>
 
 namespace aloft {
 namespace {
 
-// A config file is a few kilobytes; the limit keeps /dev/zero from costing minutes.
-constexpr std::size_t kMaxFileBytes = 1 << 20;
+using yaml_reading::line_of;
 
 // A value as the user wrote it. `plain` is false for a quoted YAML scalar, which is a string
 // and never a number, boolean or name (the scenario files' rule too).
@@ -47,11 +42,9 @@ struct KeySpec {
   std::function<Reason(const AloftConfig&)> check;  // the constraint, on the current value
 };
 
+// A value in quotes, its first 40 characters and "..." when longer.
 std::string quote(std::string_view text) {
-  constexpr std::size_t kShown = 40;
-  std::string shown(text.substr(0, kShown));
-  if (text.size() > kShown) shown += "...";
-  return "'" + shown + "'";
+  return yaml_reading::quoted(text, yaml_reading::Excerpt::first_40);
 }
 
 std::string got(const ScalarText& value) {
@@ -61,53 +54,21 @@ std::string got(const ScalarText& value) {
 // ---- numbers ----
 
 // A YAML core-schema float or int: [+-] digits [. digits] [e [+-] digits], or .inf / .nan.
-// Anything else (hex, "1_000", "inf") is not a number here.
+// Anything else (hex, "1_000", "inf", "+-1") is not a number here; a number beyond a double is
+// reported as such rather than read as infinity.
 std::optional<double> parse_real(std::string_view text, Reason& reason) {
-  const std::string_view unsigned_text =
-      !text.empty() && (text[0] == '+' || text[0] == '-') ? text.substr(1) : text;
-  const bool negative = !text.empty() && text[0] == '-';
-  for (std::string_view inf : {".inf", ".Inf", ".INF"})
-    if (unsigned_text == inf)
-      return negative ? -std::numeric_limits<double>::infinity()
-                      : std::numeric_limits<double>::infinity();
-  for (std::string_view nan : {".nan", ".NaN", ".NAN"})
-    if (text == nan) return std::numeric_limits<double>::quiet_NaN();
-  std::size_t i = 0;
-  const auto digits = [&] {
-    const std::size_t start = i;
-    while (i < unsigned_text.size() && unsigned_text[i] >= '0' && unsigned_text[i] <= '9') ++i;
-    return i - start;
-  };
-  std::size_t mantissa = digits();
-  if (i < unsigned_text.size() && unsigned_text[i] == '.') {
-    ++i;
-    mantissa += digits();
-  }
-  bool ok = mantissa > 0;
-  if (ok && i < unsigned_text.size() && (unsigned_text[i] == 'e' || unsigned_text[i] == 'E')) {
-    ++i;
-    if (i < unsigned_text.size() && (unsigned_text[i] == '+' || unsigned_text[i] == '-')) ++i;
-    ok = digits() > 0;
-  }
-  if (!ok || i != unsigned_text.size()) return std::nullopt;
-  // from_chars takes no '+', and a leading '-' is its own.
-  const std::string_view number = text[0] == '+' ? text.substr(1) : text;
-  double value = 0.0;
-  const auto [end, status] = std::from_chars(number.data(), number.data() + number.size(), value);
-  if (status == std::errc::result_out_of_range) {
+  const auto number = yaml_reading::parse_real(text, yaml_reading::SignRule::plus_or_minus);
+  if (!number) return std::nullopt;
+  if (number->out_of_range) {
     reason = "out of the range of a double, got " + quote(text);
     return std::nullopt;
   }
-  if (status != std::errc() || end != number.data() + number.size()) return std::nullopt;
-  return value;
+  return number->value;
 }
 
+// A '+' is skipped first (so "+-3" reads as -3, as it always has).
 std::optional<std::int64_t> parse_integer(std::string_view text) {
-  if (!text.empty() && text[0] == '+') text.remove_prefix(1);
-  std::int64_t value = 0;
-  const auto [end, status] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (status != std::errc() || end != text.data() + text.size() || text.empty()) return std::nullopt;
-  return value;
+  return yaml_reading::parse_integer<std::int64_t>(text, yaml_reading::SignRule::plus_then_minus);
 }
 
 // Shortest text that reads back to the same double.
@@ -376,70 +337,18 @@ bool is_group(std::string_view path) {
 
 // ---- messages ----
 
-// Levenshtein distance, for "did you mean".
-std::size_t edits(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> previous(b.size() + 1), current(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    current[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j)
-      current[j] = std::min({previous[j] + 1, current[j - 1] + 1,
-                             previous[j - 1] + (a[i - 1] == b[j - 1] ? 0u : 1u)});
-    std::swap(previous, current);
-  }
-  return previous[b.size()];
-}
-
 // The candidate within two edits of `name` (the first of the closest), if any.
 std::optional<std::string> closest(std::string_view name, const std::vector<std::string>& candidates) {
-  std::optional<std::string> best;
-  std::size_t best_edits = 3;
-  for (const std::string& candidate : candidates) {
-    const std::size_t d = edits(name, candidate);
-    if (d < best_edits) {
-      best_edits = d;
-      best = candidate;
-    }
-  }
-  return best;
+  return yaml_reading::nearest_key(name, candidates);
 }
 
 // Error text comes from files and command lines: control bytes and non-ASCII become \xNN so
 // that a binary file cannot garble a terminal.
 std::string printable(std::string_view text) {
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string out;
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte >= 0x20 && byte < 0x7f) out += c;
-    else out.append("\\x").append(1, kHex[byte >> 4]).append(1, kHex[byte & 0xf]);
-  }
-  return out;
+  return yaml_reading::printable(text, yaml_reading::NonAscii::escape);
 }
 
 // ---- the YAML reader ----
-
-int line_of(const YAML::Node& node) {
-  const int line = node.Mark().line;
-  return line >= 0 ? line + 1 : 0;
-}
-
-// Counts document starts; every other event is ignored.
-class DocumentStarts : public YAML::EventHandler {
- public:
-  std::vector<int> lines;  // 1-based
-  void OnDocumentStart(const YAML::Mark& mark) override { lines.push_back(mark.line + 1); }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-};
 
 class ConfigReader {
  public:
@@ -470,25 +379,19 @@ class ConfigReader {
     YAML::Node root;
     try {
       // Two documents at most are looked for: yaml-cpp 0.7 can start endless empty documents at
-      // a stray ',' (its issue 1040), so the count must be bounded.
-      std::istringstream stream(text);
-      YAML::Parser parser(stream);
-      DocumentStarts starts;
-      for (int i = 0; i < 2 && parser.HandleNextDocument(starts); ++i) {
-      }
-      if (starts.lines.size() > 1) {
-        error(starts.lines[1], "",
+      // a stray ',' (its issue 1040), and either way the second is the one to report.
+      if (const int line = yaml_reading::scan_documents(text, 2).second_line()) {
+        error(line, "",
               "a config file holds one YAML document, and a second starts here (or a ',' "
               "outside [ ] or { } stops the parser)");
         return;
       }
       root = YAML::Load(text);
     } catch (const YAML::DeepRecursion& exception) {
-      error(exception.mark.line + 1, "", "invalid YAML: nested too deeply");
+      error(line_of(exception.mark), "", "invalid YAML: nested too deeply");
       return;
     } catch (const YAML::Exception& exception) {
-      error(exception.mark.line >= 0 ? exception.mark.line + 1 : 0, "",
-            "invalid YAML: " + exception.msg);
+      error(line_of(exception.mark), "", "invalid YAML: " + exception.msg);
       return;
     }
     if (root.IsNull()) return;  // empty, or comments only: every key keeps its default
@@ -517,7 +420,7 @@ class ConfigReader {
         continue;
       }
       const std::string name = key.Scalar();
-      const std::string path = group.empty() ? name : group + "." + name;
+      const std::string path = yaml_reading::child_path(group, name);
       if (const auto first = seen.find(name); first != seen.end()) {
         error(key_line, path, "duplicate key '" + name + "' (first at line " +
                                   std::to_string(first->second) + ")");
@@ -544,8 +447,7 @@ class ConfigReader {
       error(line, spec.path, "expected " + article(spec.type) + ", got " + describe(value));
       return;
     }
-    // yaml-cpp tags a quoted scalar "!" and a plain one "?".
-    const ScalarText text{value.Scalar(), value.Tag() != "!"};
+    const ScalarText text{value.Scalar(), !yaml_reading::is_quoted(value)};
     if (Reason reason = spec.set(config_, text)) error(line, spec.path, *reason);
   }
 
@@ -577,41 +479,13 @@ class ConfigReader {
   }
 
   static std::string describe(const YAML::Node& node) {
-    if (node.IsSequence()) return "a list";
-    if (node.IsMap()) return "a map";
-    if (node.IsScalar()) return quote(node.Scalar());
-    return "nothing";
+    return yaml_reading::describe(node, yaml_reading::Excerpt::first_40);
   }
 
   std::string file_;
   AloftConfig config_;
   std::vector<ConfigError> errors_;
 };
-
-std::string read_file_text(const std::string& path, std::string& problem) {
-  std::error_code code;
-  const auto status = std::filesystem::status(path, code);
-  if (code || !std::filesystem::exists(status)) {
-    problem = "cannot open: no such file";
-    return {};
-  }
-  if (std::filesystem::is_directory(status)) {
-    problem = "cannot read: is a directory";
-    return {};
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    problem = "cannot open: permission denied or unreadable";
-    return {};
-  }
-  std::string text(kMaxFileBytes + 1, '\0');  // one byte past the limit tells a giant file
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (in.bad()) problem = "cannot read: I/O error";
-  else if (text.size() > kMaxFileBytes)
-    problem = "the file is larger than 1 MiB; a config file is a few kilobytes";
-  return text;
-}
 
 // Every dotted tail of every candidate ("a.b.c" → "a.b.c", "b.c", "c"), for suggestions.
 std::vector<std::string> tails(const std::vector<std::string>& candidates) {
@@ -645,11 +519,8 @@ bool operator==(const AloftConfig& a, const AloftConfig& b) {
 }
 
 std::string ConfigError::to_string() const {
-  std::string out = file;
-  if (line > 0) out += ":" + std::to_string(line);
-  if (!out.empty()) out += ": ";
-  if (!key_path.empty()) out += key_path + ": ";
-  return out + reason;
+  return yaml_reading::located_message(file, line, key_path, reason,
+                                       yaml_reading::EmptyReason::separator_kept);
 }
 
 ConfigResult parse_config(const std::string& yaml_text, const std::string& file_name,
@@ -658,14 +529,13 @@ ConfigResult parse_config(const std::string& yaml_text, const std::string& file_
 }
 
 ConfigResult load_config_file(const std::string& path) {
-  std::string problem;
-  const std::string text = read_file_text(path, problem);
-  if (!problem.empty()) {
+  yaml_reading::FileText file = yaml_reading::read_capped_file(path, "a config file");
+  if (!file.problem.empty()) {
     ConfigResult result;
-    result.errors.push_back({printable(path), 0, "", problem});
+    result.errors.push_back({printable(path), 0, "", std::move(file.problem)});
     return result;
   }
-  return parse_config(text, path);
+  return parse_config(file.text, path);
 }
 
 std::optional<std::string> resolve_config_key(std::string_view name,

@@ -3,23 +3,20 @@
 // on what it parsed and puts the lines back on their key paths.
 #include "aloft/world/scenario_loader.hpp"
 
+#include "aloft/config/yaml_reading.hpp"
+
 #include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <numbers>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <span>
 #include <string_view>
 #include <type_traits>
@@ -28,8 +25,10 @@
 namespace aloft {
 namespace {
 
-// A scenario is a few kilobytes; the limits keep a hostile file from costing minutes.
-constexpr std::size_t kMaxFileBytes = 1 << 20;
+using yaml_reading::line_of;
+
+// A scenario is a few kilobytes; the limits (and read_capped_file's) keep a hostile file from
+// costing minutes.
 constexpr std::size_t kMaxPolygonVertices = 1000;
 constexpr std::size_t kMaxTotalVertices = 20000;
 
@@ -64,47 +63,18 @@ constexpr auto kPriorRequired = key_list("mean");
 constexpr auto kTruthKeys = key_list("position", "velocity");
 constexpr auto kTruthRequired = key_list("position");
 
-int line_of(const YAML::Node& node) {
-  const int line = node.Mark().line;
-  return line >= 0 ? line + 1 : 0;
-}
-
 std::string child(const std::string& path, std::string_view key) {
-  return path.empty() ? std::string(key) : path + "." + std::string(key);
+  return yaml_reading::child_path(path, key);
 }
 
 std::string indexed(const std::string& path, std::size_t index) {
   return path + "[" + std::to_string(index) + "]";
 }
 
-// Levenshtein distance, for "did you mean" on misspelt keys.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
-      diagonal = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
-    }
-  }
-  return row[b.size()];
-}
-
 std::string unknown_key_reason(const std::string& key, Keys known) {
   std::string reason = "unknown key '" + key + "'";
-  std::string_view best;
-  std::size_t best_distance = 3;
-  for (std::string_view candidate : known) {
-    const std::size_t distance = edit_distance(key, candidate);
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = candidate;
-    }
-  }
-  if (!best.empty()) reason += " (did you mean '" + std::string(best) + "'?)";
+  if (const auto best = yaml_reading::nearest_key(key, known))
+    reason += " (did you mean '" + *best + "'?)";
   return reason;
 }
 
@@ -112,109 +82,24 @@ bool contains_key(Keys keys, std::string_view key) {
   return std::find(keys.begin(), keys.end(), key) != keys.end();
 }
 
-// Length of the valid UTF-8 sequence starting at text[i] (2 to 4 bytes), or 0 when there is none.
-std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char lead = byte(i);
-  const std::size_t length = lead >= 0xf0 && lead <= 0xf4 ? 4
-                             : lead >= 0xe0 && lead <= 0xef ? 3
-                             : lead >= 0xc2 && lead <= 0xdf ? 2
-                                                            : 0;
-  if (length == 0 || i + length > text.size()) return 0;
-  for (std::size_t k = i + 1; k < i + length; ++k) {
-    if ((byte(k) & 0xc0) != 0x80) return 0;
-  }
-  return length;
-}
-
-// Text from the file made safe for a terminal: control characters and bytes that are not UTF-8
-// become \xNN, so a binary file's error message cannot garble the screen.
+// Valid UTF-8 (a key named in Greek, say) is kept in messages; control bytes and broken
+// sequences are escaped.
 std::string printable(std::string_view text) {
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string out;
-  out.reserve(text.size());
-  for (std::size_t i = 0; i < text.size();) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (c >= 0x20 && c < 0x7f) {
-      out += static_cast<char>(c);
-      ++i;
-    } else if (const std::size_t length = c >= 0x80 ? utf8_sequence_length(text, i) : 0) {
-      out.append(text.substr(i, length));
-      i += length;
-    } else {
-      out.append("\\x").append(1, kHex[c >> 4]).append(1, kHex[c & 0xf]);
-      ++i;
-    }
-  }
-  return out;
+  return yaml_reading::printable(text, yaml_reading::NonAscii::keep_utf8);
 }
 
-// What a node is, for "expected X, got Y" messages.
+// What a node is, for "expected X, got Y" messages; a long scalar is cut to 40 characters.
 std::string describe(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Null:
-    case YAML::NodeType::Undefined:
-      return "nothing";
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Map:
-      return "a map";
-    case YAML::NodeType::Scalar: {
-      std::string text = node.Scalar();
-      if (text.size() > 40) text = text.substr(0, 37) + "...";
-      return "'" + text + "'";
-    }
-  }
-  return "an unknown node";
+  return yaml_reading::describe(node, yaml_reading::Excerpt::fits_40);
 }
 
-// YAML 1.2 core-schema floats, plus ints; out-of-range values become ±inf so that the
-// finiteness check reports them.
+// YAML 1.2 core-schema floats, plus ints; out-of-range values become ±inf (or ±0 for a negative
+// exponent) so that validate_scenario's finiteness check reports them.
 std::optional<double> parse_number(std::string_view text) {
-  if (text == ".inf" || text == ".Inf" || text == ".INF" || text == "+.inf" || text == "+.Inf" ||
-      text == "+.INF")
-    return std::numeric_limits<double>::infinity();
-  if (text == "-.inf" || text == "-.Inf" || text == "-.INF")
-    return -std::numeric_limits<double>::infinity();
-  if (text == ".nan" || text == ".NaN" || text == ".NAN") return std::numeric_limits<double>::quiet_NaN();
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  // from_chars would also take "inf" and "nan", which YAML spells differently.
-  for (char c : text) {
-    if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == 'e' ||
-          c == 'E' || c == '+'))
-      return std::nullopt;
-  }
-  double value = 0.0;
-  const auto [end, status] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (end != text.data() + text.size() || text.empty()) return std::nullopt;
-  if (status == std::errc::result_out_of_range) {
-    const bool negative = text.front() == '-';
-    const std::size_t exponent = text.find_first_of("eE");
-    const bool tiny = exponent != std::string_view::npos && exponent + 1 < text.size() &&
-                      text[exponent + 1] == '-';
-    if (tiny) return negative ? -0.0 : 0.0;
-    return negative ? -std::numeric_limits<double>::infinity()
-                    : std::numeric_limits<double>::infinity();
-  }
-  if (status != std::errc()) return std::nullopt;
-  return value;
+  const auto number = yaml_reading::parse_real(text, yaml_reading::SignRule::plus_then_minus);
+  if (!number) return std::nullopt;
+  return number->value;
 }
-
-// Records where each YAML document starts, and ignores the rest of the events.
-struct DocumentCounter : YAML::EventHandler {
-  std::vector<YAML::Mark> starts;
-  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-};
 
 // Where a value sits in the file: its node, its key path, and the line to name (the value's,
 // or its key's when the value is empty and so has no position of its own).
@@ -265,12 +150,11 @@ class YamlScenarioReader {
       root = YAML::Load(text);
     } catch (const YAML::DeepRecursion& exception) {
       // yaml-cpp's own message for this one is "bad file".
-      error(exception.mark.line >= 0 ? exception.mark.line + 1 : 0, "",
+      error(line_of(exception.mark), "",
             "invalid YAML: nested " + std::to_string(exception.depth()) + " levels deep");
       return;
     } catch (const YAML::Exception& exception) {
-      error(exception.mark.line >= 0 ? exception.mark.line + 1 : 0, "",
-            "invalid YAML: " + exception.msg);
+      error(line_of(exception.mark), "", "invalid YAML: " + exception.msg);
       return;
     }
     if (root.IsNull()) {
@@ -290,22 +174,14 @@ class YamlScenarioReader {
   // 1040), and YAML::LoadAll then grows without bound, so documents are counted here, a few at
   // most, and a document that starts where the previous one did is reported as that bug's cause.
   bool single_document(const std::string& text) {
-    std::istringstream stream(text);
-    YAML::Parser parser(stream);
-    DocumentCounter counter;
-    constexpr int kMaxDocumentsSeen = 3;
-    int documents = 0;
-    while (documents < kMaxDocumentsSeen && parser.HandleNextDocument(counter)) ++documents;
-    const auto& starts = counter.starts;
-    for (std::size_t i = 1; i < starts.size(); ++i) {
-      if (starts[i].pos == starts[i - 1].pos) {
-        error(starts[i].line + 1, "",
-              "invalid YAML: the parser cannot read past this line (a ',' outside [ ] or { }?)");
-        return false;
-      }
+    constexpr std::size_t kMaxDocumentsSeen = 3;
+    const yaml_reading::DocumentScan documents = yaml_reading::scan_documents(text, kMaxDocumentsSeen);
+    if (const int line = documents.restart_line()) {
+      error(line, "", "invalid YAML: the parser cannot read past this line (a ',' outside [ ] or { }?)");
+      return false;
     }
-    if (documents > 1) {
-      error(starts[1].line + 1, "", "a scenario file holds one YAML document, found a second here");
+    if (const int line = documents.second_line()) {
+      error(line, "", "a scenario file holds one YAML document, found a second here");
       return false;
     }
     return true;
@@ -360,7 +236,7 @@ class YamlScenarioReader {
 
   // A plain (unquoted) scalar's text; quoted ones are strings, never numbers or booleans.
   std::optional<std::string> plain_scalar(const Entry& entry, std::string_view expected) {
-    if (!entry.value.IsScalar() || entry.value.Tag() == "!") {
+    if (!entry.value.IsScalar() || yaml_reading::is_quoted(entry.value)) {
       fail(entry, "expected " + std::string(expected) + ", got " +
                       (entry.value.IsScalar() ? "the string " : "") + describe(entry.value));
       return std::nullopt;
@@ -409,12 +285,14 @@ class YamlScenarioReader {
   bool read_integer(const Entry& entry, Integer& out) {
     const auto text = plain_scalar(entry, "an integer");
     if (!text) return false;
-    const auto [end, status] = std::from_chars(text->data(), text->data() + text->size(), out);
-    if (status != std::errc() || end != text->data() + text->size() || text->empty()) {
+    // No '+': "+7" is not a seed.
+    const auto value = yaml_reading::parse_integer<Integer>(*text, yaml_reading::SignRule::minus_only);
+    if (!value) {
       fail(entry, std::string("expected an integer") +
                       (std::is_signed_v<Integer> ? "" : " >= 0") + ", got " + describe(entry.value));
       return false;
     }
+    out = *value;
     return true;
   }
 
@@ -797,26 +675,13 @@ ScenarioLoadResult parse_scenario(const std::string& yaml_text, const std::strin
 }
 
 ScenarioLoadResult load_scenario_file(const std::string& path) {
-  const auto fail = [&](std::string reason) {
+  yaml_reading::FileText file = yaml_reading::read_capped_file(path, "a scenario");
+  if (!file.problem.empty()) {
     ScenarioLoadResult result;
-    result.errors.push_back({path, 0, "", std::move(reason)});
+    result.errors.push_back({path, 0, "", std::move(file.problem)});
     return result;
-  };
-  std::error_code code;
-  const auto status = std::filesystem::status(path, code);
-  if (code || !std::filesystem::exists(status)) return fail("cannot open: no such file");
-  if (std::filesystem::is_directory(status)) return fail("cannot read: is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail("cannot open: permission denied or unreadable");
-  // Read at most one byte past the limit, so /dev/zero and giant files cost 1 MiB, not forever.
-  std::string text(kMaxFileBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (in.bad()) return fail("cannot read: I/O error");
-  if (text.size() > kMaxFileBytes)
-    return fail("the file is larger than " + std::to_string(kMaxFileBytes >> 20) +
-                " MiB; a scenario is a few kilobytes");
-  return parse_scenario(text, path);
+  }
+  return parse_scenario(file.text, path);
 }
 
 }  // namespace aloft

@@ -3,6 +3,8 @@
 // format, so an error reads the same whichever way the scenario was made.
 #include "aloft/world/scenario_loader.hpp"
 
+#include "aloft/config/yaml_reading.hpp"
+
 #include <cmath>
 #include <initializer_list>
 #include <numbers>
@@ -13,14 +15,8 @@
 namespace aloft {
 
 std::string ScenarioError::to_string() const {
-  std::string text = file;
-  if (line > 0) text.append(":").append(std::to_string(line));
-  for (const std::string* part : {&key_path, &reason}) {
-    if (part->empty()) continue;
-    if (!text.empty()) text.append(": ");
-    text.append(*part);
-  }
-  return text;
+  return yaml_reading::located_message(file, line, key_path, reason,
+                                       yaml_reading::EmptyReason::left_out);
 }
 
 namespace {
