@@ -13,6 +13,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ALOFT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ALOFT_BUILD_BENCHMARKS "Build aloft-microbench (Google Benchmark)" ON)
+# The sanitizer build of CI needs only the library and its unit tests.
+option(ALOFT_BUILD_TOOLS "Build the programs in tools/ (aloft-sim, aloft-bench, ...)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -26,5 +28,7 @@ enable_testing()
 
 add_subdirectory(lcmtypes)
 add_subdirectory(lib)
-add_subdirectory(tools)
+if(ALOFT_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
 add_subdirectory(tests)
