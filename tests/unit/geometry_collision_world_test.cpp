@@ -5,6 +5,8 @@
 #include "aloft/core/random.hpp"
 #include "aloft/geometry/segment.hpp"
 
+#include "support/random_polygons.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -56,18 +58,8 @@ TEST(CollisionWorld, RejectsNegativeMargin) {
   EXPECT_THROW(world.is_segment_free({20, 0}, {30, 0}, std::nan("")), std::invalid_argument);
 }
 
-// Star-shaped about `center` with strictly increasing vertex angles, hence simple.
 Polygon random_star(Rng& rng, const Vec2& center, double max_radius_m) {
-  const int n = 3 + static_cast<int>(rng.below(8));
-  std::vector<double> angles;
-  for (int i = 0; i < n; ++i) angles.push_back(rng.uniform(0.0, 2.0 * std::numbers::pi));
-  std::sort(angles.begin(), angles.end());
-  std::vector<Vec2> vertices;
-  for (double angle : angles) {
-    const double radius = rng.uniform(0.3 * max_radius_m, max_radius_m);
-    vertices.push_back(center + radius * Vec2(std::cos(angle), std::sin(angle)));
-  }
-  return Polygon(vertices);
+  return test_support::random_star(rng, center, max_radius_m, 8);
 }
 
 std::vector<Polygon> random_world(Rng& rng) {

@@ -5,6 +5,8 @@
 #include "aloft/core/random.hpp"
 #include "aloft/geometry/segment.hpp"
 
+#include "support/random_polygons.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -129,18 +131,8 @@ TEST(LineOfSight, SeveralPolygonsAndFastPathInterior) {
   EXPECT_TRUE(blockers.clear({3.3, 12.1}, {57.7, 12.9}));   // over both
 }
 
-// Star-shaped about `center` with strictly increasing vertex angles, hence simple.
 Polygon random_star(Rng& rng, const Vec2& center, double max_radius_m) {
-  const int n = 3 + static_cast<int>(rng.below(10));
-  std::vector<double> angles;
-  for (int i = 0; i < n; ++i) angles.push_back(rng.uniform(0.0, 2.0 * std::numbers::pi));
-  std::sort(angles.begin(), angles.end());
-  std::vector<Vec2> vertices;
-  for (double angle : angles) {
-    const double radius = rng.uniform(0.3 * max_radius_m, max_radius_m);
-    vertices.push_back(center + radius * Vec2(std::cos(angle), std::sin(angle)));
-  }
-  return Polygon(vertices);
+  return test_support::random_star(rng, center, max_radius_m, 10);
 }
 
 // Checks: the fast line of sight equals "some sample along ab is strictly inside a polygon" on
