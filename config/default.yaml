@@ -29,8 +29,12 @@ filter:             # the particle filter of each external agent (MODEL.md §4)
 
 simulated_dynamics: # how deliberation time is charged in the bench (MODEL.md §9; the paper's SD)
   sd: counted       # off (deliberation is free) | counted (the paper's SD = yes) | measured (CPU time)
-  utility_evaluation_cost_s: 1.0e-4  # counted model: s per point-utility evaluation, >= 0; placeholder until the bench calibrates it
-  simulation_step_cost_s: 1.0e-4     # counted model: s per search simulation step, >= 0; placeholder until the bench calibrates it
+  # counted model (docs/results.md, Calibration): an operation costs a fixed part plus a part per
+  # particle it touches (all agents); s, each >= 0
+  utility_evaluation_cost_s: 1.0e-4   # per point-utility evaluation
+  utility_particle_cost_s: 0.0        # per particle of a point-utility evaluation
+  simulation_step_cost_s: 1.0e-4      # per forward-search simulation step
+  simulation_particle_cost_s: 0.0     # per particle of a simulation step
   plan_while_flying: false  # false: hover while deliberating (the paper); true: keep flying the plan
 
 execution:          # the executor (MODEL.md §8)

@@ -268,8 +268,12 @@ std::vector<KeySpec> build_key_table() {
        {SimulatedDynamicsMode::measured, "measured"}}));
   keys.push_back(real_key("simulated_dynamics.utility_evaluation_cost_s",
                           ALOFT_FIELD(simulated_dynamics.utility_evaluation_cost_s), at_least(0)));
+  keys.push_back(real_key("simulated_dynamics.utility_particle_cost_s",
+                          ALOFT_FIELD(simulated_dynamics.utility_particle_cost_s), at_least(0)));
   keys.push_back(real_key("simulated_dynamics.simulation_step_cost_s",
                           ALOFT_FIELD(simulated_dynamics.simulation_step_cost_s), at_least(0)));
+  keys.push_back(real_key("simulated_dynamics.simulation_particle_cost_s",
+                          ALOFT_FIELD(simulated_dynamics.simulation_particle_cost_s), at_least(0)));
   keys.push_back(bool_key("simulated_dynamics.plan_while_flying",
                           ALOFT_FIELD(simulated_dynamics.plan_while_flying)));
   // execution (MODEL.md §8).

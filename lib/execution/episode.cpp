@@ -1,5 +1,7 @@
 #include "aloft/execution/episode.hpp"
 
+#include "aloft/execution/deliberation.hpp"
+
 #include "aloft/belief/estimator.hpp"
 #include "aloft/core/random.hpp"
 #include "aloft/execution/executor.hpp"
@@ -31,15 +33,7 @@ void require(bool ok, const std::string& what) {
 }
 
 void check_options(const EpisodeOptions& options, const Clock* cpu_clock) {
-  require(
-      std::isfinite(options.dynamics.utility_evaluation_cost_s) &&
-          options.dynamics.utility_evaluation_cost_s >= 0.0,
-      "utility_evaluation_cost_s = " + std::to_string(options.dynamics.utility_evaluation_cost_s) +
-          "; it must be non-negative and finite");
-  require(std::isfinite(options.dynamics.simulation_step_cost_s) &&
-              options.dynamics.simulation_step_cost_s >= 0.0,
-          "simulation_step_cost_s = " + std::to_string(options.dynamics.simulation_step_cost_s) +
-              "; it must be non-negative and finite");
+  check_unit_costs(options.dynamics);
   require(options.planning_budget_s > 0.0 && !std::isnan(options.planning_budget_s),
           "planning_budget_s = " + std::to_string(options.planning_budget_s) +
               "; it must be positive (infinite: no deadline)");
@@ -224,10 +218,7 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
           record.deliberation_s = 0.0;
           break;
         case SimulatedDynamicsMode::counted:
-          record.deliberation_s = static_cast<double>(plan.figures.utility_evaluations) *
-                                      options.dynamics.utility_evaluation_cost_s +
-                                  static_cast<double>(plan.figures.simulation_steps) *
-                                      options.dynamics.simulation_step_cost_s;
+          record.deliberation_s = counted_deliberation_s(plan.figures, options.dynamics);
           break;
         case SimulatedDynamicsMode::measured:
           record.deliberation_s = end_s - start_s;
@@ -278,6 +269,8 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
     depth_sum += record.figures.depth_reached;
     result.utility_evaluations += record.figures.utility_evaluations;
     result.simulation_steps += record.figures.simulation_steps;
+    result.utility_particle_terms += record.figures.utility_particle_terms;
+    result.simulation_particle_steps += record.figures.simulation_particle_steps;
   }
   if (!result.plans.empty()) {
     const auto n = static_cast<double>(result.plans.size());

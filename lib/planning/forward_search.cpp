@@ -352,6 +352,7 @@ class Search {
   // a classify action (−1: none). Returns the step's expected reward.
   double step(State& state, const Vec2& position, double dt, int classifying, Rng& rng) {
     ++figures_.simulation_steps;
+    figures_.simulation_particle_steps += particle_count(state);
     const std::size_t agents = mission_.agents.size();
     for (std::size_t i = 0; i < agents; ++i) model_.motions[i]->predict(state.belief[i], dt, rng);
     const Camera camera = Camera::omnidirectional(position, mission_.vehicle.camera_range_m);
@@ -465,8 +466,15 @@ class Search {
     return value;
   }
 
+  static std::uint64_t particle_count(const State& state) {
+    std::uint64_t count = 0;
+    for (const ParticleSet& set : state.belief) count += set.size();
+    return count;
+  }
+
   double point_utility(const State& state, const Vec2& p) {
     ++figures_.utility_evaluations;
+    figures_.utility_particle_terms += particle_count(state);
     return model_.point_utility(state.belief, utility_progress_, p);
   }
 

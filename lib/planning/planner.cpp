@@ -117,6 +117,7 @@ Plan replan(const PlanningContext& context, const PlannerParameters& parameters,
   plan.sequence = std::move(result.sequence);
   plan.figures = result.figures;
   plan.figures.utility_evaluations += selection.utility_evaluations;
+  plan.figures.utility_particle_terms += selection.utility_particle_terms;
   plan.figures.time_used_s = deadline.now_s() - start_s;
   return plan;
 }

@@ -322,7 +322,10 @@ PointSelectionResult select_points(const Mission& mission, const SightBlockers& 
       }
     }
   }
-  return {std::move(climber.selected()), climber.evaluations()};
+  std::uint64_t particles_per_evaluation = 0;
+  for (const ParticleSet& set : particles) particles_per_evaluation += set.size();
+  return {std::move(climber.selected()), climber.evaluations(),
+          climber.evaluations() * particles_per_evaluation};
 }
 
 }  // namespace aloft

@@ -95,7 +95,7 @@ TEST(ConfigDefaults, StructsHaveNoFieldsTheTableMisses) {
   // lib/config/config.cpp's table, a line in config/default.yaml and a row in config/README.md.
   EXPECT_EQ(sizeof(PlannerParameters), 96u) << "PlannerParameters changed: give the new field a key";
   EXPECT_EQ(sizeof(FilterOptions), 24u) << "FilterOptions changed: give the new field a key";
-  EXPECT_EQ(config_keys().size(), 41u);
+  EXPECT_EQ(config_keys().size(), 43u);
 }
 
 TEST(ConfigParse, EmptyAndCommentOnlyFilesGiveTheDefaults) {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <stdexcept>
 
@@ -116,6 +117,8 @@ TEST(EpisodeTest, CountedChargesTheFormulaAndPaysForItInTime) {
   // enough that the paid run still finishes within the minute.
   counted.dynamics.utility_evaluation_cost_s = 3e-4;
   counted.dynamics.simulation_step_cost_s = 5e-4;
+  counted.dynamics.utility_particle_cost_s = 2e-5;
+  counted.dynamics.simulation_particle_cost_s = 3e-5;
 
   const EpisodeResult free_run = run_episode(world, off, 1);
   const EpisodeResult paid_run = run_episode(world, counted, 1);
@@ -133,7 +136,10 @@ TEST(EpisodeTest, CountedChargesTheFormulaAndPaysForItInTime) {
   const SimulatedDynamics& costs = counted.dynamics;
   const double formula_s =
       static_cast<double>(first.figures.utility_evaluations) * costs.utility_evaluation_cost_s +
-      static_cast<double>(first.figures.simulation_steps) * costs.simulation_step_cost_s;
+      static_cast<double>(first.figures.utility_particle_terms) * costs.utility_particle_cost_s +
+      static_cast<double>(first.figures.simulation_steps) * costs.simulation_step_cost_s +
+      static_cast<double>(first.figures.simulation_particle_steps) *
+          costs.simulation_particle_cost_s;
   ASSERT_GT(formula_s, kEpisodeStep_s);
   EXPECT_EQ(first.deliberation_s, formula_s);
   // Rounded up to whole steps: at most one step more, never less.
@@ -252,6 +258,9 @@ TEST(EpisodeTest, BadOptionsAreRefused) {
   EXPECT_THROW(run_episode(world, options, 1), std::invalid_argument);
   options = {};
   options.dynamics.simulation_step_cost_s = std::nan("");
+  EXPECT_THROW(run_episode(world, options, 1), std::invalid_argument);
+  options = {};
+  options.dynamics.simulation_particle_cost_s = std::numeric_limits<double>::infinity();
   EXPECT_THROW(run_episode(world, options, 1), std::invalid_argument);
   options = {};
   options.planning_budget_s = 0.0;

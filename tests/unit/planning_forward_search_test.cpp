@@ -318,6 +318,9 @@ TEST(PlanningForwardSearch, CountsMatchAHandCountOnATinyProblem) {
                      Deadline::never(), rng);
   EXPECT_EQ(result.figures.simulation_steps, 2u * 5u + 2u * 1u);
   EXPECT_EQ(result.figures.utility_evaluations, 2u * 2u + 2u * 2u);
+  // One agent, a cloud of 5 particles: each operation touches those 5.
+  EXPECT_EQ(result.figures.simulation_particle_steps, 5u * result.figures.simulation_steps);
+  EXPECT_EQ(result.figures.utility_particle_terms, 5u * result.figures.utility_evaluations);
   EXPECT_EQ(result.figures.nodes_expanded, 1u);
   EXPECT_EQ(result.figures.depth_reached, 1);
   EXPECT_EQ(result.root_values.size(), 2u);

@@ -346,6 +346,21 @@ TEST(PlanningSelectPoints, CountsOneEvaluationPerPointEvaluated) {
       select(mission, stand_in, parameters, {particles_at({{60.0, 70.0}})}, 4);
   EXPECT_EQ(result.utility_evaluations, static_cast<std::uint64_t>(stand_in.free_calls));
   EXPECT_GE(result.utility_evaluations, 7u * 10u * 2u);  // each restart: its origin and a neighbour
+  // One agent of one particle: each evaluation averaged over that one particle.
+  EXPECT_EQ(result.utility_particle_terms, result.utility_evaluations);
+}
+
+TEST(PlanningSelectPoints, ParticleTermsAreEvaluationsTimesAllAgentsParticles) {
+  const Mission mission = mission_of({target(), danger(5.0, 40.0)});
+  const StandIn stand_in{&mission};
+  const PlannerParameters parameters;
+  const PointSelectionResult result =
+      select(mission, stand_in, parameters,
+             {particles_at({{60.0, 70.0}, {61.0, 70.0}, {62.0, 70.0}}),
+              particles_at({{20.0, 20.0}, {21.0, 20.0}})},
+             4);
+  EXPECT_GT(result.utility_evaluations, 0u);
+  EXPECT_EQ(result.utility_particle_terms, 5u * result.utility_evaluations);
 }
 
 TEST(PlanningSelectPoints, DeterministicGivenTheRng) {

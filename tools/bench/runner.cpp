@@ -45,7 +45,8 @@ std::vector<std::string> header_for(const AloftConfig& config) {
        {"world", "world_seed", "seed", "value", "time_cost", "danger_cost",
         "classification_reward", "finish_reward", "end", "finished", "classified", "sim_time_s",
         "plans", "plans_applied", "mean_plan_ms", "max_plan_ms", "mean_depth",
-        "utility_evaluations", "simulation_steps", "refused_commands"}) {
+        "utility_evaluations", "simulation_steps", "utility_particle_terms",
+        "simulation_particle_steps", "refused_commands"}) {
     header.emplace_back(name);
   }
   return header;
@@ -72,6 +73,8 @@ std::vector<std::string> result_cells(const std::string& world, const Scenario& 
           format_number(r.mean_depth_reached),
           std::to_string(r.utility_evaluations),
           std::to_string(r.simulation_steps),
+          std::to_string(r.utility_particle_terms),
+          std::to_string(r.simulation_particle_steps),
           std::to_string(r.refused_commands)};
 }
 

@@ -28,10 +28,14 @@ enum class SimulatedDynamicsMode {
 
 struct SimulatedDynamics {
   SimulatedDynamicsMode sd = SimulatedDynamicsMode::counted;  // Table 1: SD = yes, counted
-  // The counted model's unit costs (§7.1). Placeholders until the bench issue calibrates them
-  // against the measured model; what matters for Tables 2–3 is their ratio to T_r and c_t.
+  // The counted model's unit costs (§7.1): an operation costs a fixed part plus a part per
+  // particle it touches (all agents together), so N_pfs and N_pps cost deliberation time as they
+  // do in the paper's Fig. 3. Calibrated in docs/results.md ("Calibration"): this machine's
+  // measured costs × one slow-down factor fitted to Table 2's d = 1 row.
   double utility_evaluation_cost_s = 1e-4;  // per point-utility evaluation
+  double utility_particle_cost_s = 0.0;     // per particle of a point-utility evaluation
   double simulation_step_cost_s = 1e-4;     // per forward-search simulation step
+  double simulation_particle_cost_s = 0.0;  // per particle of a simulation step
   // false: the agent hovers while it deliberates (the paper); true: it keeps flying its plan.
   bool plan_while_flying = false;
 };

@@ -77,7 +77,7 @@ struct EpisodeOptions {
   PlannerParameters parameters;  // Table 1 by default
   PlannerKind planner = PlannerKind::aloft;
   // MODEL.md §9: dynamics.sd is off (the plan applies at the step it was requested), counted
-  // (utility_evaluations × utility_evaluation_cost_s + simulation_steps × simulation_step_cost_s;
+  // (counted_deliberation_s of execution/deliberation.hpp: operations and their particles ×
   // unit costs ≥ 0 and finite) or measured (the planner's CPU time by cpu_clock);
   // plan_while_flying: keep flying the previous plan while deliberating instead of hovering.
   SimulatedDynamics dynamics;
@@ -118,6 +118,8 @@ struct EpisodeResult {
   double mean_depth_reached = 0.0;
   std::uint64_t utility_evaluations = 0;  // summed over plans_made
   std::uint64_t simulation_steps = 0;
+  std::uint64_t utility_particle_terms = 0;
+  std::uint64_t simulation_particle_steps = 0;
   int refused_commands = 0;
   std::vector<EpisodePlanRecord> plans;
 };

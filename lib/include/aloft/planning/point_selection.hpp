@@ -71,6 +71,7 @@ struct FlightSpace {
 struct PointSelectionResult {
   std::vector<Vec2> points;               // at most n_pg; free and reachable from the start
   std::uint64_t utility_evaluations = 0;  // the paper's first counted operation (§7.1)
+  std::uint64_t utility_particle_terms = 0;  // Σ over them of the particles averaged (all agents)
 };
 
 // Chooses parameters.n_pg points, one at a time, each by random-restart hill climbing

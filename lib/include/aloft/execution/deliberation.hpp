@@ -1,0 +1,18 @@
+// The counted model of deliberation time (MODEL.md §9, the paper's §7.1): what a plan would have
+// cost a planner whose operations take fixed unit times. Pure arithmetic on a plan's counts.
+#pragma once
+
+#include "aloft/config/config.hpp"
+#include "aloft/planning/plan.hpp"
+
+namespace aloft {
+
+// utility_evaluations × utility_evaluation_cost_s + utility_particle_terms ×
+// utility_particle_cost_s + simulation_steps × simulation_step_cost_s +
+// simulation_particle_steps × simulation_particle_cost_s, in seconds.
+double counted_deliberation_s(const PlanFigures& figures, const SimulatedDynamics& dynamics);
+
+// Throws std::invalid_argument naming the first unit cost that is negative or not finite.
+void check_unit_costs(const SimulatedDynamics& dynamics);
+
+}  // namespace aloft
