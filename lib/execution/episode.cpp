@@ -265,6 +265,7 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
   double depth_sum = 0.0;
   for (const EpisodePlanRecord& record : result.plans) {
     charged_sum_s += record.charged_s;
+    result.total_deliberation_s += record.deliberation_s;
     result.max_deliberation_s = std::max(result.max_deliberation_s, record.charged_s);
     depth_sum += record.figures.depth_reached;
     result.utility_evaluations += record.figures.utility_evaluations;

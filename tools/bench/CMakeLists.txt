@@ -1,8 +1,18 @@
 # aloft-bench: lock-step episodes over random worlds or scenarios, a grid of configurations,
 # in parallel; CSV per episode, Markdown and JSON summaries (main.cpp --help).
-add_executable(aloft-bench main.cpp runner.cpp summary.cpp csv_table.cpp)
-target_link_libraries(aloft-bench PRIVATE aloft aloft_options CLI11::CLI11 Threads::Threads)
+add_library(aloft_bench_core STATIC runner.cpp summary.cpp csv_table.cpp fit_costs.cpp)
+target_include_directories(aloft_bench_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(aloft_bench_core PUBLIC aloft Threads::Threads PRIVATE aloft_options)
+add_executable(aloft-bench main.cpp)
+target_link_libraries(aloft-bench PRIVATE aloft_bench_core aloft_options CLI11::CLI11)
 set_target_properties(aloft-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/bench)
+
+# Unit tests of the bench's own code, beside their subjects (fit_costs_test.cpp tests fit_costs.*).
+include(GoogleTest)
+file(GLOB bench_unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(aloft_bench_test ${bench_unit_tests})
+target_link_libraries(aloft_bench_test PRIVATE aloft_bench_core aloft_options GTest::gtest_main)
+gtest_discover_tests(aloft_bench_test PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # ctests: tiny runs (4 worlds of 20 s, about 0.1 s each), label `tool`.
 set(bench_check ${CMAKE_CURRENT_SOURCE_DIR}/bench_check.cmake)

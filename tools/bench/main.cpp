@@ -3,6 +3,7 @@
 // configuration (ARCHITECTURE.md, "aloft-bench"). This file parses the command line and builds
 // the run; runner.cpp runs it, summary.cpp summarises, csv_table.cpp reads and writes the CSV.
 #include "csv_table.hpp"
+#include "fit_costs.hpp"
 #include "runner.hpp"
 #include "summary.hpp"
 
@@ -95,6 +96,26 @@ int run_merge(const std::vector<std::string>& files, const std::string& csv_path
   return report(merged, csv_path, json);
 }
 
+int run_fit_costs(const std::vector<std::string>& files, double slowdown) {
+  CsvTable all;
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    std::string error;
+    auto table = read_csv(files[f], error);
+    if (!table) return fail(error);
+    if (f == 0) {
+      all.header = table->header;
+    } else if (table->header != all.header) {
+      return fail(files[f] + ": its header differs from " + files[0] + "'s");
+    }
+    for (auto& row : table->rows) all.rows.push_back(std::move(row));
+  }
+  std::string error;
+  const auto fit = fit_costs(all, error);
+  if (!fit) return fail("--fit-costs: " + error);
+  std::cout << cost_fit_report(*fit, slowdown) << std::flush;
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -184,6 +205,23 @@ int main(int argc, char** argv) {
           ->expected(1, -1)
           ->excludes(worlds_opt)
           ->excludes(scenario_opt);
+  std::vector<std::string> fit_files;
+  double slowdown = 1.0;
+  auto* fit_opt =
+      app.add_option("--fit-costs", fit_files,
+                     "Fit the counted model's unit costs to episodes flown with --sd measured "
+                     "(their --csv files): planner CPU time regressed on the counted operations; "
+                     "runs nothing")
+          ->type_name("CSV")
+          ->expected(1, -1)
+          ->excludes(worlds_opt)
+          ->excludes(scenario_opt);
+  app.add_option("--slowdown", slowdown,
+                 "With --fit-costs: multiply the fitted unit costs by K (how much slower the "
+                 "modelled computer is than this one) in the printed config lines (default 1)")
+      ->type_name("K")
+      ->check(CLI::PositiveNumber)
+      ->needs(fit_opt);
   app.add_option("--csv", csv_path, "Write one row per episode (with --merge: the merged rows)")
       ->type_name("FILE");
   app.add_flag("--json", json,
@@ -194,7 +232,8 @@ int main(int argc, char** argv) {
       "Exit status: 0 success, 2 bad input (usage, config, scenario, CSV) or a failed episode.\n"
       "CSV columns: episode (global index), config_id, config (label), planner, every config key\n"
       "(list_config order), world, world_seed, seed, value and its terms, end, finished,\n"
-      "classified, sim_time_s, plans, plans_applied, mean/max_plan_ms (as charged), mean_depth,\n"
+      "classified, sim_time_s, plans, plans_applied, mean/max_plan_ms (as charged), deliberation_s\n"
+      "(the model's total before rounding to steps: CPU seconds under measured), mean_depth,\n"
       "utility_evaluations, simulation_steps, utility_particle_terms, simulation_particle_steps\n"
       "(the counted operations, and the same weighed by the particles each touched), refused_commands.\n"
       "Examples:\n"
@@ -203,7 +242,9 @@ int main(int argc, char** argv) {
       "  aloft-bench --worlds 500 --sd off --sweep n_pfs=5,10,20 --csv t3.csv --json\n"
       "  aloft-bench --scenario config/scenarios/harbour.yaml --repeats 20 --planner greedy\n"
       "  aloft-bench --worlds 500 --shard 0/2 --csv a.csv   (and --shard 1/2 --csv b.csv)\n"
-      "  aloft-bench --merge a.csv b.csv");
+      "  aloft-bench --merge a.csv b.csv\n"
+      "  aloft-bench --worlds 20 --sd measured --sweep n_pfs=1,5,20 --sweep depth=1,2 --csv m.csv\n"
+      "  aloft-bench --fit-costs m.csv --slowdown 100   # unit costs for the counted model");
 
   try {
     app.parse(argc, argv);
@@ -212,6 +253,10 @@ int main(int argc, char** argv) {
     return status == 0 ? 0 : kExitBadInput;
   }
 
+  if (!fit_files.empty()) {
+    if (!merge_files.empty()) return fail("--fit-costs and --merge exclude each other");
+    return run_fit_costs(fit_files, slowdown);
+  }
   if (!merge_files.empty()) {
     for (const CLI::Option* option : app.get_options()) {
       const std::string name = option->get_name();

@@ -44,7 +44,7 @@ std::vector<std::string> header_for(const AloftConfig& config) {
   for (const char* name :
        {"world", "world_seed", "seed", "value", "time_cost", "danger_cost",
         "classification_reward", "finish_reward", "end", "finished", "classified", "sim_time_s",
-        "plans", "plans_applied", "mean_plan_ms", "max_plan_ms", "mean_depth",
+        "plans", "plans_applied", "mean_plan_ms", "max_plan_ms", "deliberation_s", "mean_depth",
         "utility_evaluations", "simulation_steps", "utility_particle_terms",
         "simulation_particle_steps", "refused_commands"}) {
     header.emplace_back(name);
@@ -70,6 +70,7 @@ std::vector<std::string> result_cells(const std::string& world, const Scenario& 
           std::to_string(r.plans_applied),
           format_number(r.mean_deliberation_s * 1000.0),
           format_number(r.max_deliberation_s * 1000.0),
+          format_number(r.total_deliberation_s),
           format_number(r.mean_depth_reached),
           std::to_string(r.utility_evaluations),
           std::to_string(r.simulation_steps),

@@ -96,7 +96,9 @@ std::optional<std::vector<ConfigSummary>> summarise(CsvTable& table, std::string
     const auto ms = parse_number(get(plan_ms));
     const auto d = parse_number(get(depth));
     if (!id || !v || !n || !ms || !d) {
-      error = "episode " + get(episode) + ": a summary cell is not a number";
+      const int bad = !id ? config_id : !v ? value : !n ? plans : !ms ? plan_ms : depth;
+      error = "episode " + get(episode) + ": column " + table.header[static_cast<std::size_t>(bad)] +
+              " is not a number ('" + get(bad) + "')";
       return std::nullopt;
     }
     Accumulator& group = groups[*id];

@@ -115,6 +115,9 @@ struct EpisodeResult {
   // Over plans_made, as charged (s); 0 with no plans.
   double mean_deliberation_s = 0.0;
   double max_deliberation_s = 0.0;
+  // Summed over plans_made, by the model before rounding: under measured the planner's CPU time,
+  // what `aloft-bench --fit-costs` regresses on the counts below.
+  double total_deliberation_s = 0.0;
   double mean_depth_reached = 0.0;
   std::uint64_t utility_evaluations = 0;  // summed over plans_made
   std::uint64_t simulation_steps = 0;
