@@ -26,6 +26,7 @@ TEST(Deliberation, CountedTimeIsEachCountTimesItsUnitCost) {
   // Each unit cost multiplies its own count only.
   SimulatedDynamics only_particles{};
   only_particles.utility_evaluation_cost_s = 0.0;
+  only_particles.utility_particle_cost_s = 0.0;
   only_particles.simulation_step_cost_s = 0.0;
   only_particles.simulation_particle_cost_s = 1.0;
   EXPECT_EQ(counted_deliberation_s(figures, only_particles), 600.0);
