@@ -30,12 +30,12 @@ filter:             # the particle filter of each external agent (MODEL.md §4)
 simulated_dynamics: # how deliberation time is charged in the bench (MODEL.md §9; the paper's SD)
   sd: counted       # off (deliberation is free) | counted (the paper's SD = yes) | measured (CPU time)
   # counted model: an operation costs a fixed part plus a part per particle it touches (all
-  # agents); s, each >= 0. This machine's costs (aloft-bench --fit-costs) x 5000, the slowdown at
-  # which the paper's Table 2 shape appears (docs/results.md, Calibration).
-  utility_evaluation_cost_s: 5.745e-4   # per point-utility evaluation
-  utility_particle_cost_s: 1.726e-5     # per particle of a point-utility evaluation
-  simulation_step_cost_s: 9.6e-4        # per forward-search simulation step
-  simulation_particle_cost_s: 2.323e-4  # per particle of a simulation step
+  # agents); s, each >= 0. This machine's costs (aloft-bench --fit-costs) x 1000 (utility) and
+  # x 6000 (simulation), where the paper's Table 2 shape appears (docs/results.md, Calibration).
+  utility_evaluation_cost_s: 1.149e-4   # per point-utility evaluation
+  utility_particle_cost_s: 3.452e-6     # per particle of a point-utility evaluation
+  simulation_step_cost_s: 1.152e-3      # per forward-search simulation step
+  simulation_particle_cost_s: 2.788e-4  # per particle of a simulation step
   plan_while_flying: false  # false: hover while deliberating (the paper); true: keep flying the plan
 
 execution:          # the executor (MODEL.md §8)

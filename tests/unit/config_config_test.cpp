@@ -324,7 +324,7 @@ TEST(ConfigListing, StableOrderAndValues) {
   EXPECT_EQ(entries.back().key, "daemon.channels.score");
   EXPECT_EQ(value_of(config, "planner.replan_period_s"), "0.1");
   EXPECT_EQ(value_of(config, "simulated_dynamics.sd"), "measured");
-  EXPECT_EQ(value_of(config, "simulated_dynamics.utility_evaluation_cost_s"), "0.0005745");
+  EXPECT_EQ(value_of(config, "simulated_dynamics.utility_evaluation_cost_s"), "0.0001149");
   EXPECT_EQ(value_of(config, "daemon.lcm_url"), "");
   std::set<std::string> unique;
   for (const auto& entry : entries) unique.insert(entry.key);

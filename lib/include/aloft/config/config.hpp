@@ -31,12 +31,12 @@ struct SimulatedDynamics {
   // The counted model's unit costs (§7.1): an operation costs a fixed part plus a part per
   // particle it touches (all agents together), so N_pfs and N_pps cost deliberation time as they
   // do in the paper's Fig. 3. Calibrated in docs/results.md ("Calibration"): this machine's
-  // costs (aloft-bench --fit-costs) × a slowdown K = 5000, the smallest K at which Table 2's
-  // N_obs = 1 row falls with depth.
-  double utility_evaluation_cost_s = 5.745e-4;   // per point-utility evaluation
-  double utility_particle_cost_s = 1.726e-5;     // per particle of a point-utility evaluation
-  double simulation_step_cost_s = 9.6e-4;        // per forward-search simulation step
-  double simulation_particle_cost_s = 2.323e-4;  // per particle of a simulation step
+  // costs (aloft-bench --fit-costs) × a slowdown of 1000 for utility evaluations and 6000 for
+  // simulation steps, the pair at which Table 2's shape appears.
+  double utility_evaluation_cost_s = 1.149e-4;   // per point-utility evaluation
+  double utility_particle_cost_s = 3.452e-6;     // per particle of a point-utility evaluation
+  double simulation_step_cost_s = 1.152e-3;      // per forward-search simulation step
+  double simulation_particle_cost_s = 2.788e-4;  // per particle of a simulation step
   // false: the agent hovers while it deliberates (the paper); true: it keeps flying its plan.
   bool plan_while_flying = false;
 };
