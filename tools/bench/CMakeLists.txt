@@ -70,3 +70,18 @@ aloft_bench_expect(nothing_to_run "-q" "nothing to run")
 set_tests_properties(aloft_bench_help aloft_bench_outputs aloft_bench_scenario_repeats
   aloft_bench_measured aloft_bench_jobs_identical
   aloft_bench_shards_merge PROPERTIES LABELS tool)
+
+# reproduce-paper: its usage, a refused part, and one part on two worlds end to end.
+add_test(NAME aloft_reproduce_paper_help COMMAND ${PROJECT_SOURCE_DIR}/tools/bench/reproduce-paper --help)
+set_tests_properties(aloft_reproduce_paper_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: tools/bench/reproduce-paper OUT")
+add_test(NAME aloft_reproduce_paper_bad_part
+  COMMAND ${CMAKE_COMMAND} -E env ALOFT_BUILD_DIR=${CMAKE_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR}/tools/bench/reproduce-paper ${bench_work}/reproduce-bad bogus)
+set_tests_properties(aloft_reproduce_paper_bad_part PROPERTIES PASS_REGULAR_EXPRESSION "unknown part 'bogus'")
+add_test(NAME aloft_reproduce_paper_table1
+  COMMAND ${CMAKE_COMMAND} -E env ALOFT_BUILD_DIR=${CMAKE_BINARY_DIR} WORLDS=2 JOBS=1
+          ${PROJECT_SOURCE_DIR}/tools/bench/reproduce-paper ${bench_work}/reproduce table1)
+set_tests_properties(aloft_reproduce_paper_table1 PROPERTIES
+  PASS_REGULAR_EXPRESSION "planner=aloft \\| 2 \\|.*planner=greedy \\| 2 \\|.*planner=oracle \\| 2 \\|")
+set_tests_properties(aloft_reproduce_paper_help aloft_reproduce_paper_bad_part
+  aloft_reproduce_paper_table1 PROPERTIES LABELS tool)
