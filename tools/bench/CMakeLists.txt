@@ -66,6 +66,8 @@ aloft_bench_expect(merge_not_bench_csv "--merge;${PROJECT_SOURCE_DIR}/config/def
 aloft_bench_expect(csv_unwritable "--worlds;1;--csv;/nonexistent/dir/out.csv"
   "out.csv: cannot open for writing")
 aloft_bench_expect(nothing_to_run "-q" "nothing to run")
+aloft_bench_expect(fit_costs_missing "--fit-costs;/nonexistent/m.csv" "m.csv: cannot open")
+aloft_bench_expect(slowdown_without_fit "--worlds;1;--slowdown;5" "--slowdown requires --fit-costs")
 
 set_tests_properties(aloft_bench_help aloft_bench_outputs aloft_bench_scenario_repeats
   aloft_bench_measured aloft_bench_jobs_identical

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,41 +77,37 @@ int report(CsvTable& table, const std::string& csv_path, bool json) {
   return 0;
 }
 
-int run_merge(const std::vector<std::string>& files, const std::string& csv_path, bool json) {
-  CsvTable merged;
-  for (std::size_t f = 0; f < files.size(); ++f) {
-    std::string error;
-    auto table = read_csv(files[f], error);
-    if (!table) return fail(error);
-    if (f == 0) {
-      merged.header = table->header;
-    } else if (table->header != merged.header) {
-      return fail(files[f] + ": its header differs from " + files[0] +
-                  "'s (shards of different runs?)");
-    }
-    for (auto& row : table->rows) merged.rows.push_back(std::move(row));
-  }
-  std::string error;
-  CsvTable check = merged;
-  if (!summarise(check, error)) return fail("--merge: " + error);
-  return report(merged, csv_path, json);
-}
-
-int run_fit_costs(const std::vector<std::string>& files, double slowdown) {
+// The rows of several CSVs of one run (shards), which must share one header.
+std::optional<CsvTable> read_csv_files(const std::vector<std::string>& files, std::string& error) {
   CsvTable all;
   for (std::size_t f = 0; f < files.size(); ++f) {
-    std::string error;
     auto table = read_csv(files[f], error);
-    if (!table) return fail(error);
+    if (!table) return std::nullopt;
     if (f == 0) {
       all.header = table->header;
     } else if (table->header != all.header) {
-      return fail(files[f] + ": its header differs from " + files[0] + "'s");
+      error = files[f] + ": its header differs from " + files[0] + "'s (shards of different runs?)";
+      return std::nullopt;
     }
     for (auto& row : table->rows) all.rows.push_back(std::move(row));
   }
+  return all;
+}
+
+int run_merge(const std::vector<std::string>& files, const std::string& csv_path, bool json) {
   std::string error;
-  const auto fit = fit_costs(all, error);
+  auto merged = read_csv_files(files, error);
+  if (!merged) return fail(error);
+  CsvTable check = *merged;
+  if (!summarise(check, error)) return fail("--merge: " + error);
+  return report(*merged, csv_path, json);
+}
+
+int run_fit_costs(const std::vector<std::string>& files, double slowdown) {
+  std::string error;
+  const auto all = read_csv_files(files, error);
+  if (!all) return fail(error);
+  const auto fit = fit_costs(*all, error);
   if (!fit) return fail("--fit-costs: " + error);
   std::cout << cost_fit_report(*fit, slowdown) << std::flush;
   return 0;
