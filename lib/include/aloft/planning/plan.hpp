@@ -27,7 +27,7 @@ struct PlanFigures {
   std::uint64_t simulation_steps = 0;     // §7.1's second (τ_plan prediction steps in the search)
   // The same operations weighed by their size: the particles (all agents together) each utility
   // evaluation averaged over, and each simulation step predicted — what the counted model's
-  // per-particle unit costs multiply (execution/episode.hpp).
+  // per-particle unit costs multiply (execution/deliberation.hpp).
   std::uint64_t utility_particle_terms = 0;
   std::uint64_t simulation_particle_steps = 0;
   double time_used_s = 0.0;               // by the deadline's clock (0 without one)
