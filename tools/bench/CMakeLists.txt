@@ -1,7 +1,8 @@
 # aloft-bench: lock-step episodes over random worlds or scenarios, a grid of configurations,
 # in parallel; CSV per episode, Markdown and JSON summaries (main.cpp --help).
 add_library(aloft_bench_core STATIC runner.cpp summary.cpp csv_table.cpp fit_costs.cpp)
-target_include_directories(aloft_bench_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(aloft_bench_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  PRIVATE ${PROJECT_SOURCE_DIR}/tools/common)
 target_link_libraries(aloft_bench_core PUBLIC aloft Threads::Threads PRIVATE aloft_options)
 add_executable(aloft-bench main.cpp)
 target_link_libraries(aloft-bench PRIVATE aloft_bench_core aloft_options CLI11::CLI11)
@@ -46,9 +47,9 @@ add_test(NAME aloft_bench_shards_merge
 # Bad input: a clear message and exit 2.
 function(aloft_bench_expect name args regex)
   add_test(NAME aloft_bench_${name}
-    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-bench> -DMODE=expect
-            -DWORK=${bench_work}/${name} "-DARGS=${args}" -DEXPECTED_EXIT=2
-            "-DEXPECTED_STDERR=${regex}" -P ${bench_check})
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-bench> "-DARGS=${args}"
+            -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=${regex}"
+            -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
   set_tests_properties(aloft_bench_${name} PROPERTIES LABELS tool)
 endfunction()
 aloft_bench_expect(bad_set "--worlds;1;--set;n_ob=2"

@@ -5,7 +5,6 @@
 #               stdout line's JSON keys (worlds = EXPECTED_WORLDS).
 # MODE jobs:    ARGS with --jobs 1 and --jobs 2 write byte-identical CSVs.
 # MODE shards:  ARGS unsharded vs --shard 0/2 and 1/2 then --merge: same stdout, same CSV.
-# MODE expect:  ARGS exits EXPECTED_EXIT with stderr matching EXPECTED_STDERR.
 cmake_minimum_required(VERSION 3.25)
 
 function(run_bench out_var)
@@ -79,15 +78,6 @@ elseif(MODE STREQUAL "shards")
     message(FATAL_ERROR "the merged summary differs:\n${whole}\n---\n${merged}")
   endif()
   require_same_file(${WORK}/whole.csv ${WORK}/merged.csv)
-elseif(MODE STREQUAL "expect")
-  execute_process(COMMAND ${PROGRAM} ${ARGS}
-    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
-  if(NOT status STREQUAL "${EXPECTED_EXIT}")
-    message(FATAL_ERROR "expected exit ${EXPECTED_EXIT}, got '${status}'\nstdout: ${out}\nstderr: ${err}")
-  endif()
-  if(NOT err MATCHES "${EXPECTED_STDERR}")
-    message(FATAL_ERROR "stderr does not match '${EXPECTED_STDERR}':\n${err}")
-  endif()
 else()
   message(FATAL_ERROR "unknown MODE '${MODE}'")
 endif()

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 namespace aloft::bench {
 
@@ -78,6 +79,21 @@ std::optional<Design> design_of(const CsvTable& table, std::string& error) {
   return design;
 }
 
+// The terms whose bit is set in `mask`, in order, and the design matrix of just those columns.
+std::vector<Eigen::Index> terms_of(unsigned mask) {
+  std::vector<Eigen::Index> kept;
+  for (std::size_t t = 0; t < kCostTerms; ++t) {
+    if (mask & (1u << t)) kept.push_back(static_cast<Eigen::Index>(t));
+  }
+  return kept;
+}
+
+Eigen::MatrixXd columns(const Eigen::MatrixXd& x, const std::vector<Eigen::Index>& kept) {
+  Eigen::MatrixXd sub(x.rows(), static_cast<Eigen::Index>(kept.size()));
+  for (std::size_t k = 0; k < kept.size(); ++k) sub.col(static_cast<Eigen::Index>(k)) = x.col(kept[k]);
+  return sub;
+}
+
 }  // namespace
 
 std::optional<CostFit> fit_costs(const CsvTable& table, std::string& error) {
@@ -91,12 +107,8 @@ std::optional<CostFit> fit_costs(const CsvTable& table, std::string& error) {
   Eigen::VectorXd best(kCostTerms);
   unsigned best_mask = 0;
   for (unsigned mask = 1; mask < (1u << kCostTerms); ++mask) {
-    std::vector<Eigen::Index> kept;
-    for (std::size_t t = 0; t < kCostTerms; ++t) {
-      if (mask & (1u << t)) kept.push_back(static_cast<Eigen::Index>(t));
-    }
-    Eigen::MatrixXd sub(n, static_cast<Eigen::Index>(kept.size()));
-    for (std::size_t k = 0; k < kept.size(); ++k) sub.col(static_cast<Eigen::Index>(k)) = x.col(kept[k]);
+    const std::vector<Eigen::Index> kept = terms_of(mask);
+    const Eigen::MatrixXd sub = columns(x, kept);
     const Eigen::VectorXd solution = sub.colPivHouseholderQr().solve(y);
     if ((solution.array() < 0.0).any() || !solution.allFinite()) continue;
     const double residual = (sub * solution - y).squaredNorm();
@@ -115,14 +127,12 @@ std::optional<CostFit> fit_costs(const CsvTable& table, std::string& error) {
   CostFit fit;
   fit.episodes = static_cast<std::size_t>(n);
   fit.plans = design->plans;
-  std::vector<Eigen::Index> kept;
   for (std::size_t t = 0; t < kCostTerms; ++t) {
     fit.seconds[t] = best(static_cast<Eigen::Index>(t));
     fit.held_at_zero[t] = !(best_mask & (1u << t));
-    if (!fit.held_at_zero[t]) kept.push_back(static_cast<Eigen::Index>(t));
   }
-  Eigen::MatrixXd sub(n, static_cast<Eigen::Index>(kept.size()));
-  for (std::size_t k = 0; k < kept.size(); ++k) sub.col(static_cast<Eigen::Index>(k)) = x.col(kept[k]);
+  const std::vector<Eigen::Index> kept = terms_of(best_mask);
+  const Eigen::MatrixXd sub = columns(x, kept);
   const auto dof = static_cast<double>(n - static_cast<Eigen::Index>(kept.size()));
   const double sigma_squared = dof > 0.0 ? best_residual / dof : 0.0;
   const Eigen::MatrixXd covariance =

@@ -1,5 +1,7 @@
 #include "runner.hpp"
 
+#include "thread_cpu_clock.hpp"
+
 #include "aloft/planning/deadline.hpp"
 #include "aloft/world/random_world.hpp"
 
@@ -7,7 +9,6 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
-#include <ctime>
 #include <exception>
 #include <limits>
 #include <mutex>
@@ -17,17 +18,6 @@
 
 namespace aloft::bench {
 namespace {
-
-// The CPU time of the calling thread: what `measured` charges. Each worker owns one, and only
-// that worker reads it (run_episode's contract).
-class ThreadCpuClock final : public Clock {
- public:
-  double now_s() const override {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
-  }
-};
 
 const char* end_name(EpisodeEnd end) {
   switch (end) {
@@ -141,7 +131,8 @@ std::optional<CsvTable> run_bench(const RunPlan& plan, std::ostream& progress,
   int workers_left = 0;
 
   const auto work = [&]() {
-    const ThreadCpuClock cpu_clock;
+    // What `measured` charges; each worker owns one and only it reads it (run_episode's contract).
+    const tools::ThreadCpuClock cpu_clock;
     for (;;) {
       const std::size_t k = next.fetch_add(1);
       if (k >= indices.size() || failed.load()) break;

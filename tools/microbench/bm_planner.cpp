@@ -2,6 +2,8 @@
 // Table 1's defaults, and the anytime planner asked for depth 4 under a 20 ms deadline on a real
 // steady clock, reporting how far past the deadline it answers. Worlds are the paper's family
 // (make_random_world) with an Estimator's belief after two seconds of ticks.
+#include "thread_cpu_clock.hpp"
+
 #include "aloft/belief/estimator.hpp"
 #include "aloft/core/random.hpp"
 #include "aloft/planning/planner.hpp"
@@ -11,7 +13,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -46,17 +47,6 @@ class SteadyClock : public Clock {
  private:
   mutable double last_s_ = 0.0;
   mutable double longest_gap_s_ = 0.0;
-};
-
-// This thread's CPU time, in seconds: a deadline on it ignores the time the thread was not
-// running, so the overshoot it measures is the search's own latency between deadline checks.
-class ThreadCpuClock : public Clock {
- public:
-  double now_s() const override {
-    timespec now{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-    return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-  }
 };
 
 double percentile(std::vector<double> values, double fraction) {
@@ -162,7 +152,7 @@ BENCHMARK(BM_PlanDeadline)->Unit(benchmark::kMillisecond)->Iterations(200);
 
 // The same on this thread's CPU-time clock: the search's own overshoot, without the scheduler's.
 void BM_PlanDeadlineThreadCpu(benchmark::State& state) {
-  plan_under_deadline(state, ThreadCpuClock());
+  plan_under_deadline(state, tools::ThreadCpuClock());
 }
 BENCHMARK(BM_PlanDeadlineThreadCpu)->Unit(benchmark::kMillisecond)->Iterations(200);
 

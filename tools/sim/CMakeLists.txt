@@ -13,26 +13,26 @@ endforeach()
 
 set(bad_scenario ${PROJECT_SOURCE_DIR}/tests/data/scenarios/bad_misspelt_key.yaml)
 add_test(NAME aloft_sim_check_bad_file
-  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> -DFILE=${bad_scenario}
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> "-DARGS=--check;${bad_scenario}"
           -DEXPECTED_EXIT=2
           "-DEXPECTED_STDERR=bad_misspelt_key.yaml:9: agents\\[0\\]\\.cost_radus: unknown key 'cost_radus' \\(did you mean 'cost_radius'\\?\\)"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+          -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
 add_test(NAME aloft_sim_check_missing_file
-  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> -DFILE=/nonexistent/none.yaml
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> "-DARGS=--check;/nonexistent/none.yaml"
           -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=none.yaml: cannot open: no such file"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+          -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
 add_test(NAME aloft_sim_check_directory
-  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> -DFILE=${PROJECT_SOURCE_DIR}/config
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> "-DARGS=--check;${PROJECT_SOURCE_DIR}/config"
           -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=config: cannot read: is a directory"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+          -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
 add_test(NAME aloft_sim_check_dev_null
-  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> -DFILE=/dev/null
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> "-DARGS=--check;/dev/null"
           -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=/dev/null:1: the file is empty"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+          -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
 add_test(NAME aloft_sim_check_binary_file
-  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> -DFILE=$<TARGET_FILE:aloft-sim>
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> "-DARGS=--check;$<TARGET_FILE:aloft-sim>"
           -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=aloft-sim"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+          -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
 add_test(NAME aloft_sim_help COMMAND aloft-sim --help)
 set_tests_properties(aloft_sim_help PROPERTIES PASS_REGULAR_EXPRESSION "--check FILE")
 set_tests_properties(aloft_sim_check_bad_file aloft_sim_check_missing_file
