@@ -20,6 +20,7 @@ planner:            # problem generation and forward search (MODEL.md §5-7, §1
   prune_rule: shorter_detours  # shorter_detours (also needs both legs shorter than l_ac) | literal (as printed); docs/model.md
   safety_margin_m: 2.0      # clearance of every planned path from no-fly obstacles; m, >= 0
   classify_duration_s: 1.0  # one classify(ot) action lasts this long (tau_plan); s, > 0 (§7)
+  anticipate_deliberation: true  # aloft's: when the agent hovers through charged deliberation, the search expects it (docs/model.md); false: the paper's planner
 
 filter:             # the particle filter of each external agent (MODEL.md §4)
   particles: 500    # N, particles per agent; integer 1-1000000 (the paper's figure)

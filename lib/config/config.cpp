@@ -254,6 +254,8 @@ std::vector<KeySpec> build_key_table() {
                                         {PruneRule::literal, "literal"}}));
   keys.push_back(real_key("planner.safety_margin_m", ALOFT_FIELD(planner.safety_margin_m), at_least(0)));
   keys.push_back(real_key("planner.classify_duration_s", ALOFT_FIELD(planner.classify_duration_s), above(0)));
+  keys.push_back(bool_key("planner.anticipate_deliberation",
+                          ALOFT_FIELD(planner.anticipate_deliberation)));
   // filter: FilterOptions (MODEL.md §4).
   keys.push_back(integer_key("filter.particles", ALOFT_FIELD(filter.particles), 1, kMaxCount));
   keys.push_back(real_key("filter.resample_fraction", ALOFT_FIELD(filter.resample_fraction),

@@ -177,6 +177,13 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
   std::optional<PendingPlan> pending;
   const bool oracle = options.planner == PlannerKind::oracle;
 
+  // Deliberation anticipated (PlannerParameters::anticipate_deliberation): only when the agent
+  // hovers through a charged deliberation; the next one is expected to last as long as the last.
+  const bool anticipates = options.parameters.anticipate_deliberation &&
+                           options.dynamics.sd != SimulatedDynamicsMode::off &&
+                           !options.dynamics.plan_while_flying &&
+                           options.planner == PlannerKind::aloft;
+  double expected_delay_s = 0.0;
   for (long step = 0; !sim.ended(); ++step) {
     const double time_s = sim.time_s();
     const Vec2 vehicle = sim.vehicle_position();
@@ -203,7 +210,7 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
                                       ? Deadline::after(*cpu_clock, options.planning_budget_s)
                                       : Deadline::never();
         plan = replan(context, options.parameters, *seen, vehicle, time_s, progress, deadline,
-                      planner_rng);
+                      planner_rng, Deepening::automatic, expected_delay_s);
       }
       const double end_s = cpu_clock != nullptr ? cpu_clock->now_s() : 0.0;
 
@@ -226,6 +233,7 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
       }
       const long steps = charged_steps(record.deliberation_s);
       record.charged_s = static_cast<double>(steps) * kEpisodeStep_s;
+      if (anticipates) expected_delay_s = record.charged_s;
       record.effect_s = time_s + record.charged_s;
 
       auto shared = std::make_shared<const Plan>(std::move(plan));

@@ -19,11 +19,14 @@ namespace {
 
 // Stream ids for Rng::split, so the search's engines never coincide with another consumer's.
 constexpr std::uint64_t kSearchStream = 0x5EA4C4;
+constexpr std::uint64_t kDelayStream = 0x0DE1A7;  // the root's advance, split from kSearchStream's
 // A flight whose length exceeds a whole number of steps by less than this fraction of a step gets
 // no extra sliver of a step (rounding in path lengths would otherwise add one now and then).
 constexpr double kStepRoundingFraction = 1e-9;
 // MODEL.md §4: resample when the effective sample size falls below half the particle count.
 constexpr double kResampleFraction = 0.5;
+// F's flights to finish areas see the dangers predicted to the middle of each of this many parts.
+constexpr int kDangerChunks = 2;
 
 [[noreturn]] void reject(const std::string& what) {
   throw std::invalid_argument("forward_search: " + what);
@@ -114,6 +117,10 @@ void check_options(const SearchOptions& options) {
     reject("classify_duration_s = " + std::to_string(options.classify_duration_s) +
            " must be positive and finite");
   }
+  if (!(options.deliberation_delay_s >= 0.0) || !std::isfinite(options.deliberation_delay_s)) {
+    reject("deliberation_delay_s = " + std::to_string(options.deliberation_delay_s) +
+           " must be zero or positive and finite");
+  }
 }
 
 // Walks a polyline at increasing distances from its start.
@@ -173,12 +180,29 @@ class Search {
     one_try_probability_.assign(mission_.agents.size(), 0.0);
     for (std::size_t i = 0; i < mission_.agents.size(); ++i) {
       const AgentSpec& agent = mission_.agents[i];
+      if (agent.kind == AgentKind::danger) has_dangers_ = true;
       if (agent.kind != AgentKind::target) continue;
       targets_.push_back(i);
       one_try_probability_[i] = -std::expm1(-agent.lambda_max_per_s * options.classify_duration_s);
     }
     utility_progress_.classified.assign(mission_.agents.size(), true);
     utility_progress_.finished = true;  // F carries the finish term
+  }
+
+  // The root as the plan will find it when it takes effect: the world has moved on by the
+  // deliberation delay while the agent hovered (beliefs predicted, no observation: the real ones
+  // reach the estimator, not this plan; one counted simulation step). The hover's reward is the
+  // same for every action, so it is left out of their values.
+  void advance_to_effect(State& root, Rng rng) {
+    const double delay_s =
+        std::min(options_.deliberation_delay_s, mission_.duration_s - root.time_s);
+    if (!(delay_s > 0.0)) return;
+    ++figures_.simulation_steps;
+    figures_.simulation_particle_steps += particle_count(root);
+    for (std::size_t i = 0; i < root.belief.size(); ++i)
+      model_.motions[i]->predict(root.belief[i], delay_s, rng);
+    root.time_s += delay_s;
+    root.over = root.time_s >= mission_.duration_s;
   }
 
   // One iteration at `depth` from `root`. False when the deadline stopped it; then only the
@@ -258,7 +282,10 @@ class Search {
     // Each level keeps its own action list: the recursion below would overwrite a shared one.
     std::vector<PlanAction>& actions = actions_[level];
     actions_at(states_[level], actions);
-    if (actions.empty()) return heuristic(states_[level]);
+    if (actions.empty()) {
+      Rng heuristic_stream = rng;
+      return heuristic(states_[level], heuristic_stream);
+    }
     double best = -std::numeric_limits<double>::infinity();
     for (const PlanAction& action : actions) {
       const double value = action_value(level, remaining, action, rng);
@@ -288,7 +315,7 @@ class Search {
       double value = simulate(child, action, sequence);
       if (aborted_) return 0.0;
       if (!child.over) {
-        value += remaining > 1 ? expand(level + 1, remaining - 1, sequence) : heuristic(child);
+        value += remaining > 1 ? expand(level + 1, remaining - 1, sequence) : heuristic(child, sequence);
         if (aborted_) return 0.0;
         if (k == 0 && remaining > 1) continuation_[level] = pv_[level + 1];
       }
@@ -436,17 +463,77 @@ class Search {
     set.set_uniform_weights();
   }
 
-  double heuristic(const State& state) { return finish_term(state) + belief_term(state); }
+  double heuristic(const State& state, Rng& rng) {
+    return finish_term(state, rng) + belief_term(state);
+  }
 
-  double finish_term(const State& state) const {
+  // F: the best of never finishing and each reachable finish area, reached by a straight flight
+  // that is charged the dangers' belief cost (point utility, targets off) at the middle of every
+  // τ_plan of it. Areas are tried best optimistic value first; danger only lowers a value, so the
+  // first area whose danger-free value cannot beat the best so far ends the loop.
+  double finish_term(const State& state, Rng& rng) {
     const Vec2& p = problem_.nodes[state.node];
     const double left_s = mission_.duration_s - state.time_s;
+    const double speed = mission_.vehicle.speed_mps;
     double best = -mission_.time_cost_per_s * left_s;
+    finish_candidates_.clear();
     for (const FinishArea& area : mission_.finish_areas) {
-      const double t = (area.area.clamp(p) - p).norm() / mission_.vehicle.speed_mps;
-      if (t <= left_s) best = std::max(best, area.reward - mission_.time_cost_per_s * t);
+      const Vec2 goal = area.area.clamp(p);
+      const double t = (goal - p).norm() / speed;
+      if (t <= left_s) finish_candidates_.push_back({area.reward - mission_.time_cost_per_s * t, goal});
+    }
+    std::sort(finish_candidates_.begin(), finish_candidates_.end(),
+              [](const FinishCandidate& a, const FinishCandidate& b) { return a.optimistic > b.optimistic; });
+    for (const FinishCandidate& candidate : finish_candidates_) {
+      if (candidate.optimistic <= best) break;
+      best = std::max(best, candidate.optimistic + danger_on_the_way(state, p, candidate.goal, best - candidate.optimistic, rng));
     }
     return best;
+  }
+
+  // The dangers' point utility (≤ 0) integrated along the straight flight from `from` to `to`,
+  // sampled at the middle of each τ_plan; stops early once it falls to `floor` (the area can no
+  // longer win). Without a point utility: 0.
+  double danger_on_the_way(const State& state, const Vec2& from, const Vec2& to, double floor,
+                           Rng& rng) {
+    if (!model_.point_utility || !has_dangers_) return 0.0;
+    const double speed = mission_.vehicle.speed_mps;
+    const double length_m = (to - from).norm();
+    const double step_m = speed * options_.tau_plan_s;
+    const auto steps = static_cast<long>(std::ceil(length_m / step_m - kStepRoundingFraction));
+    if (steps <= 0) return 0.0;
+    heuristic_belief_.assign(state.belief.begin(), state.belief.end());
+    for (const std::size_t t : targets_) utility_progress_.classified[t] = true;
+    // The flight in kDangerChunks equal parts; each part's samples see the dangers predicted to
+    // the part's middle.
+    double sum = 0.0, predicted_s = 0.0;
+    long s = 0;
+    for (int chunk = 0; chunk < kDangerChunks && sum > floor; ++chunk) {
+      const double chunk_begin_m = length_m * chunk / kDangerChunks;
+      const double chunk_end_m = length_m * (chunk + 1) / kDangerChunks;
+      const double middle_s = 0.5 * (chunk_begin_m + chunk_end_m) / speed;
+      predict_dangers(middle_s - predicted_s, rng);
+      predicted_s = middle_s;
+      for (; s < steps && sum > floor; ++s) {
+        const double begin_m = static_cast<double>(s) * step_m;
+        if (begin_m >= chunk_end_m && chunk + 1 < kDangerChunks) break;
+        const double end_m = s + 1 == steps ? length_m : begin_m + step_m;
+        const Vec2 at = from + (0.5 * (begin_m + end_m) / length_m) * (to - from);
+        sum += (end_m - begin_m) / speed * point_utility(heuristic_belief_, at);
+      }
+    }
+    return sum;
+  }
+
+  // Predicts heuristic_belief_'s dangers by dt (one counted simulation step over their
+  // particles); targets stay as they are (F ignores them).
+  void predict_dangers(double dt_s, Rng& rng) {
+    ++figures_.simulation_steps;
+    for (std::size_t i = 0; i < heuristic_belief_.size(); ++i) {
+      if (mission_.agents[i].kind != AgentKind::danger) continue;
+      figures_.simulation_particle_steps += heuristic_belief_[i].size();
+      model_.motions[i]->predict(heuristic_belief_[i], dt_s, rng);
+    }
   }
 
   double belief_term(const State& state) {
@@ -473,9 +560,13 @@ class Search {
   }
 
   double point_utility(const State& state, const Vec2& p) {
+    return point_utility(state.belief, p);
+  }
+
+  double point_utility(std::span<const ParticleSet> belief, const Vec2& p) {
     ++figures_.utility_evaluations;
-    figures_.utility_particle_terms += particle_count(state);
-    return model_.point_utility(state.belief, utility_progress_, p);
+    for (const ParticleSet& set : belief) figures_.utility_particle_terms += set.size();
+    return model_.point_utility(belief, utility_progress_, p);
   }
 
   const SearchModel& model_;
@@ -486,6 +577,7 @@ class Search {
   PlanFigures& figures_;
   std::vector<double> edge_lengths_;
   std::vector<std::size_t> targets_;
+  bool has_dangers_ = false;  // without any, F's flights cost no danger and need no prediction
   // Per agent: 1 − exp(−λ_max · classify_duration_s) for targets, the weight of U_ot in B.
   std::vector<double> one_try_probability_;
 
@@ -497,6 +589,12 @@ class Search {
   std::vector<ParticleSet> scratch_;  // resampling targets, one per agent
   std::vector<std::size_t> indices_;
   MissionProgress utility_progress_;
+  struct FinishCandidate {
+    double optimistic = 0.0;  // R_fa − c_t · t_a, no danger
+    Vec2 goal{0.0, 0.0};      // the area's point nearest the node
+  };
+  std::vector<FinishCandidate> finish_candidates_;
+  std::vector<ParticleSet> heuristic_belief_;  // F's dangers, predicted to mid-flight
   std::vector<RootActionValue> root_values_;
   bool aborted_ = false;
   double value_ = 0.0;
@@ -563,11 +661,14 @@ SearchResult forward_search(const SearchModel& model, const Problem& problem,
   SearchResult result;
   result.figures.depth_requested = options.depth;
   const double start_s = deadline.now_s();
-  const State state = root_state(root, *model.mission);
+  State state = root_state(root, *model.mission);
   if (state.over) return result;
 
   Search search(model, problem, options, deadline, result.figures);
   const Rng base = rng.split(kSearchStream);
+  Rng delay_stream = base;
+  search.advance_to_effect(state, delay_stream.split(kDelayStream));
+  if (state.over) return result;
   const int first = deepens(options, deadline) ? 1 : options.depth;
   for (int depth = first; depth <= options.depth; ++depth) {
     Rng stream = base;

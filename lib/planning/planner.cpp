@@ -81,7 +81,7 @@ SearchModel search_model(const PlanningContext& context) {
 Plan replan(const PlanningContext& context, const PlannerParameters& parameters,
             const BeliefSnapshot& belief, const Vec2& agent_position, double time_s,
             const MissionProgress& progress, const Deadline& deadline, Rng& rng,
-            Deepening deepening) {
+            Deepening deepening, double deliberation_delay_s) {
   const Mission& mission = context.mission();
   check_input(mission, parameters, belief, agent_position, time_s, progress);
   const double start_s = deadline.now_s();
@@ -109,6 +109,7 @@ Plan replan(const PlanningContext& context, const PlannerParameters& parameters,
   root.progress = progress;
   SearchOptions options = SearchOptions::from(parameters);
   options.deepening = deepening;
+  options.deliberation_delay_s = deliberation_delay_s;
   SearchResult result =
       forward_search(search_model(context), plan.problem, root, options, deadline, search_rng);
 

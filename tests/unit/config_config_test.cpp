@@ -93,9 +93,9 @@ TEST(ConfigDefaults, TableOneValues) {
 TEST(ConfigDefaults, StructsHaveNoFieldsTheTableMisses) {
   // A tripwire: a field added to one of these structs changes its size, and needs a key in
   // lib/config/config.cpp's table, a line in config/default.yaml and a row in config/README.md.
-  EXPECT_EQ(sizeof(PlannerParameters), 96u) << "PlannerParameters changed: give the new field a key";
+  EXPECT_EQ(sizeof(PlannerParameters), 104u) << "PlannerParameters changed: give the new field a key";
   EXPECT_EQ(sizeof(FilterOptions), 24u) << "FilterOptions changed: give the new field a key";
-  EXPECT_EQ(config_keys().size(), 43u);
+  EXPECT_EQ(config_keys().size(), 44u);
 }
 
 TEST(ConfigParse, EmptyAndCommentOnlyFilesGiveTheDefaults) {
@@ -154,7 +154,8 @@ TEST(ConfigErrors, WrongTypes) {
   EXPECT_EQ(only_error("planner: 3\n").to_string(),
             "t.yaml:1: planner: expected a map of keys (n_pg, depth, n_obs, replan_period_s, "
             "n_pfs, n_pps, tau_plan_s, hill_climb_restarts, diversity_penalty, diversity_radius_m, "
-            "prune_alpha, prune_rule, safety_margin_m, classify_duration_s), got '3'");
+            "prune_alpha, prune_rule, safety_margin_m, classify_duration_s, "
+            "anticipate_deliberation), got '3'");
   EXPECT_EQ(only_error("- 1\n").reason, "the top level must be a map of groups (planner:, filter:, ...)");
 }
 

@@ -196,6 +196,40 @@ TEST(EpisodeTest, PlanWhileFlyingKeepsMovingWhileUnderHoverTheVehicleWaits) {
   EXPECT_LT(flew.score.time_cost, hovered.score.time_cost);
 }
 
+TEST(EpisodeTest, AnticipationHandsTheLastChargedTimeToTheSearchOnlyWhenTheAgentHovers) {
+  const Scenario world = corner_world();
+  EpisodeOptions blind;
+  blind.parameters.anticipate_deliberation = false;
+  blind.dynamics.sd = SimulatedDynamicsMode::counted;
+  blind.dynamics.utility_evaluation_cost_s = 1e-3;
+  blind.dynamics.simulation_step_cost_s = 1e-3;
+  EpisodeOptions anticipating = blind;
+  anticipating.parameters.anticipate_deliberation = true;
+
+  const EpisodeResult a = run_episode(world, blind, 3);
+  const EpisodeResult b = run_episode(world, anticipating, 3);
+  ASSERT_GE(a.plans.size(), 2u);
+  ASSERT_GE(b.plans.size(), 2u);
+  // The first plan has no last one to go by: the same search. The second starts from the root
+  // advanced by the first's charged time, one counted simulation step more (no agents here, so the
+  // actions, and their steps, are the same).
+  EXPECT_EQ(b.plans[0].figures.simulation_steps, a.plans[0].figures.simulation_steps);
+  EXPECT_EQ(b.plans[0].charged_s, a.plans[0].charged_s);
+  EXPECT_EQ(b.plans[1].requested_s, a.plans[1].requested_s);
+  EXPECT_EQ(b.plans[1].figures.simulation_steps, a.plans[1].figures.simulation_steps + 1);
+
+  // Flying while planning, or deliberation free: nothing to anticipate, the same episode.
+  for (const bool flying : {true, false}) {
+    EpisodeOptions x = blind, y = anticipating;
+    if (flying) {
+      x.dynamics.plan_while_flying = y.dynamics.plan_while_flying = true;
+    } else {
+      x.dynamics.sd = y.dynamics.sd = SimulatedDynamicsMode::off;
+    }
+    expect_identical(run_episode(world, x, 3), run_episode(world, y, 3));
+  }
+}
+
 TEST(EpisodeTest, GreedyFliesStraightToTheFinishAndScoresItsReward) {
   const Scenario world = corner_world();
   EpisodeOptions options;

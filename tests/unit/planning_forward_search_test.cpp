@@ -5,6 +5,7 @@
 
 #include "aloft/belief/agent_motion.hpp"
 #include "aloft/belief/estimator.hpp"
+#include "aloft/planning/point_selection.hpp"
 #include "aloft/world/random_world.hpp"
 
 #include <gtest/gtest.h>
@@ -326,6 +327,116 @@ TEST(PlanningForwardSearch, CountsMatchAHandCountOnATinyProblem) {
   EXPECT_EQ(result.root_values.size(), 2u);
 }
 
+// A 10 m hop east from (20, 100), then, for F, a straight 140 m to the finish area at x = 170;
+// a static danger cloud either on that line (x = 100) or 70 m off it. The real point utility.
+struct FinishLineCase {
+  explicit FinishLineCase(const Vec2& danger) : world(make_mission(danger)) {
+    root = root_of(world.mission, {cloud(danger, 3.0)});
+  }
+  static Mission make_mission(const Vec2& danger) {
+    Mission mission = empty_mission();
+    mission.finish_areas.push_back({Box{{170, 90}, {190, 110}}, 30.0});
+    mission.agents.push_back(static_agent("d1", AgentKind::danger, danger));
+    return mission;
+  }
+  double hop_value(Rng& rng) const {
+    SearchModel model = world.model();
+    model.point_utility = [this](std::span<const ParticleSet> particles,
+                                 const MissionProgress& progress, const Vec2& p) {
+      return expected_point_utility(world.mission, world.sight, particles, progress, p);
+    };
+    const SearchResult result =
+        forward_search(model, problem, root, options_at(1, 1), Deadline::never(), rng);
+    const RootActionValue* hop = find_root(result, ActionKind::fly, 0);
+    return hop != nullptr ? hop->value : std::numeric_limits<double>::quiet_NaN();
+  }
+  World world;
+  Problem problem = straight_problem({{20, 100}, {30, 100}}, {{0, 1}});
+  SearchRoot root;
+};
+
+TEST(PlanningForwardSearch, FinishTermChargesTheDangersOnTheStraightWayToTheArea) {
+  const FinishLineCase on_the_way({100, 100});
+  const FinishLineCase aside({100, 170});
+  Rng a(21), b(21);
+  const double charged = on_the_way.hop_value(a) - aside.hop_value(b);
+  // What the flight from (30, 100) to (170, 100) at 8 m/s costs in the cloud's C_max (1 − d / C_R),
+  // integrated finely here (0.01 m); the search samples the middle of every 8 m (τ_plan · v).
+  const AgentSpec& danger = on_the_way.world.mission.agents[0];
+  const ParticleSet& cloud_set = on_the_way.root.belief[0];
+  double integral = 0.0;
+  for (double x = 30.005; x < 170.0; x += 0.01) {
+    double rate = 0.0;
+    for (std::size_t j = 0; j < cloud_set.size(); ++j) {
+      const double d = (Vec2(cloud_set.x[j], cloud_set.y[j]) - Vec2(x, 100)).norm();
+      rate += cloud_set.weight[j] * std::max(0.0, 1.0 - d / danger.cost_radius_m);
+    }
+    integral -= danger.c_max_per_s * rate * 0.01 / 8.0;
+  }
+  ASSERT_LT(integral, -20.0);  // about −25: a cost no tie-break hides
+  // The midpoint rule's error on these tents: at most Δslope · h² / 8 per kink, Δslope ≤ 2 · 5 /
+  // (40 · 8) per m at a peak and half that at an edge, h = 8 m: ≤ 0.25 + 2 · 0.125 = 0.5.
+  EXPECT_NEAR(charged, integral, 0.5);
+}
+
+// A free danger 30 m north of the straight path, driving south at 5 m/s, with no noise (σ_a = 0):
+// after 6 s it sits on the path.
+struct MovingDangerCase {
+  MovingDangerCase() : world(make_mission()) {}
+  static Mission make_mission() {
+    Mission mission = DetourCase::make_mission();
+    mission.agents[0].max_speed_mps = 10.0;
+    return mission;
+  }
+  static SearchRoot at(const Mission& mission, double time_s, double y) {
+    ParticleSet set = cloud({100, y}, 3.0);
+    for (std::size_t j = 0; j < set.size(); ++j) set.vy[j] = -5.0;
+    return root_of(mission, {set}, time_s);
+  }
+  World world;
+  Problem problem = DetourCase().problem;
+};
+
+TEST(PlanningForwardSearch, DeliberationDelayPlansFromTheWorldAsItWillBeWhenThePlanActs) {
+  MovingDangerCase c;
+  SearchOptions delayed = options_at(1, 4);
+  delayed.deliberation_delay_s = 6.0;
+  Rng a(22), b(22), now(22);
+  const SearchResult ahead =
+      forward_search(c.world.model(), c.problem, MovingDangerCase::at(c.world.mission, 0.0, 130.0),
+                     delayed, Deadline::never(), a);
+  // The same search from the belief moved on by hand: the danger 6 s · 5 m/s further south.
+  const SearchResult by_hand =
+      forward_search(c.world.model(), c.problem, MovingDangerCase::at(c.world.mission, 6.0, 100.0),
+                     options_at(1, 4), Deadline::never(), b);
+  ASSERT_EQ(ahead.root_values.size(), by_hand.root_values.size());
+  for (std::size_t i = 0; i < ahead.root_values.size(); ++i) {
+    // Positions 130 − 5 · 6 = 100 exactly; the rest is the same arithmetic on the same draws.
+    EXPECT_NEAR(ahead.root_values[i].value, by_hand.root_values[i].value, 1e-9) << "action " << i;
+  }
+  EXPECT_EQ(ahead.figures.simulation_steps, by_hand.figures.simulation_steps + 1);
+  // Without the delay the search has the agent leave 6 s sooner and meet the danger as it crosses
+  // the path (20 m off it at x = 100, against 50 m when the plan really acts): far costlier.
+  const SearchResult blind =
+      forward_search(c.world.model(), c.problem, MovingDangerCase::at(c.world.mission, 0.0, 130.0),
+                     options_at(1, 4), Deadline::never(), now);
+  const RootActionValue* straight_blind = find_root(blind, ActionKind::fly, 0);
+  const RootActionValue* straight_ahead = find_root(ahead, ActionKind::fly, 0);
+  ASSERT_NE(straight_blind, nullptr);
+  ASSERT_NE(straight_ahead, nullptr);
+  EXPECT_GT(straight_ahead->value - straight_blind->value, 5.0);
+}
+
+TEST(PlanningForwardSearch, NoActionWhenTheDeliberationOutlastsTheMission) {
+  DetourCase c;
+  SearchOptions delayed = options_at(1, 2);
+  delayed.deliberation_delay_s = 2.0;
+  Rng rng(23);
+  const SearchRoot late = root_of(c.world.mission, c.root.belief, c.world.mission.duration_s - 1.0);
+  EXPECT_FALSE(
+      forward_search(c.world.model(), c.problem, late, delayed, Deadline::never(), rng).has_action);
+}
+
 TEST(PlanningForwardSearch, TheMissionsEndCutsAFlightShortAndEndsTheBranch) {
   Mission mission = empty_mission();
   World world(mission);
@@ -485,6 +596,11 @@ TEST(PlanningForwardSearch, RejectsBadInputNamingWhat) {
   SearchOptions bad_tau = options_at(1, 1);
   bad_tau.tau_plan_s = std::numeric_limits<double>::quiet_NaN();
   expect_error(model, c.problem, c.root, bad_tau, "tau_plan_s");
+  for (const double delay : {-1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    SearchOptions bad_delay = options_at(1, 1);
+    bad_delay.deliberation_delay_s = delay;
+    expect_error(model, c.problem, c.root, bad_delay, "deliberation_delay_s");
+  }
   Problem bad_edge = c.problem;
   bad_edge.edges_from[0].push_back(99);
   expect_error(model, bad_edge, c.root, options_at(1, 1), "edge 99");

@@ -41,11 +41,20 @@
 // action there (common random numbers, so actions are compared on the same luck).
 //
 // The heuristic at the cutoff depth (a state that is not over), h = F + B:
-//  F = max(−c_t · T_left, max over finish areas a with t_a ≤ T_left of R_fa − c_t · t_a), where
-//      T_left is the mission time left and t_a = (straight-line distance to a) / v. Time cost runs
-//      until the episode ends, so "never finish" is worth −c_t T_left, not 0: with that baseline
-//      every branch is charged for the whole episode and branches of different durations compare
-//      fairly. Straight lines keep it cheap (no path planning) and optimistic.
+//  F = max(−c_t · T_left, max over finish areas a with t_a ≤ T_left of R_fa − c_t · t_a + D_a),
+//      where T_left is the mission time left, t_a = (straight-line distance to a) / v, and D_a ≤ 0
+//      the dangers' cost on that straight flight: Σ over its τ_plan pieces of (piece's time) ×
+//      U_d(piece's middle), U_d the dangers' part of the point utility, on the dangers' particles
+//      predicted (one counted simulation step each, no observation) to the middle of each of the
+//      flight's two halves. Time cost runs until the episode ends, so "never finish" is worth
+//      −c_t T_left, not 0: with that baseline every branch is charged for the whole episode and
+//      branches of different durations compare fairly. Straight lines keep it cheap (no path
+//      planning). Areas are tried best R_fa − c_t t_a first, and D_a's sum stops once the area
+//      can no longer win. Why D_a (aloft's, not the paper's): without it a leaf near the agent is
+//      worth a danger-free flight to the area while the real flight there pays the danger, so a
+//      depth-1 search hopped between nearby points instead of leaving (closed loop, crossroads:
+//      90 s loitering in a 15-point area while the 40-point one was 80 m off past a patrol); the
+//      prediction matters because the danger that makes the flight costly is often still coming.
 //  B = what one more classify action at the node would be worth, with the expected point utility
 //      of MODEL.md §5.1 (SearchModel::point_utility, finish term off: F has it) giving the shape:
 //      B = T_cl · U_d + Σ_t κ_t q_t U_t, where T_cl = classify_duration_s, U_d is the dangers' part
@@ -60,6 +69,14 @@
 //      target still draw the agent from afar. U_d and each U_t come from separate calls (targets
 //      switched on one at a time in the progress passed): 1 + (targets with q_t > 0) calls per
 //      evaluation, each one counted utility_evaluations.
+//
+// Deliberation delay (SearchOptions::deliberation_delay_s = D > 0; aloft's, not the paper's): the
+// plan will act D after the root's moment, the agent hovering meanwhile, so the search starts from
+// the root's belief predicted by D (one counted simulation step, no observation) at time + D; the
+// hover's own cost is the same for every action and is left out. D ≥ T_left: no action. Modelling
+// the replans' hovers inside the search too (after each action, and every T_r of a flight) was
+// tried and dropped: the depth-1 search then saw every distant target as too dear (500 random
+// worlds 0-199 42.0 → 37.7 under counted; docs/results.md).
 //
 // Anytime: with iterative deepening the search runs depth 1, 2, … up to the requested depth, and
 // checks the deadline at every node expansion and every simulation step, abandoning an unfinished
@@ -124,6 +141,10 @@ struct SearchOptions {
   int n_obs = 8;  // N_obs
   double tau_plan_s = 1.0;
   double classify_duration_s = 1.0;
+  // How long after the root's moment the plan will take effect (s, ≥ 0): the driver's estimate of
+  // this deliberation, while which the agent hovers. The search starts from the root's belief
+  // predicted by it (see the header). 0: the paper's search, which plans for the moment it began.
+  double deliberation_delay_s = 0.0;
   Deepening deepening = Deepening::automatic;
 
   static SearchOptions from(const PlannerParameters& parameters);

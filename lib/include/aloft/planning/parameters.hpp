@@ -39,6 +39,11 @@ struct PlannerParameters {
   // §7 forward search.
   double tau_plan_s = 1.0;           // τ_plan: the search's simulation step
   double classify_duration_s = 1.0;  // one classify(ot) action lasts this long (τ_plan by default)
+  // aloft's addition, not the paper's: when deliberation is charged and the agent hovers through
+  // it, the driver passes its expected length (the last plan's charged time) to the search, which
+  // then plans for the world as it will be when the plan acts (SearchOptions::deliberation_delay_s).
+  // false: the paper's planner, which plans for the moment it began.
+  bool anticipate_deliberation = true;
 };
 
 }  // namespace aloft

@@ -28,7 +28,10 @@ SearchModel search_model(const PlanningContext& context);
 // the search draw from two streams split from `rng`, so the search's draws do not depend on how
 // many the selection made. figures.utility_evaluations counts point selection's and the search
 // heuristic's together (§7.1's first counted operation); figures.time_used_s is the whole
-// replan's by the deadline's clock.
+// replan's by the deadline's clock. deliberation_delay_s goes to SearchOptions: the driver's
+// estimate of how long this replan will keep the agent hovering (the episode runner passes the
+// last plan's charged time when PlannerParameters::anticipate_deliberation asks for it); 0, the
+// default, plans for the moment the replan began, as the paper does.
 // A finished episode, or one with no time left, gives a Plan without an action (and a problem of
 // the agent's node alone). Throws std::invalid_argument, naming what, for a snapshot or progress
 // not parallel to the mission's agents, an agent with no particles, a non-finite position or time,
@@ -36,6 +39,6 @@ SearchModel search_model(const PlanningContext& context);
 Plan replan(const PlanningContext& context, const PlannerParameters& parameters,
             const BeliefSnapshot& belief, const Vec2& agent_position, double time_s,
             const MissionProgress& progress, const Deadline& deadline, Rng& rng,
-            Deepening deepening = Deepening::automatic);
+            Deepening deepening = Deepening::automatic, double deliberation_delay_s = 0.0);
 
 }  // namespace aloft
