@@ -86,5 +86,10 @@ add_test(NAME aloft_reproduce_paper_table1
           ${PROJECT_SOURCE_DIR}/tools/bench/reproduce-paper ${bench_work}/reproduce table1)
 set_tests_properties(aloft_reproduce_paper_table1 PROPERTIES
   PASS_REGULAR_EXPRESSION "planner=aloft \\| 2 \\|.*planner=greedy \\| 2 \\|.*planner=oracle \\| 2 \\|")
+add_test(NAME aloft_reproduce_paper_scenarios
+  COMMAND ${CMAKE_COMMAND} -E env ALOFT_BUILD_DIR=${CMAKE_BINARY_DIR} REPEATS=1 JOBS=2
+          ${PROJECT_SOURCE_DIR}/tools/bench/reproduce-paper ${bench_work}/reproduce scenarios)
+set_tests_properties(aloft_reproduce_paper_scenarios PROPERTIES
+  PASS_REGULAR_EXPRESSION "scenario-harbour-off.*planner=greedy \\| 1 \\|")
 set_tests_properties(aloft_reproduce_paper_help aloft_reproduce_paper_bad_part
-  aloft_reproduce_paper_table1 PROPERTIES LABELS tool)
+  aloft_reproduce_paper_table1 aloft_reproduce_paper_scenarios PROPERTIES LABELS tool)
