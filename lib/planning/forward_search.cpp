@@ -315,7 +315,8 @@ class Search {
       double value = simulate(child, action, sequence);
       if (aborted_) return 0.0;
       if (!child.over) {
-        value += remaining > 1 ? expand(level + 1, remaining - 1, sequence) : heuristic(child, sequence);
+        value += remaining > 1 ? expand(level + 1, remaining - 1, sequence)
+                               : heuristic(child, sequence);
         if (aborted_) return 0.0;
         if (k == 0 && remaining > 1) continuation_[level] = pv_[level + 1];
       }
@@ -467,10 +468,9 @@ class Search {
     return finish_term(state, rng) + belief_term(state);
   }
 
-  // F: the best of never finishing and each reachable finish area, reached by a straight flight
-  // that is charged the dangers' belief cost (point utility, targets off) at the middle of every
-  // τ_plan of it. Areas are tried best optimistic value first; danger only lowers a value, so the
-  // first area whose danger-free value cannot beat the best so far ends the loop.
+  // F (see the header): the best of never finishing and each reachable finish area, reached by a
+  // straight flight charged the dangers' belief cost. Areas are tried best danger-free value
+  // first; danger only lowers a value, so the first that cannot beat the best so far ends the loop.
   double finish_term(const State& state, Rng& rng) {
     const Vec2& p = problem_.nodes[state.node];
     const double left_s = mission_.duration_s - state.time_s;
@@ -480,13 +480,19 @@ class Search {
     for (const FinishArea& area : mission_.finish_areas) {
       const Vec2 goal = area.area.clamp(p);
       const double t = (goal - p).norm() / speed;
-      if (t <= left_s) finish_candidates_.push_back({area.reward - mission_.time_cost_per_s * t, goal});
+      if (t <= left_s) {
+        finish_candidates_.push_back({area.reward - mission_.time_cost_per_s * t, goal});
+      }
     }
     std::sort(finish_candidates_.begin(), finish_candidates_.end(),
-              [](const FinishCandidate& a, const FinishCandidate& b) { return a.optimistic > b.optimistic; });
+              [](const FinishCandidate& a, const FinishCandidate& b) {
+                return a.optimistic > b.optimistic;
+              });
     for (const FinishCandidate& candidate : finish_candidates_) {
       if (candidate.optimistic <= best) break;
-      best = std::max(best, candidate.optimistic + danger_on_the_way(state, p, candidate.goal, best - candidate.optimistic, rng));
+      const double floor = best - candidate.optimistic;
+      best = std::max(best, candidate.optimistic +
+                                danger_on_the_way(state, p, candidate.goal, floor, rng));
     }
     return best;
   }

@@ -23,11 +23,12 @@
 // estimator move on; the plan — made from the belief at t — takes effect at t + the charged time.
 // The charged time is the deliberation time rounded UP to whole executor steps (a plan can only
 // take effect at a step), so any non-zero deliberation costs at least one step; zero costs nothing.
-// "As charged" figures below are these rounded times. With parameters.anticipate_deliberation (the
-// default), the aloft planner, and the agent hovering through a charged deliberation, each replan
-// is told the last one's charged time as its deliberation delay (planner.hpp): it plans for the
-// world as it will be when it acts. The first replan has no last one: delay 0. A deliberation still running when the
-// episode ends is counted in plans_made but never takes effect.
+// "As charged" figures below are these rounded times. A deliberation still running when the
+// episode ends is counted in plans_made but never takes effect. With
+// parameters.anticipate_deliberation (the default), the aloft planner and the agent hovering
+// through a charged deliberation, each replan is told the last one's charged time as its
+// deliberation delay (planner.hpp): it plans for the world as it will be when it acts. The first
+// replan has no last one: delay 0.
 //
 // Randomness and determinism: the Simulator draws only from engines derived from
 // scenario.seed (the world's noise: agents' motion, sensing, classification), so the truth's agent
