@@ -39,10 +39,12 @@ std::string format_point(const Vec2& p) {
 
 bool is_finite(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
-// Collects the problems of one scenario; each check appends and carries on.
+// Collects the problems of one mission and, when given, its truth; each check appends and
+// carries on.
 class Checker {
  public:
-  explicit Checker(const Scenario& scenario) : scenario_(scenario), mission_(scenario.mission) {}
+  Checker(const Mission& mission, const std::vector<AgentTruth>* truth)
+      : mission_(mission), truth_(truth) {}
 
   std::vector<ScenarioError> run() {
     check_top_level();
@@ -225,7 +227,7 @@ class Checker {
       inside_world(path + ".prior.mean", agent.prior.mean);
       positive(path + ".prior.sigma", agent.prior.sigma_m);
     }
-    check_truth();
+    if (truth_ != nullptr) check_truth();
   }
 
   void check_danger(const std::string& path, const AgentSpec& agent) {
@@ -243,22 +245,22 @@ class Checker {
   }
 
   void check_truth() {
-    if (scenario_.truth.size() != mission_.agents.size()) {
-      fail("agents", "the truth has " + std::to_string(scenario_.truth.size()) +
-                         " entries for " + std::to_string(mission_.agents.size()) + " agents");
+    const std::vector<AgentTruth>& truth = *truth_;
+    if (truth.size() != mission_.agents.size()) {
+      fail("agents", "the truth has " + std::to_string(truth.size()) + " entries for " +
+                         std::to_string(mission_.agents.size()) + " agents");
       return;
     }
-    for (std::size_t i = 0; i < scenario_.truth.size(); ++i) {
+    for (std::size_t i = 0; i < truth.size(); ++i) {
       const std::string path = indexed("agents", i) + ".truth";
-      inside_world(path + ".position", scenario_.truth[i].position);
-      if (!is_finite(scenario_.truth[i].velocity))
-        fail(path + ".velocity", "must be a finite vector, got " +
-                                     format_point(scenario_.truth[i].velocity));
+      inside_world(path + ".position", truth[i].position);
+      if (!is_finite(truth[i].velocity))
+        fail(path + ".velocity", "must be a finite vector, got " + format_point(truth[i].velocity));
     }
   }
 
-  const Scenario& scenario_;
   const Mission& mission_;
+  const std::vector<AgentTruth>* truth_;  // null: a mission alone
   bool world_valid_ = true;
   std::vector<ScenarioError> errors_;
 };
@@ -266,7 +268,11 @@ class Checker {
 }  // namespace
 
 std::vector<ScenarioError> validate_scenario(const Scenario& scenario) {
-  return Checker(scenario).run();
+  return Checker(scenario.mission, &scenario.truth).run();
+}
+
+std::vector<ScenarioError> validate_mission(const Mission& mission) {
+  return Checker(mission, nullptr).run();
 }
 
 }  // namespace aloft

@@ -81,6 +81,17 @@ TEST(ValidateScenario, ReportsEveryProblemWithItsKeyPath) {
   for (const auto& e : errors) EXPECT_EQ(e.line, 0);
 }
 
+TEST(ValidateScenario, AMissionAloneIsCheckedAsInItsScenarioButForTheTruth) {
+  Scenario scenario = make_valid_scenario();
+  EXPECT_TRUE(validate_mission(scenario.mission).empty());
+  scenario.mission.agents[1].prior.sigma_m = -1.0;
+  scenario.truth[1].position = {250, 45};  // the truth is not the mission's: not looked at
+  const auto errors = validate_mission(scenario.mission);
+  ASSERT_EQ(errors.size(), 1u) << all_messages(errors);
+  EXPECT_TRUE(has_error(errors, "agents[1].prior.sigma", "> 0"));
+  EXPECT_EQ(validate_scenario(scenario).size(), 2u);
+}
+
 TEST(ValidateScenario, AllowsAFollowedTargetWithNegativeCMax) {
   Scenario scenario = make_valid_scenario();
   scenario.mission.agents[0].c_max_per_s = -2.0;

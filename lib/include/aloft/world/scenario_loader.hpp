@@ -32,5 +32,7 @@ ScenarioLoadResult parse_scenario(const std::string& yaml_text, const std::strin
 // Checks of a scenario built in code (the random generator's output, say) that do not depend on
 // its YAML: geometry, references, ranges. Returns the problems with key paths but no lines.
 std::vector<ScenarioError> validate_scenario(const Scenario& scenario);
+// The same checks of a mission without its truth (what aloftd receives on ALOFT_MISSION).
+std::vector<ScenarioError> validate_mission(const Mission& mission);
 
 }  // namespace aloft
