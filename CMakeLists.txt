@@ -28,6 +28,7 @@ enable_testing()
 
 add_subdirectory(lcmtypes)
 add_subdirectory(lib)
+add_subdirectory(daemon)
 if(ALOFT_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
