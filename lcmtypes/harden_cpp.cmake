@@ -68,5 +68,9 @@ if(maxlen < 0 || maxlen >= (1 << 28)) return -1; // aloft: see harden_cpp.cmake\
                         "lcm-gen's output changed shape")
   endif()
 
+  # decode() leaves its fingerprint uninitialised when the read fails; it returns before using it,
+  # but GCC cannot see that once inlined and warns (-Wmaybe-uninitialized) in every caller.
+  string(REPLACE "int64_t msg_hash;" "int64_t msg_hash = 0;" code "${code}")
+
   file(WRITE ${header} "${code}")
 endforeach()

@@ -1,4 +1,4 @@
-#include "mission_message.hpp"
+#include "bridge/mission_message.hpp"
 
 #include "aloft/world/scenario_loader.hpp"
 
