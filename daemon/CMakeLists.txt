@@ -5,3 +5,10 @@ file(GLOB ALOFT_BRIDGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bri
 target_sources(aloft_bridge PRIVATE ${ALOFT_BRIDGE_SOURCES})
 target_include_directories(aloft_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aloft_bridge PUBLIC aloft aloft_lcmtypes PRIVATE aloft_options)
+
+# aloftd's own pieces (threads, clocks, health), linked by aloftd and tested in tests/unit.
+add_library(aloftd_core STATIC)
+file(GLOB ALOFTD_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+target_sources(aloftd_core PRIVATE ${ALOFTD_CORE_SOURCES})
+target_include_directories(aloftd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(aloftd_core PUBLIC aloft_bridge PRIVATE aloft_options)

@@ -1,0 +1,49 @@
+// Timing of aloftd's fixed-rate loops (ARCHITECTURE.md: an absolute steady_clock schedule; an
+// overrun skips the missed periods, never bursts, and is counted) and their health figures for
+// ALOFT_STATUS. Pure: times are seconds on the caller's steady clock, passed in. A LoopTiming is
+// owned and fed by its loop's thread; `take_window` returns a plain value the loop hands to the
+// status publisher.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace aloft::daemon {
+
+// The next wake-up on the schedule previous_s + k · period_s: the first one after now_s when the
+// cycle that just ran ended past its successor's time (skipped = the periods passed over, each an
+// overrun), else previous_s + period_s (skipped = 0).
+struct NextWake {
+  double at_s = 0.0;
+  std::int64_t skipped = 0;
+};
+NextWake next_wake(double previous_s, double period_s, double now_s);
+
+struct LoopHealth {
+  double rate_hz = 0.0;  // cycles in the window / its length
+  double jitter_p50_ms = 0.0;  // |woke − scheduled|, nearest-rank percentiles over the window
+  double jitter_p99_ms = 0.0;
+  double jitter_max_ms = 0.0;
+  std::int64_t cycles = 0;    // in the window
+  std::int64_t overruns = 0;  // since start
+};
+
+class LoopTiming {
+ public:
+  // window_start_s: when the first window begins (the loop's start).
+  explicit LoopTiming(double window_start_s);
+
+  void record_wake(double scheduled_s, double woke_s);
+  void record_overruns(std::int64_t skipped_periods);
+
+  // The figures of the window since the last call (or the start), then a new window from now_s.
+  // A window of zero length reports rate 0.
+  LoopHealth take_window(double now_s);
+
+ private:
+  double window_start_s_;
+  std::vector<double> jitter_s_;
+  std::int64_t overruns_ = 0;
+};
+
+}  // namespace aloft::daemon
