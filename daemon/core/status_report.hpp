@@ -1,0 +1,39 @@
+// ALOFT_STATUS's content as plain data, gathered by aloftd's status publisher at 1 Hz from what
+// each loop hands it, and its encoding. Pure; the publisher's thread.
+#pragma once
+
+#include "aloft/execution/failsafe.hpp"
+#include "aloft/status_t.hpp"
+#include "core/loop_timing.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace aloft::daemon {
+
+struct ThreadHealth {
+  std::string name;  // "lcm-io", "estimator", "planner", "executor"
+  LoopHealth health;
+};
+
+struct StatusReport {
+  std::vector<ThreadHealth> threads;
+  double planner_deadline_ms = 0.0;  // of the last planning cycle
+  double planner_time_used_ms = 0.0;
+  int planner_depth_reached = 0;
+  std::int64_t inbox_drops = 0;       // since start
+  std::int64_t invalid_messages = 0;  // since start
+  FailsafeState failsafe = FailsafeState::no_mission;
+  std::string failsafe_reason;  // FailsafeReport::reason
+  double uptime_s = 0.0;
+};
+
+// FAILSAFE_* of status_t for a failsafe state (nominal: FAILSAFE_NONE).
+std::int32_t failsafe_code(FailsafeState state);
+
+// failsafe_state: the state's name, then the reason when there is one ("vehicle_stale: vehicle
+// state 0.8 s old").
+status_t to_message(const StatusReport& report, std::int64_t utime);
+
+}  // namespace aloft::daemon

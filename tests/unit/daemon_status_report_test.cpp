@@ -1,0 +1,69 @@
+// ALOFT_STATUS's encoding (daemon/core/status_report.*): every field lands where monitors read it,
+// through the wire, and every failsafe state has its code.
+#include "core/status_report.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <vector>
+
+namespace aloft::daemon {
+namespace {
+
+TEST(StatusReport, EveryFieldSurvivesTheWire) {
+  StatusReport report;
+  LoopHealth estimator;
+  estimator.rate_hz = 10.0;
+  estimator.jitter_p50_ms = 0.1;
+  estimator.jitter_p99_ms = 0.4;
+  estimator.jitter_max_ms = 0.9;
+  estimator.overruns = 2;
+  report.threads = {{"estimator", estimator}, {"executor", {}}};
+  report.planner_deadline_ms = 500.0;
+  report.planner_time_used_ms = 123.0;
+  report.planner_depth_reached = 2;
+  report.inbox_drops = 4;
+  report.invalid_messages = 1000;
+  report.failsafe = FailsafeState::vehicle_stale;
+  report.failsafe_reason = "vehicle state 0.8 s old";
+  report.uptime_s = 61.5;
+  const status_t message = to_message(report, 99);
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
+  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  status_t back;
+  ASSERT_EQ(back.decode(bytes.data(), 0, static_cast<int>(bytes.size())),
+            static_cast<int>(bytes.size()));
+  EXPECT_EQ(back.utime, 99);
+  ASSERT_EQ(back.num_threads, 2);
+  EXPECT_EQ(back.threads[0].name, "estimator");
+  EXPECT_EQ(back.threads[0].rate_hz, 10.0);
+  EXPECT_EQ(back.threads[0].jitter_p99_ms, 0.4);
+  EXPECT_EQ(back.threads[0].jitter_max_ms, 0.9);
+  EXPECT_EQ(back.threads[0].overruns, 2);
+  EXPECT_EQ(back.threads[1].name, "executor");
+  EXPECT_EQ(back.planner_deadline_ms, 500.0);
+  EXPECT_EQ(back.planner_time_used_ms, 123.0);
+  EXPECT_EQ(back.planner_depth_reached, 2);
+  EXPECT_EQ(back.inbox_drops, 4);
+  EXPECT_EQ(back.invalid_messages, 1000);
+  EXPECT_EQ(back.failsafe_code, status_t::FAILSAFE_VEHICLE_STALE);
+  EXPECT_EQ(back.failsafe_state, "vehicle_stale: vehicle state 0.8 s old");
+  EXPECT_EQ(back.uptime_s, 61.5);
+}
+
+TEST(StatusReport, EachFailsafeStateHasItsOwnCodeAndNominalIsNone) {
+  std::set<std::int32_t> codes;
+  for (const FailsafeState state :
+       {FailsafeState::no_mission, FailsafeState::finished, FailsafeState::vehicle_stale,
+        FailsafeState::plan_stale, FailsafeState::nominal}) {
+    codes.insert(failsafe_code(state));
+  }
+  EXPECT_EQ(codes.size(), 5u);
+  EXPECT_EQ(failsafe_code(FailsafeState::nominal), status_t::FAILSAFE_NONE);
+  StatusReport nominal;
+  nominal.failsafe = FailsafeState::nominal;
+  EXPECT_EQ(to_message(nominal, 0).failsafe_state, "nominal");
+}
+
+}  // namespace
+}  // namespace aloft::daemon
