@@ -1,6 +1,6 @@
 # aloft-sim: the simulator process. main.cpp picks a mode; each mode is a source of its own.
-add_executable(aloft-sim main.cpp check_command.cpp scripted_demo_command.cpp)
-target_link_libraries(aloft-sim PRIVATE aloft aloft_options CLI11::CLI11)
+add_executable(aloft-sim main.cpp check_command.cpp live_command.cpp scripted_demo_command.cpp)
+target_link_libraries(aloft-sim PRIVATE aloft aloft_bridge aloft_options CLI11::CLI11)
 set_target_properties(aloft-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/sim)
 
 # --check accepts every shipped scenario and rejects a bad one with its located message.
@@ -44,3 +44,20 @@ add_test(NAME aloft_sim_scripted_demo
   COMMAND aloft-sim --scripted-demo ${PROJECT_SOURCE_DIR}/config/scenarios/default.yaml)
 set_tests_properties(aloft_sim_scripted_demo PROPERTIES LABELS tool
   PASS_REGULAR_EXPRESSION "\\{\"value\": -?[0-9.]+, \"time_cost\": [0-9.]+")
+
+# Live mode on a private LCM port with nobody listening: no command ever comes, so the vehicle
+# idles to the mission's end (at 1000x, a third of a second) and the score line says so.
+add_test(NAME aloft_sim_live_without_a_daemon
+  COMMAND aloft-sim --scenario ${PROJECT_SOURCE_DIR}/config/scenarios/default.yaml --rate 1000
+          --lcm-url "udpm://239.255.76.67:7702?ttl=0")
+set_tests_properties(aloft_sim_live_without_a_daemon PROPERTIES LABELS tool
+  PASS_REGULAR_EXPRESSION "\\{\"value\": -60, \"time_cost\": 60, .*\"sim_time_s\": 300,")
+add_test(NAME aloft_sim_live_bad_random_seed
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> "-DARGS=--scenario;random:abc"
+          -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=expected random:SEED with SEED a number"
+          -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
+add_test(NAME aloft_sim_no_mode
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> "-DARGS=" -DEXPECTED_EXIT=2
+          "-DEXPECTED_STDERR=give one of --check, --scripted-demo or --scenario"
+          -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
+set_tests_properties(aloft_sim_live_bad_random_seed aloft_sim_no_mode PROPERTIES LABELS tool)

@@ -1,13 +1,25 @@
 // aloft-sim: the vehicle and the world's truth as a separate process (ARCHITECTURE.md). This file
 // only parses the command line and hands over to one mode; each mode lives in its own file.
 #include "check_command.hpp"
+#include "live_command.hpp"
 #include "scripted_demo_command.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
+
+namespace {
+
+// LCM's own default, as the daemon's --lcm-url documents it.
+std::string default_lcm_url() {
+  const char* url = std::getenv("LCM_DEFAULT_URL");
+  return url != nullptr ? url : "udpm://239.255.76.67:7667?ttl=0";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -22,19 +34,52 @@ int main(int argc, char** argv) {
       "FILE:LINE: key.path: reason on stderr. Exit 0 if all are valid, 2 otherwise");
   check->type_name("FILE")->expected(1, -1);
   std::string demo_file;
-  app.add_option("--scripted-demo", demo_file,
-                 "Fly one episode of the scenario with the scripted pilot (no belief, no planner) "
-                 "and print its score as one JSON line on stdout")
-      ->type_name("FILE")
-      ->excludes(check);
+  auto* demo = app.add_option("--scripted-demo", demo_file,
+                              "Fly one episode of the scenario with the scripted pilot (no belief, "
+                              "no planner) and print its score as one JSON line on stdout")
+                   ->type_name("FILE")
+                   ->excludes(check);
+  aloft::sim_tool::LiveOptions live;
+  auto* scenario =
+      app.add_option("--scenario", live.scenario,
+                     "Fly the scenario live on LCM for aloftd: publish ALOFT_MISSION (at start "
+                     "and 1 Hz), ALOFT_VEHICLE_STATE (20 Hz), ALOFT_DETECTIONS, "
+                     "ALOFT_CLASSIFICATION and ALOFT_SCORE (1 Hz), obey ALOFT_COMMAND, and at the "
+                     "episode's end print the score as one JSON line on stdout. FILE or random:SEED")
+          ->type_name("FILE|random:SEED")
+          ->excludes(check)
+          ->excludes(demo);
+  app.add_option("--rate", live.rate, "With --scenario: sim seconds per wall second (default 1)")
+      ->type_name("R")
+      ->check(CLI::Range(0.01, 1000.0))
+      ->needs(scenario);
+  live.lcm_url = default_lcm_url();
+  app.add_option("--lcm-url", live.lcm_url,
+                 "With --scenario: the LCM URL (default: $LCM_DEFAULT_URL, else "
+                 "udpm://239.255.76.67:7667?ttl=0)")
+      ->type_name("URL")
+      ->needs(scenario);
+  app.add_option("--command-timeout", live.command_timeout_s,
+                 "With --scenario: sim seconds without a valid command before the vehicle hovers "
+                 "on its own (default 0.5, as PX4 on offboard loss)")
+      ->type_name("S")
+      ->check(CLI::PositiveNumber)
+      ->needs(scenario);
   app.footer(
-      "Exit status: 0 success, 2 an invalid scenario (--check), other non-zero bad usage.\n"
+      "Exit status: 0 success, 2 an invalid scenario, 1 LCM could not start, other non-zero bad "
+      "usage.\n"
       "Examples: aloft-sim --check config/scenarios/*.yaml\n"
-      "          aloft-sim --scripted-demo config/scenarios/default.yaml");
-  app.require_option(1);  // exactly one mode
+      "          aloft-sim --scripted-demo config/scenarios/default.yaml\n"
+      "          aloft-sim --scenario config/scenarios/harbour.yaml --rate 10 \\\n"
+      "                    --lcm-url 'udpm://239.255.76.67:7701?ttl=0'");
 
   CLI11_PARSE(app, argc, argv);
+  if (check_files.empty() && demo_file.empty() && live.scenario.empty()) {
+    std::cerr << "aloft-sim: give one of --check, --scripted-demo or --scenario (see --help)\n";
+    return 2;
+  }
 
   if (!check_files.empty()) return aloft::sim_tool::run_check(check_files, std::cout, std::cerr);
-  return aloft::sim_tool::run_scripted_demo(demo_file, std::cout, std::cerr);
+  if (!demo_file.empty()) return aloft::sim_tool::run_scripted_demo(demo_file, std::cout, std::cerr);
+  return aloft::sim_tool::run_live(live, std::cout, std::cerr);
 }

@@ -1,0 +1,225 @@
+#include "live_command.hpp"
+
+#include "aloft/config/config.hpp"
+#include "aloft/sim/scripted_pilot.hpp"
+#include "aloft/world/random_world.hpp"
+#include "aloft/world/scenario_loader.hpp"
+#include "bridge/command_message.hpp"
+#include "bridge/mission_message.hpp"
+#include "bridge/sim_messages.hpp"
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdint>
+#include <exception>
+#include <limits>
+#include <optional>
+
+namespace aloft::sim_tool {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void request_stop(int) { g_stop.store(true); }
+
+// The sim's own hover (on command loss) takes an id aloftd never sends, so that aloftd's next
+// command, even one the sim saw before the loss, is new to the Simulator and taken up again.
+constexpr std::uint64_t kOwnHoverSequence = std::numeric_limits<std::uint64_t>::max();
+constexpr double kStep_s = 0.05;            // the simulator's step, as in the bench
+constexpr double kMissionPeriod_s = 1.0;    // ALOFT_MISSION and ALOFT_SCORE, in sim time
+
+std::int64_t utime_now() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+std::optional<Scenario> load(const std::string& name, std::ostream& err) {
+  const std::string prefix = "random:";
+  if (name.rfind(prefix, 0) == 0) {
+    try {
+      std::size_t used = 0;
+      const std::string digits = name.substr(prefix.size());
+      const unsigned long long seed = std::stoull(digits, &used);
+      if (used == digits.size()) return make_random_world(seed);
+    } catch (const std::exception&) {
+    }
+    err << "aloft-sim: --scenario " << name << ": expected random:SEED with SEED a number\n";
+    return std::nullopt;
+  }
+  ScenarioLoadResult loaded = load_scenario_file(name);
+  if (!loaded.scenario) {
+    for (const ScenarioError& error : loaded.errors) err << error.to_string() << '\n';
+    return std::nullopt;
+  }
+  return std::move(*loaded.scenario);
+}
+
+bridge::VehicleMode mode_of(const Simulator& sim, bool commanded) {
+  if (sim.episode_end() == EpisodeEnd::finished) return bridge::VehicleMode::finished;
+  if (!commanded) return bridge::VehicleMode::idle;
+  if (sim.active_command().action == Action::classify) return bridge::VehicleMode::classifying;
+  return sim.remaining_waypoints().empty() ? bridge::VehicleMode::hovering
+                                           : bridge::VehicleMode::flying;
+}
+
+// Receives ALOFT_COMMAND on the LCM thread (this one) and keeps the latest valid command.
+class CommandInbox {
+ public:
+  explicit CommandInbox(const Mission& mission) : mission_(mission) {}
+
+  void on_message(const lcm::ReceiveBuffer* buffer, const std::string&) {
+    command_t message;
+    if (message.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) < 0) {
+      ++invalid_;
+      return;
+    }
+    bridge::Decoded<Command> decoded = bridge::from_message(message, mission_);
+    if (!decoded.value) {
+      ++invalid_;
+      last_error_ = decoded.error;
+      return;
+    }
+    latest_ = std::move(*decoded.value);
+    fresh_ = true;
+  }
+
+  // The latest command if one arrived since the last call.
+  bool take_fresh() {
+    const bool was = fresh_;
+    fresh_ = false;
+    return was;
+  }
+  const std::optional<Command>& latest() const { return latest_; }
+  long invalid() const { return invalid_; }
+  const std::string& last_error() const { return last_error_; }
+
+ private:
+  const Mission& mission_;
+  std::optional<Command> latest_;
+  bool fresh_ = false;
+  long invalid_ = 0;
+  std::string last_error_;
+};
+
+}  // namespace
+
+int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
+  std::optional<Scenario> scenario = load(options.scenario, err);
+  if (!scenario) return 2;
+  const ChannelNames channels;
+  lcm::LCM bus(options.lcm_url);
+  if (!bus.good()) {
+    err << "aloft-sim: cannot start LCM on '" << options.lcm_url << "'\n";
+    return 1;
+  }
+  std::optional<Simulator> sim;
+  try {
+    sim.emplace(*scenario);
+  } catch (const std::exception& error) {
+    err << options.scenario << ": cannot simulate: " << error.what() << '\n';
+    return 2;
+  }
+  const Mission& mission = sim->mission();
+  CommandInbox commands(mission);
+  bus.subscribe(channels.command, &CommandInbox::on_message, &commands);
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+
+  const auto publish_mission = [&] {
+    const mission_t message = bridge::to_message(mission, utime_now());
+    bus.publish(channels.mission, &message);
+  };
+  const auto publish_score = [&] {
+    bridge::ScoreReport report{sim->time_s(), sim->score(), sim->classified_count(),
+                               sim->episode_end() == EpisodeEnd::finished,
+                               sim->refused_commands()};
+    const score_t message = bridge::to_message(report, utime_now());
+    bus.publish(channels.score, &message);
+  };
+  err << "aloft-sim: flying '" << mission.name << "' at " << options.rate
+      << "x real time on LCM '" << options.lcm_url << "'\n";
+  publish_mission();
+
+  using Clock = std::chrono::steady_clock;
+  const auto wall_step = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(kStep_s / options.rate));
+  auto next_step = Clock::now() + wall_step;
+  double last_command_s = -std::numeric_limits<double>::infinity();
+  double next_mission_s = kMissionPeriod_s;
+  bool commanded = false, hovering_on_loss = false;
+  Command own_hover;
+  own_hover.sequence = kOwnHoverSequence;
+  own_hover.action = Action::hover;
+  long last_invalid_reported = 0;
+
+  while (!sim->ended() && !g_stop.load()) {
+    // Serve the bus until this step is due.
+    for (auto now = Clock::now(); now < next_step && !g_stop.load(); now = Clock::now()) {
+      const auto wait_ms = std::chrono::duration_cast<std::chrono::milliseconds>(next_step - now);
+      bus.handleTimeout(static_cast<int>(std::max<long long>(1, wait_ms.count())));
+    }
+    next_step += wall_step;
+    if (commands.take_fresh()) {
+      last_command_s = sim->time_s();
+      commanded = true;
+      if (hovering_on_loss) err << "aloft-sim: commands again at " << sim->time_s() << " s\n";
+      hovering_on_loss = false;
+    } else if (commanded && !hovering_on_loss &&
+               sim->time_s() - last_command_s >= options.command_timeout_s) {
+      hovering_on_loss = true;
+      own_hover.camera_heading_rad = sim->active_command().camera_heading_rad;
+      err << "aloft-sim: no command for " << options.command_timeout_s << " s at "
+          << sim->time_s() << " s: hovering\n";
+    }
+    if (commands.invalid() > last_invalid_reported) {
+      err << "aloft-sim: refused " << commands.invalid() - last_invalid_reported
+          << " invalid command(s), last: " << commands.last_error() << '\n';
+      last_invalid_reported = commands.invalid();
+    }
+    const Command& command =
+        hovering_on_loss || !commands.latest() ? own_hover : *commands.latest();
+    const StepResult step = sim->step(kStep_s, command);
+
+    const std::int64_t utime = utime_now();
+    bridge::VehicleState state;
+    state.time_s = sim->time_s();
+    state.position = sim->vehicle_position();
+    state.velocity = sim->vehicle_velocity();
+    state.camera_heading_rad = sim->camera().heading_rad();
+    state.mode = mode_of(*sim, commanded);
+    state.episode_over = sim->ended();
+    const vehicle_state_t vehicle = bridge::to_message(state, utime);
+    bus.publish(channels.vehicle_state, &vehicle);
+    for (const SensorFrame& frame : step.frames) {
+      const detections_t detections = bridge::to_message(frame, mission, utime);
+      bus.publish(channels.detections, &detections);
+    }
+    for (const ClassificationEvent& event : step.classifications) {
+      const classification_t classification = bridge::to_message(event, mission, utime);
+      bus.publish(channels.classification, &classification);
+    }
+    if (sim->time_s() >= next_mission_s) {
+      publish_mission();
+      publish_score();
+      next_mission_s += kMissionPeriod_s;
+    }
+  }
+  publish_score();
+
+  EpisodeSummary summary;
+  summary.score = sim->score();
+  summary.sim_time_s = sim->time_s();
+  summary.refused_commands = sim->refused_commands();
+  summary.classified = sim->classified_count();
+  summary.finished = sim->episode_end() == EpisodeEnd::finished;
+  err << "aloft-sim: " << (sim->ended() ? "episode over" : "stopped") << " at " << sim->time_s()
+      << " s" << (summary.finished ? ", finished" : "") << "; " << commands.invalid()
+      << " invalid command(s)\n";
+  write_summary_json(summary, out);
+  return 0;
+}
+
+}  // namespace aloft::sim_tool
