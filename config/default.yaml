@@ -50,7 +50,7 @@ daemon:             # aloftd's threads and I/O (ARCHITECTURE.md)
   planner_deadline_s: 0.5   # the anytime planner's budget per replanning; s, > 0, keep well under T_r
   vehicle_stale_s: 0.5      # no vehicle state for this long: failsafe (hover); s, > 0
   plan_stale_s: 5.0         # no new plan for this long (2.5 T_r): failsafe; s, > 0
-  hover_while_planning: true  # hover from snapshot to plan, as the paper's agent does
+  hover_while_planning: false  # false: keep flying the last plan while planning; true: hover from snapshot to plan (the paper)
   lcm_url: ""       # LCM provider URL; empty: LCM's default (LCM_DEFAULT_URL or its built-in)
   channels:         # LCM channel names (ARCHITECTURE.md); non-empty printable ASCII, no spaces
     mission: ALOFT_MISSION

@@ -12,3 +12,11 @@ file(GLOB ALOFTD_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core
 target_sources(aloftd_core PRIVATE ${ALOFTD_CORE_SOURCES})
 target_include_directories(aloftd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aloftd_core PUBLIC aloft_bridge PRIVATE aloft_options)
+
+# aloftd itself: the threads and the LCM runtime over the core above.
+if(ALOFT_BUILD_TOOLS)
+  add_executable(aloftd main.cpp daemon.cpp)
+  target_link_libraries(aloftd PRIVATE aloftd_core aloft_options CLI11::CLI11 spdlog::spdlog
+                                       PkgConfig::SYSTEMD Threads::Threads)
+  set_target_properties(aloftd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/daemon)
+endif()

@@ -378,7 +378,7 @@ TEST(ConfigRoundTrip, EveryKeyRoundTripsAChangedValue) {
       {"prune_alpha", "1.25"}, {"safety_margin_m", "0"}, {"classify_duration_s", "0.5"},
       {"max_prior_redraws", "4"}, {"plan_while_flying", "true"}, {"arrival_tolerance_m", "0.25"}, {"continue_sequence", "true"},
       {"estimator_rate_hz", "5"}, {"executor_rate_hz", "50"}, {"planner_deadline_s", "0.2"},
-      {"vehicle_stale_s", "1"}, {"plan_stale_s", "9"}, {"hover_while_planning", "false"},
+      {"vehicle_stale_s", "1"}, {"plan_stale_s", "9"}, {"hover_while_planning", "true"},
       {"mission", "M"}, {"vehicle_state", "V"}, {"detections", "D"}, {"classification", "C"},
       {"belief", "B"}, {"score", "S"}, {"tau_plan_s", "0.5"}, {"n_pps", "4"}};
   for (const auto& [key, value] : changes) {

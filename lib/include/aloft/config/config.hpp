@@ -73,7 +73,9 @@ struct DaemonSettings {
   double planner_deadline_s = 0.5;
   double vehicle_stale_s = 0.5;  // no vehicle state for this long: failsafe
   double plan_stale_s = 5.0;     // no new plan for this long (2.5 × the default T_r): failsafe
-  bool hover_while_planning = true;  // hover from snapshot to plan, as the paper's agent does
+  // false: keep flying the last plan while the planner thinks; true: hover from snapshot to plan,
+  // as the paper's agent does.
+  bool hover_while_planning = false;
   std::string lcm_url;               // empty: LCM's default (LCM_DEFAULT_URL or its built-in)
   ChannelNames channels;
 };

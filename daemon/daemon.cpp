@@ -1,0 +1,465 @@
+#include "daemon.hpp"
+
+#include "aloft/belief/estimator.hpp"
+#include "aloft/execution/executor.hpp"
+#include "aloft/execution/failsafe.hpp"
+#include "aloft/planning/planner.hpp"
+#include "aloft/planning/planning_context.hpp"
+#include "bridge/command_message.hpp"
+#include "bridge/monitor_messages.hpp"
+#include "core/handoff.hpp"
+#include "core/inputs.hpp"
+#include "core/loop_timing.hpp"
+#include "core/status_report.hpp"
+
+#include <lcm/lcm-cpp.hpp>
+#include <pthread.h>
+#include <sched.h>
+#include <spdlog/spdlog.h>
+#include <systemd/sd-daemon.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <csignal>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+namespace aloft::daemon {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop_signal(int) { g_stop.store(true); }
+
+using Steady = std::chrono::steady_clock;
+
+// steady_clock scaled by the time scale, from the daemon's start.
+class DaemonClock : public Clock {
+ public:
+  explicit DaemonClock(double scale) : start_(Steady::now()), scale_(scale) {}
+  double now_s() const override {
+    return scale_ * std::chrono::duration<double>(Steady::now() - start_).count();
+  }
+  Steady::time_point wall_at(double daemon_s) const {
+    return start_ + std::chrono::duration_cast<Steady::duration>(
+                        std::chrono::duration<double>(daemon_s / scale_));
+  }
+  double scale() const { return scale_; }
+
+ private:
+  Steady::time_point start_;
+  double scale_;
+};
+
+std::int64_t utime_now() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+struct BeliefHandoff {
+  std::shared_ptr<const BeliefSnapshot> snapshot;
+  std::uint64_t generation = 0;
+};
+
+struct PlanHandoff {
+  std::shared_ptr<const Plan> plan;
+  double made_s = 0.0;
+  std::uint64_t generation = 0;
+};
+
+struct PlannerFigures {
+  double deadline_ms = 0.0;
+  double time_used_ms = 0.0;
+  int depth_reached = 0;
+};
+
+// The daemon's own hover commands take ids far above the executor's, so each is new to the
+// vehicle and never collides with one of the executor's.
+constexpr std::uint64_t kHoverSequenceBase = std::uint64_t{1} << 62;
+constexpr double kStatusPeriod_s = 1.0;
+constexpr double kBeliefPeriod_s = 0.5;
+constexpr double kHealthWindow_s = 1.0;
+constexpr double kEstimatorPriority = 10;  // SCHED_FIFO, where the system allows it
+
+class Runtime {
+ public:
+  Runtime(const DaemonOptions& options, std::shared_ptr<spdlog::logger> log, lcm::LCM& bus)
+      : config_(options.config),
+        seed_(options.seed),
+        channels_(options.config.daemon.channels),
+        log_(std::move(log)),
+        bus_(bus),
+        clock_(options.time_scale),
+        inputs_(channels_) {
+    if (options.mission) inputs_.fix_mission(*options.mission, clock_.now_s());
+    for (const std::string& channel : {channels_.mission, channels_.vehicle_state,
+                                       channels_.detections, channels_.classification}) {
+      bus_.subscribe(channel, &Runtime::on_message, this);
+    }
+  }
+
+  void start() {
+    threads_.emplace_back([this] { io_loop(); });
+    threads_.emplace_back([this] { estimator_loop(); });
+    threads_.emplace_back([this] { planner_loop(); });
+    threads_.emplace_back([this] { executor_loop(); });
+  }
+
+  void stop() {
+    g_stop.store(true);
+    replan_cv_.notify_all();
+    for (std::thread& thread : threads_) thread.join();
+    threads_.clear();
+  }
+
+  const DaemonClock& clock() const { return clock_; }
+  bool mission_loaded() const { return inputs_.mission() != nullptr; }
+
+  // Every loop has beaten within `limit_s` of wall time.
+  bool all_alive(double limit_s) const {
+    const double now = clock_.now_s();
+    for (const auto* beat : {&io_beat_, &estimator_beat_, &planner_beat_, &executor_beat_}) {
+      if ((now - beat->load()) / clock_.scale() > limit_s) return false;
+    }
+    return true;
+  }
+
+ private:
+  template <typename Message>
+  void publish(const std::string& channel, const Message& message) {
+    const std::lock_guard lock(publish_mutex_);
+    bus_.publish(channel, &message);
+  }
+
+  void on_message(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
+    inputs_.file(channel, buffer->data, static_cast<int>(buffer->data_size), clock_.now_s());
+    messages_.fetch_add(1);
+  }
+
+  // The absolute-schedule loop of ARCHITECTURE.md: wake at start + k · period; an overrun skips
+  // the missed wakes and counts them. Publishes its health figures every kHealthWindow_s.
+  template <typename Body>
+  void fixed_rate(double rate_hz, std::atomic<double>& beat, Latest<LoopHealth>& health,
+                  Body body) {
+    const double period_s = 1.0 / rate_hz;
+    double scheduled = clock_.now_s();
+    LoopTiming timing(scheduled);
+    double next_window = scheduled + kHealthWindow_s;
+    while (!g_stop.load()) {
+      std::this_thread::sleep_until(clock_.wall_at(scheduled));
+      const double woke = clock_.now_s();
+      timing.record_wake(scheduled, woke);
+      beat.store(woke);
+      try {
+        body(woke);
+      } catch (const std::exception& error) {
+        log_->error("{}", error.what());
+      }
+      const double done = clock_.now_s();
+      const NextWake next = next_wake(scheduled, period_s, done);
+      timing.record_overruns(next.skipped);
+      scheduled = next.at_s;
+      if (done >= next_window) {
+        health.publish(std::make_shared<const LoopHealth>(timing.take_window(done)));
+        next_window = done + kHealthWindow_s;
+      }
+    }
+  }
+
+  void io_loop() {
+    while (!g_stop.load()) {
+      io_beat_.store(clock_.now_s());
+      bus_.handleTimeout(50);
+    }
+  }
+
+  void estimator_loop() {
+    sched_param priority{};
+    priority.sched_priority = static_cast<int>(kEstimatorPriority);
+    if (const int error = pthread_setschedparam(pthread_self(), SCHED_FIFO, &priority)) {
+      log_->warn("estimator: no realtime priority ({}); running at normal priority",
+                 std::strerror(error));
+    } else {
+      log_->info("estimator: SCHED_FIFO priority {}", priority.sched_priority);
+    }
+    Rng rng = Rng(seed_).split(1);
+    std::optional<Estimator> estimator;
+    std::uint64_t generation = 0;
+    double last_frame_s = 0.0, next_belief_s = 0.0;
+    fixed_rate(config_.daemon.estimator_rate_hz, estimator_beat_, estimator_health_,
+               [&](double now) {
+      const std::shared_ptr<const LoadedMission> mission = inputs_.mission();
+      if (!mission) return;
+      if (!estimator || generation != mission->generation) {
+        estimator.emplace(mission->mission, rng, config_.filter);
+        generation = mission->generation;
+        last_frame_s = 0.0;
+        belief_.publish(std::make_shared<const BeliefHandoff>(
+            BeliefHandoff{estimator->snapshot(), generation}));
+        log_->info("estimator: {} filters for mission '{}'", mission->mission.agents.size(),
+                   mission->mission.name);
+      }
+      bool ticked = false;
+      for (const SensorFrame& frame : inputs_.take_frames()) {
+        const double dt = frame.time_s - last_frame_s;
+        if (!(dt >= 0.0)) continue;  // out of order: the belief has moved past it
+        estimator->tick(dt, frame.camera, frame.detections, rng);
+        last_frame_s = frame.time_s;
+        ticked = true;
+      }
+      if (ticked) {
+        belief_.publish(std::make_shared<const BeliefHandoff>(
+            BeliefHandoff{estimator->snapshot(), generation}));
+      }
+      if (now >= next_belief_s) {
+        next_belief_s = now + kBeliefPeriod_s;
+        const belief_t message =
+            bridge::to_message(*belief_.get()->snapshot, inputs_.progress(), utime_now());
+        publish(channels_.belief, message);
+      }
+    });
+  }
+
+  void planner_loop() {
+    Rng rng = Rng(seed_).split(2);
+    std::unique_ptr<PlanningContext> context;
+    std::uint64_t generation = 0, sequence = 0;
+    double last_plan_s = -std::numeric_limits<double>::infinity();
+    while (!g_stop.load()) {
+      const double now = clock_.now_s();
+      planner_beat_.store(now);
+      const auto mission = inputs_.mission();
+      const auto belief = belief_.get();
+      const auto vehicle = inputs_.vehicle();
+      const bool requested = replan_requested_.load();
+      const bool due = requested || now - last_plan_s >= config_.planner.replan_period_s;
+      if (!mission || !belief || belief->generation != mission->generation || !vehicle || !due) {
+        std::unique_lock lock(replan_mutex_);
+        replan_cv_.wait_for(lock, std::chrono::milliseconds(20));
+        continue;
+      }
+      replan_requested_.store(false);
+      try {
+        if (!context || generation != mission->generation) {
+          context = std::make_unique<PlanningContext>(mission->mission, config_.planner);
+          generation = mission->generation;
+        }
+        const MissionProgress progress = inputs_.progress();
+        if (progress.classified.size() != mission->mission.agents.size()) continue;
+        const double time_s = vehicle->state.time_s + (now - vehicle->received_s);
+        planning_.store(true);
+        ++planning_cycles_;
+        const Deadline deadline = Deadline::after(clock_, config_.daemon.planner_deadline_s);
+        auto plan = std::make_shared<const Plan>(replan(*context, config_.planner,
+                                                        *belief->snapshot, vehicle->state.position,
+                                                        time_s, progress, deadline, rng));
+        planning_.store(false);
+        const double done = clock_.now_s();
+        plans_.publish(std::make_shared<const PlanHandoff>(PlanHandoff{plan, done, generation}));
+        plans_made_.fetch_add(1);
+        last_plan_s = done;
+        planner_figures_.publish(std::make_shared<const PlannerFigures>(PlannerFigures{
+            1e3 * config_.daemon.planner_deadline_s, 1e3 * (done - now),
+            plan->figures.depth_reached}));
+        const plan_t message = bridge::to_message(
+            *plan, mission->mission,
+            {static_cast<std::int64_t>(++sequence), time_s, 1e3 * (done - now),
+             1e3 * config_.daemon.planner_deadline_s},
+            utime_now());
+        publish(channels_.plan, message);
+      } catch (const std::exception& error) {
+        planning_.store(false);
+        log_->error("planner: {}", error.what());
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
+    }
+  }
+
+  void executor_loop() {
+    Failsafe failsafe({config_.daemon.vehicle_stale_s, config_.daemon.plan_stale_s});
+    std::optional<Executor> executor;
+    std::uint64_t generation = 0, applied_plan = 0, hover_sequence = kHoverSequenceBase;
+    std::uint64_t hovered_for_cycle = 0;
+    double last_tick_s = -std::numeric_limits<double>::infinity(), next_status_s = 0.0;
+    double last_heading_rad = 0.0;
+    std::int64_t invalid_reported = 0;
+    fixed_rate(config_.daemon.executor_rate_hz, executor_beat_, executor_health_,
+               [&](double now) {
+      const auto mission = inputs_.mission();
+      if (mission && (!executor || generation != mission->generation)) {
+        executor.emplace(mission->mission, executor_options(config_));
+        generation = mission->generation;
+        applied_plan = plans_.version();
+        last_tick_s = -std::numeric_limits<double>::infinity();
+      }
+      const auto vehicle = inputs_.vehicle();
+      const MissionProgress progress = inputs_.progress();
+      const auto plan = plans_.get();
+      const bool plan_of_mission = plan && mission && plan->generation == mission->generation;
+      FailsafeInputs in;
+      in.now_s = now;
+      in.mission_loaded = mission != nullptr;
+      in.mission_loaded_s = mission ? mission->loaded_s : 0.0;
+      in.mission_finished = progress.finished;
+      if (vehicle) in.last_vehicle_state_s = vehicle->received_s;
+      if (plan_of_mission) in.last_plan_s = plan->made_s;
+      const FailsafeReport report = failsafe.update(in);
+      if (report.changed) {
+        if (report.action == FailsafeAction::follow_plan) log_->info("failsafe: cleared, nominal");
+        else if (report.state == FailsafeState::finished) log_->info("mission finished");
+        else log_->warn("failsafe: {} ({})", to_string(report.state), report.reason);
+      }
+      if (report.action == FailsafeAction::hover && mission) {
+        if (report.changed) ++hover_sequence;
+        Command hover;
+        hover.sequence = hover_sequence;
+        hover.action = Action::hover;
+        hover.camera_heading_rad = last_heading_rad;
+        publish(channels_.command, bridge::to_message(hover, mission->mission, utime_now()));
+      } else if (report.action == FailsafeAction::follow_plan) {
+        follow(*executor, *mission, *vehicle, progress, now, applied_plan, hovered_for_cycle,
+               last_tick_s, last_heading_rad);
+      }
+      if (now >= next_status_s) {
+        next_status_s = now + kStatusPeriod_s;
+        publish_status(report, now, invalid_reported);
+      }
+    });
+  }
+
+  void follow(Executor& executor, const LoadedMission& mission, const TimedVehicleState& vehicle,
+              const MissionProgress& progress, double now, std::uint64_t& applied_plan,
+              std::uint64_t& hovered_for_cycle, double& last_tick_s, double& heading_rad) {
+    const double time_s =
+        std::max(last_tick_s, vehicle.state.time_s + (now - vehicle.received_s));
+    const std::uint64_t version = plans_.version();
+    if (version != applied_plan) {
+      const auto plan = plans_.get();
+      if (plan && plan->generation == mission.generation) executor.set_plan(plan->plan, time_s);
+      applied_plan = version;
+    }
+    // The paper's agent hovers from snapshot to plan (daemon.hover_while_planning).
+    const std::uint64_t cycle = planning_cycles_.load();
+    if (config_.daemon.hover_while_planning && planning_.load() && cycle != hovered_for_cycle) {
+      executor.set_plan(nullptr, time_s);
+      hovered_for_cycle = cycle;
+    }
+    const auto belief = belief_.get();
+    if (!belief || belief->generation != mission.generation) return;
+    if (progress.classified.size() != mission.mission.agents.size()) return;
+    const ExecutorOutput out = executor.tick(time_s, vehicle.state.position, *belief->snapshot,
+                                             progress);
+    last_tick_s = time_s;
+    heading_rad = out.command.camera_heading_rad;
+    // Every tick, not only on change: the vehicle takes a stream of commands as a heartbeat.
+    publish(channels_.command, bridge::to_message(out.command, mission.mission, utime_now()));
+    if (out.status.needs_replan && plans_.version() == applied_plan) {
+      replan_requested_.store(true);
+      replan_cv_.notify_one();
+    }
+  }
+
+  void publish_status(const FailsafeReport& failsafe, double now, std::int64_t& invalid_reported) {
+    StatusReport report;
+    const auto health_of = [](const Latest<LoopHealth>& latest) {
+      const auto health = latest.get();
+      return health ? *health : LoopHealth{};
+    };
+    LoopHealth io;
+    const std::int64_t messages = messages_.exchange(0);
+    io.rate_hz = static_cast<double>(messages) / kStatusPeriod_s;  // messages handled a second
+    LoopHealth planner;  // anytime, not fixed-rate: its rate is plans made a second
+    planner.rate_hz = static_cast<double>(plans_made_.exchange(0)) / kStatusPeriod_s;
+    report.threads = {{"lcm-io", io},
+                      {"estimator", health_of(estimator_health_)},
+                      {"planner", planner},
+                      {"executor", health_of(executor_health_)}};
+    if (const auto figures = planner_figures_.get()) {
+      report.planner_deadline_ms = figures->deadline_ms;
+      report.planner_time_used_ms = figures->time_used_ms;
+      report.planner_depth_reached = figures->depth_reached;
+    }
+    const InputCounters counters = inputs_.counters();
+    report.inbox_drops = counters.frame_drops;
+    report.invalid_messages = counters.invalid;
+    report.failsafe = failsafe.state;
+    report.failsafe_reason = failsafe.reason;
+    report.uptime_s = now;
+    publish(channels_.status, to_message(report, utime_now()));
+    // Invalid input is logged once a status period at most, however much of it comes.
+    if (counters.invalid > invalid_reported) {
+      log_->warn("{} invalid message(s) dropped in the last {} s; the last: {}",
+                 counters.invalid - invalid_reported, kStatusPeriod_s, counters.last_invalid);
+      invalid_reported = counters.invalid;
+    }
+  }
+
+  const AloftConfig& config_;
+  const std::uint64_t seed_;
+  const ChannelNames channels_;
+  std::shared_ptr<spdlog::logger> log_;
+  lcm::LCM& bus_;
+  DaemonClock clock_;
+  DaemonInputs inputs_;
+  std::mutex publish_mutex_;
+
+  Latest<BeliefHandoff> belief_;
+  Latest<PlanHandoff> plans_;
+  Latest<PlannerFigures> planner_figures_;
+  Latest<LoopHealth> estimator_health_, executor_health_;
+  std::atomic<bool> replan_requested_{false};
+  std::atomic<bool> planning_{false};
+  std::atomic<std::uint64_t> planning_cycles_{0};
+  std::atomic<std::int64_t> messages_{0};
+  std::atomic<std::int64_t> plans_made_{0};
+  std::mutex replan_mutex_;
+  std::condition_variable replan_cv_;
+  std::atomic<double> io_beat_{0.0}, estimator_beat_{0.0}, planner_beat_{0.0},
+      executor_beat_{0.0};
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace
+
+int run_daemon(const DaemonOptions& options, const std::shared_ptr<spdlog::logger>& log,
+               double max_runtime_s) {
+  lcm::LCM bus(options.lcm_url);
+  if (!bus.good()) {
+    log->critical("cannot start LCM on '{}'", options.lcm_url);
+    return 1;
+  }
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  Runtime runtime(options, log, bus);
+  runtime.start();
+  log->info("aloftd up on LCM '{}' (time scale {}), {}", options.lcm_url, options.time_scale,
+            options.mission ? "mission from file" : "waiting for a mission on " +
+                                                        options.config.daemon.channels.mission);
+
+  std::uint64_t watchdog_us = 0;
+  const bool watchdog = sd_watchdog_enabled(0, &watchdog_us) > 0;
+  const double watchdog_s = static_cast<double>(watchdog_us) * 1e-6;
+  // A planning cycle holds its thread up to the deadline and point selection; the others beat
+  // every period. Twice the watchdog's half interval, or 5 s without one.
+  const double alive_limit_s = watchdog ? watchdog_s : 5.0;
+  bool ready = false;
+  while (!g_stop.load() && runtime.clock().now_s() < max_runtime_s) {
+    if (!ready && runtime.mission_loaded()) {
+      sd_notify(0, "READY=1\nSTATUS=mission loaded, flying");
+      log->info("ready: mission loaded");
+      ready = true;
+    }
+    if (watchdog && runtime.all_alive(alive_limit_s)) sd_notify(0, "WATCHDOG=1");
+    std::this_thread::sleep_for(std::chrono::duration<double>(watchdog ? watchdog_s / 4 : 0.1));
+  }
+  sd_notify(0, "STOPPING=1");
+  runtime.stop();
+  log->info("aloftd stopped");
+  return 0;
+}
+
+}  // namespace aloft::daemon

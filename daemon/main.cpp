@@ -1,0 +1,110 @@
+// aloftd: the onboard autonomy daemon. Parses the command line and the configuration, sets up
+// logging, and runs the daemon (daemon.hpp) until SIGINT or SIGTERM.
+#include "daemon.hpp"
+
+#include "aloft/config/config.hpp"
+#include "aloft/world/scenario_loader.hpp"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr const char* kBuiltInLcmUrl = "udpm://239.255.76.67:7667?ttl=0";
+
+std::string default_lcm_url() {
+  const char* url = std::getenv("LCM_DEFAULT_URL");
+  return url != nullptr && *url != '\0' ? url : kBuiltInLcmUrl;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "aloftd: belief-space planning autonomy for a UAV. Tracks dangers and observation targets "
+      "with particle filters, plans under a deadline, and commands the vehicle over LCM "
+      "(channels in the config's daemon.channels)."};
+  app.set_help_flag("-h,--help", "Print this help and exit");
+  std::string config_file;
+  app.add_option("--config", config_file,
+                 "Configuration file (YAML, every key optional; default: the built-in defaults, "
+                 "which config/default.yaml documents)")
+      ->type_name("FILE");
+  std::vector<std::string> sets;
+  app.add_option("--set", sets,
+                 "Override one config key, after --config (repeatable; full key or its tail: "
+                 "n_obs, planner_deadline_s, channels.command, ...)")
+      ->type_name("KEY=VALUE");
+  std::string lcm_url;
+  app.add_option("--lcm-url", lcm_url,
+                 "LCM URL (default: daemon.lcm_url, else $LCM_DEFAULT_URL, else " +
+                     std::string(kBuiltInLcmUrl) + ")")
+      ->type_name("URL");
+  std::string mission_file;
+  app.add_option("--mission", mission_file,
+                 "Fly this scenario file's mission (its truth is ignored) instead of waiting for "
+                 "ALOFT_MISSION")
+      ->type_name("FILE");
+  double time_scale = 1.0;
+  app.add_option("--time-scale", time_scale,
+                 "Run the daemon's clock R times faster than the wall clock, to fly with an "
+                 "aloft-sim at --rate R (default 1)")
+      ->type_name("R")
+      ->check(CLI::Range(0.01, 1000.0));
+  std::uint64_t seed = 0;
+  app.add_option("--seed", seed, "Seed of the estimator's and the planner's random engines")
+      ->type_name("N");
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
+  double max_runtime_s = std::numeric_limits<double>::infinity();
+  app.add_option("--max-runtime", max_runtime_s,
+                 "Stop after this many seconds of daemon time (tests; default: run until "
+                 "signalled)")
+      ->type_name("S")
+      ->check(CLI::PositiveNumber);
+  app.footer(
+      "Exit status: 0 after SIGINT/SIGTERM (or --max-runtime), 2 bad configuration or mission, "
+      "1 LCM could not start.\n"
+      "Examples: aloftd --config /etc/aloft/aloftd.yaml\n"
+      "          aloftd --mission config/scenarios/harbour.yaml --time-scale 10 \\\n"
+      "                 --lcm-url 'udpm://239.255.76.67:7701?ttl=0'");
+  CLI11_PARSE(app, argc, argv);
+
+  auto log = spdlog::stderr_color_mt("aloftd");
+  log->set_level(spdlog::level::from_str(log_level));
+  log->set_pattern("%Y-%m-%d %H:%M:%S.%e %^%l%$ %v");
+
+  aloft::AloftConfig config;
+  if (!config_file.empty()) {
+    const aloft::ConfigResult loaded = aloft::load_config_file(config_file);
+    for (const aloft::ConfigError& error : loaded.errors) std::cerr << error.to_string() << '\n';
+    if (!loaded.config) return 2;
+    config = *loaded.config;
+  }
+  const aloft::ConfigResult overridden = aloft::apply_overrides(config, sets);
+  for (const aloft::ConfigError& error : overridden.errors) std::cerr << error.to_string() << '\n';
+  if (!overridden.config) return 2;
+
+  aloft::daemon::DaemonOptions options;
+  options.config = *overridden.config;
+  options.time_scale = time_scale;
+  options.seed = seed;
+  options.lcm_url = !lcm_url.empty()                     ? lcm_url
+                    : !options.config.daemon.lcm_url.empty() ? options.config.daemon.lcm_url
+                                                             : default_lcm_url();
+  if (!mission_file.empty()) {
+    const aloft::ScenarioLoadResult loaded = aloft::load_scenario_file(mission_file);
+    for (const aloft::ScenarioError& error : loaded.errors) std::cerr << error.to_string() << '\n';
+    if (!loaded.scenario) return 2;
+    options.mission = loaded.scenario->mission;
+  }
+  return aloft::daemon::run_daemon(options, log, max_runtime_s);
+}
