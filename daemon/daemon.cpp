@@ -324,8 +324,9 @@ class Runtime {
         follow(*executor, *mission, *vehicle, progress, now, applied_plan, hovered_for_cycle,
                last_tick_s, last_heading_rad);
       }
-      if (now >= next_status_s) {
-        next_status_s = now + kStatusPeriod_s;
+      // At 1 Hz, and at once when the failsafe changes: monitors hear of it within a tick.
+      if (now >= next_status_s || report.changed) {
+        if (now >= next_status_s) next_status_s = now + kStatusPeriod_s;
         publish_status(report, now, invalid_reported);
       }
     });
@@ -364,6 +365,8 @@ class Runtime {
   }
 
   void publish_status(const FailsafeReport& failsafe, double now, std::int64_t& invalid_reported) {
+    const double elapsed_s = std::max(1e-3, now - last_status_s_);
+    last_status_s_ = now;
     StatusReport report;
     const auto health_of = [](const Latest<LoopHealth>& latest) {
       const auto health = latest.get();
@@ -371,9 +374,9 @@ class Runtime {
     };
     LoopHealth io;
     const std::int64_t messages = messages_.exchange(0);
-    io.rate_hz = static_cast<double>(messages) / kStatusPeriod_s;  // messages handled a second
+    io.rate_hz = static_cast<double>(messages) / elapsed_s;  // messages handled a second
     LoopHealth planner;  // anytime, not fixed-rate: its rate is plans made a second
-    planner.rate_hz = static_cast<double>(plans_made_.exchange(0)) / kStatusPeriod_s;
+    planner.rate_hz = static_cast<double>(plans_made_.exchange(0)) / elapsed_s;
     report.threads = {{"lcm-io", io},
                       {"estimator", health_of(estimator_health_)},
                       {"planner", planner},
@@ -392,8 +395,8 @@ class Runtime {
     publish(channels_.status, to_message(report, utime_now()));
     // Invalid input is logged once a status period at most, however much of it comes.
     if (counters.invalid > invalid_reported) {
-      log_->warn("{} invalid message(s) dropped in the last {} s; the last: {}",
-                 counters.invalid - invalid_reported, kStatusPeriod_s, counters.last_invalid);
+      log_->warn("{} invalid message(s) dropped in the last {:.1f} s; the last: {}",
+                 counters.invalid - invalid_reported, elapsed_s, counters.last_invalid);
       invalid_reported = counters.invalid;
     }
   }
@@ -416,6 +419,7 @@ class Runtime {
   std::atomic<std::uint64_t> planning_cycles_{0};
   std::atomic<std::int64_t> messages_{0};
   std::atomic<std::int64_t> plans_made_{0};
+  double last_status_s_ = 0.0;  // executor thread only
   std::mutex replan_mutex_;
   std::condition_variable replan_cv_;
   std::atomic<double> io_beat_{0.0}, estimator_beat_{0.0}, planner_beat_{0.0},

@@ -1,2 +1,5 @@
 add_subdirectory(unit)
 add_subdirectory(fuzz)
+if(ALOFT_BUILD_TOOLS)
+  add_subdirectory(integration)
+endif()

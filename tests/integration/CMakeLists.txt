@@ -1,0 +1,23 @@
+# HIL integration tests (label `integration`): aloftd, aloft-sim and aloft-bench as real processes
+# over real LCM. Each test has its own UDP multicast port (ttl=0); they run one at a time, so the
+# jitter test measures the daemon and not its neighbours.
+add_executable(hil_test hil_test.cpp hil_support.cpp)
+target_link_libraries(hil_test PRIVATE aloft_lcmtypes aloft_options GTest::gtest_main Threads::Threads)
+add_dependencies(hil_test aloftd aloft-sim aloft-bench)
+set(hil_work ${CMAKE_CURRENT_BINARY_DIR}/hil-output)
+file(MAKE_DIRECTORY ${hil_work})
+target_compile_definitions(hil_test PRIVATE
+  ALOFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HIL_WORK_DIR="${hil_work}"
+  ALOFTD_PATH="$<TARGET_FILE:aloftd>"
+  ALOFT_SIM_PATH="$<TARGET_FILE:aloft-sim>"
+  ALOFT_BENCH_PATH="$<TARGET_FILE:aloft-bench>")
+foreach(test_name IN ITEMS
+    AMissionFliesToItsEndAndScoresWithinTheBenchsRange
+    SimKilledMidFlightTheDaemonReportsWithinASecondAndResumesWithANewSim
+    DaemonKilledTheVehicleHoversWithinHalfASecondOfSimTime
+    GarbageOnEveryInputChannelIsCountedAndTheDaemonKeepsFlying
+    EstimatorJitterWhileThePlannerIsBusyIsReportedAndWithinTwoMilliseconds)
+  add_test(NAME hil_${test_name} COMMAND hil_test --gtest_filter=Hil.${test_name})
+  set_tests_properties(hil_${test_name} PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 400)
+endforeach()

@@ -1,0 +1,138 @@
+#include "hil_support.hpp"
+
+#include <csignal>
+#include <fcntl.h>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace aloft::hil {
+
+double wall_now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& output_prefix)
+    : out_file_(output_prefix + ".out"), err_file_(output_prefix + ".err") {
+  pid_ = fork();
+  if (pid_ < 0) throw std::runtime_error("fork failed");
+  if (pid_ == 0) {
+    const int out = open(out_file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = open(err_file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (out >= 0) dup2(out, STDOUT_FILENO);
+    if (err >= 0) dup2(err, STDERR_FILENO);
+    std::vector<char*> args;
+    for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
+    args.push_back(nullptr);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+}
+
+ChildProcess::~ChildProcess() {
+  if (!status_) {
+    send(SIGKILL);
+    wait(10.0);
+  }
+}
+
+void ChildProcess::send(int signal) {
+  if (pid_ > 0 && !status_) kill(pid_, signal);
+}
+
+std::optional<int> ChildProcess::wait(double timeout_s) {
+  const double until = wall_now_s() + timeout_s;
+  while (!status_) {
+    int raw = 0;
+    const pid_t done = waitpid(pid_, &raw, WNOHANG);
+    if (done == pid_) {
+      status_ = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+      break;
+    }
+    if (wall_now_s() >= until) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return status_;
+}
+
+namespace {
+std::string read_all(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+}  // namespace
+
+std::string ChildProcess::stdout_text() const { return read_all(out_file_); }
+std::string ChildProcess::stderr_text() const { return read_all(err_file_); }
+
+BusProbe::BusProbe(const std::string& url) : bus_(url) {
+  if (!bus_.good()) throw std::runtime_error("BusProbe: LCM did not start on " + url);
+  bus_.subscribe("ALOFT_VEHICLE_STATE", &BusProbe::on_vehicle, this);
+  bus_.subscribe("ALOFT_STATUS", &BusProbe::on_status, this);
+  bus_.subscribe("ALOFT_SCORE", &BusProbe::on_score, this);
+  bus_.subscribe("ALOFT_COMMAND", &BusProbe::on_command, this);
+  thread_ = std::thread([this] {
+    while (!stop_.load()) bus_.handleTimeout(20);
+  });
+}
+
+BusProbe::~BusProbe() {
+  stop_.store(true);
+  thread_.join();
+}
+
+void BusProbe::on_vehicle(const lcm::ReceiveBuffer*, const std::string&,
+                          const vehicle_state_t* message) {
+  const std::lock_guard lock(mutex_);
+  vehicles_.push_back({{wall_now_s()}, *message});
+}
+void BusProbe::on_status(const lcm::ReceiveBuffer*, const std::string&, const status_t* message) {
+  const std::lock_guard lock(mutex_);
+  statuses_.push_back({{wall_now_s()}, *message});
+}
+void BusProbe::on_score(const lcm::ReceiveBuffer*, const std::string&, const score_t* message) {
+  const std::lock_guard lock(mutex_);
+  score_ = *message;
+}
+void BusProbe::on_command(const lcm::ReceiveBuffer*, const std::string&, const command_t*) {
+  const std::lock_guard lock(mutex_);
+  last_command_s_ = wall_now_s();
+}
+
+std::vector<TimedVehicle> BusProbe::vehicles() const {
+  const std::lock_guard lock(mutex_);
+  return vehicles_;
+}
+std::vector<TimedStatus> BusProbe::statuses() const {
+  const std::lock_guard lock(mutex_);
+  return statuses_;
+}
+std::optional<score_t> BusProbe::last_score() const {
+  const std::lock_guard lock(mutex_);
+  return score_;
+}
+std::optional<double> BusProbe::last_command_wall_s() const {
+  const std::lock_guard lock(mutex_);
+  return last_command_s_;
+}
+
+void BusProbe::publish_raw(const std::string& channel, const std::vector<std::uint8_t>& bytes) {
+  const std::lock_guard lock(publish_mutex_);
+  bus_.publish(channel, bytes.data(), static_cast<unsigned int>(bytes.size()));
+}
+
+bool BusProbe::wait_for(const std::function<bool()>& condition, double timeout_s) {
+  const double until = wall_now_s() + timeout_s;
+  while (wall_now_s() < until) {
+    if (condition()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return condition();
+}
+
+}  // namespace aloft::hil

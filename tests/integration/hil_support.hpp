@@ -1,0 +1,87 @@
+// Helpers of the hardware-in-the-loop tests: real child processes (aloftd, aloft-sim, aloft-bench)
+// and a probe on their LCM bus that records what they publish and can publish anything itself.
+#pragma once
+
+#include "aloft/command_t.hpp"
+#include "aloft/score_t.hpp"
+#include "aloft/status_t.hpp"
+#include "aloft/vehicle_state_t.hpp"
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace aloft::hil {
+
+// A child process with stdout and stderr in files; killed (SIGKILL) and reaped on destruction.
+class ChildProcess {
+ public:
+  ChildProcess(const std::vector<std::string>& argv, const std::string& output_prefix);
+  ~ChildProcess();
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  void send(int signal);
+  // The exit status (or 128 + signal) once it has ended within timeout_s; nothing if still running.
+  std::optional<int> wait(double timeout_s);
+  std::string stdout_text() const;
+  std::string stderr_text() const;
+
+ private:
+  int pid_ = -1;
+  std::optional<int> status_;
+  std::string out_file_, err_file_;
+};
+
+struct Timed {
+  double wall_s = 0.0;  // steady clock seconds at reception
+};
+struct TimedVehicle : Timed {
+  vehicle_state_t state;
+};
+struct TimedStatus : Timed {
+  status_t status;
+};
+
+// Listens on `url` in its own thread from construction to destruction.
+class BusProbe {
+ public:
+  explicit BusProbe(const std::string& url);
+  ~BusProbe();
+
+  std::vector<TimedVehicle> vehicles() const;
+  std::vector<TimedStatus> statuses() const;
+  std::optional<score_t> last_score() const;
+  std::optional<double> last_command_wall_s() const;
+  void publish_raw(const std::string& channel, const std::vector<std::uint8_t>& bytes);
+
+  // Polls `condition` every 10 ms until it holds or timeout_s passes; returns whether it held.
+  static bool wait_for(const std::function<bool()>& condition, double timeout_s);
+
+ private:
+  void on_vehicle(const lcm::ReceiveBuffer*, const std::string&, const vehicle_state_t* message);
+  void on_status(const lcm::ReceiveBuffer*, const std::string&, const status_t* message);
+  void on_score(const lcm::ReceiveBuffer*, const std::string&, const score_t* message);
+  void on_command(const lcm::ReceiveBuffer*, const std::string&, const command_t* message);
+
+  lcm::LCM bus_;
+  std::atomic<bool> stop_{false};
+  mutable std::mutex mutex_;
+  std::vector<TimedVehicle> vehicles_;
+  std::vector<TimedStatus> statuses_;
+  std::optional<score_t> score_;
+  std::optional<double> last_command_s_;
+  std::mutex publish_mutex_;
+  std::thread thread_;
+};
+
+double wall_now_s();
+
+}  // namespace aloft::hil

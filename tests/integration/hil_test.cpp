@@ -1,0 +1,282 @@
+// Hardware-in-the-loop integration tests (ctest label `integration`): aloftd and aloft-sim as real
+// processes over real LCM (udpm, a private port per test, ttl=0), probed from this process.
+// Times: the daemon runs at --time-scale R against a sim at --rate R, so R daemon (and sim)
+// seconds pass per wall second; a bound in sim seconds is checked as wall seconds × R.
+#include "hil_support.hpp"
+
+#include "aloft/classification_t.hpp"
+#include "aloft/detections_t.hpp"
+#include "aloft/mission_t.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <csignal>
+#include <fstream>
+#include <numeric>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace aloft::hil {
+namespace {
+
+const std::string kSource = ALOFT_SOURCE_DIR;
+const std::string kWork = HIL_WORK_DIR;
+
+std::string url_of(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
+std::string scenario(const std::string& name) {
+  return kSource + "/config/scenarios/" + name + ".yaml";
+}
+
+std::unique_ptr<ChildProcess> start_daemon(int port, double scale, int seed,
+                                           const std::string& tag) {
+  return std::make_unique<ChildProcess>(
+      std::vector<std::string>{ALOFTD_PATH, "--lcm-url", url_of(port), "--time-scale",
+                               std::to_string(scale), "--seed", std::to_string(seed)},
+      kWork + "/" + tag + "-aloftd");
+}
+
+std::unique_ptr<ChildProcess> start_sim(int port, double rate, const std::string& file,
+                                        const std::string& tag) {
+  return std::make_unique<ChildProcess>(
+      std::vector<std::string>{ALOFT_SIM_PATH, "--scenario", file, "--rate", std::to_string(rate),
+                               "--lcm-url", url_of(port)},
+      kWork + "/" + tag + "-sim");
+}
+
+// The "value" of the sim's final JSON line.
+std::optional<double> final_value(const std::string& text) {
+  std::smatch match;
+  if (!std::regex_search(text, match, std::regex("\\{\"value\": (-?[0-9.e+-]+),")))
+    return std::nullopt;
+  return std::stod(match[1]);
+}
+
+std::optional<TimedStatus> last_status(const BusProbe& probe) {
+  const std::vector<TimedStatus> all = probe.statuses();
+  if (all.empty()) return std::nullopt;
+  return all.back();
+}
+
+bool nominal_and_flying(const BusProbe& probe, double after_sim_s) {
+  const auto status = last_status(probe);
+  const auto vehicles = probe.vehicles();
+  return status && status->status.failsafe_code == status_t::FAILSAFE_NONE && !vehicles.empty() &&
+         vehicles.back().state.sim_time_s >= after_sim_s &&
+         vehicles.back().state.mode == vehicle_state_t::MODE_FLYING;
+}
+
+// The bench's values for the default scenario's seeds, under the model closest to the daemon's:
+// the planner's real CPU time charged, flying the previous plan while planning.
+std::vector<double> bench_values(int repeats) {
+  const std::string csv = kWork + "/bench-default.csv";
+  ChildProcess bench({ALOFT_BENCH_PATH, "--scenario", scenario("default"), "--repeats",
+                      std::to_string(repeats), "--sd", "measured", "--set",
+                      "plan_while_flying=true", "--jobs", "1", "-q", "--csv", csv},
+                     kWork + "/bench");
+  EXPECT_EQ(bench.wait(300.0), 0) << bench.stderr_text();
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  std::stringstream h(header);
+  for (std::string cell; std::getline(h, cell, ',');) names.push_back(cell);
+  const auto column = std::find(names.begin(), names.end(), "value") - names.begin();
+  std::vector<double> values;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (long i = 0; i <= column && std::getline(row, cell, ','); ++i) {
+    }
+    values.push_back(std::stod(cell));
+  }
+  return values;
+}
+
+TEST(Hil, AMissionFliesToItsEndAndScoresWithinTheBenchsRange) {
+  // The bench's range over 20 seeds, [min, max], must hold the mean of 5 live runs: the two drivers
+  // fly the same core, so a live mean outside every bench episode would mean they disagree.
+  const std::vector<double> bench = bench_values(20);
+  ASSERT_EQ(bench.size(), 20u);
+  const auto [low, high] = std::minmax_element(bench.begin(), bench.end());
+  std::vector<double> live;
+  for (int run = 0; run < 5; ++run) {
+    const int port = 7731;
+    auto daemon = start_daemon(port, 10.0, run, "run" + std::to_string(run));
+    auto sim = start_sim(port, 10.0, scenario("default"), "run" + std::to_string(run));
+    ASSERT_EQ(sim->wait(120.0), 0) << sim->stderr_text();
+    daemon->send(SIGTERM);
+    EXPECT_EQ(daemon->wait(10.0), 0) << daemon->stderr_text();
+    const auto value = final_value(sim->stdout_text());
+    ASSERT_TRUE(value) << sim->stdout_text();
+    live.push_back(*value);
+  }
+  const double mean = std::accumulate(live.begin(), live.end(), 0.0) / live.size();
+  RecordProperty("live_mean", std::to_string(mean));
+  RecordProperty("bench_range", std::to_string(*low) + " .. " + std::to_string(*high));
+  std::cout << "live mean of 5 runs " << mean << ", bench range over 20 seeds " << *low << " .. "
+            << *high << '\n';
+  EXPECT_GE(mean, *low);
+  EXPECT_LE(mean, *high);
+}
+
+TEST(Hil, SimKilledMidFlightTheDaemonReportsWithinASecondAndResumesWithANewSim) {
+  const int port = 7732;
+  const double scale = 5.0;
+  BusProbe probe(url_of(port));
+  auto daemon = start_daemon(port, scale, 1, "simkill");
+  auto sim = start_sim(port, scale, scenario("crossroads"), "simkill");
+  ASSERT_TRUE(BusProbe::wait_for([&] { return nominal_and_flying(probe, 2.0); }, 30.0))
+      << daemon->stderr_text();
+  const double killed = wall_now_s();
+  sim->send(SIGKILL);
+  ASSERT_TRUE(BusProbe::wait_for(
+      [&] {
+        const auto s = last_status(probe);
+        return s && s->status.failsafe_code == status_t::FAILSAFE_VEHICLE_STALE;
+      },
+      5.0));
+  const double reported = last_status(probe)->wall_s;
+  // vehicle_stale_s (0.5) after the last state, reported at once: well within 1 s of daemon time.
+  EXPECT_LE((reported - killed) * scale, 1.0);
+  auto again = start_sim(port, scale, scenario("crossroads"), "simkill-again");
+  EXPECT_TRUE(BusProbe::wait_for(
+      [&] {
+        const auto s = last_status(probe);
+        return s && s->status.failsafe_code == status_t::FAILSAFE_NONE && s->wall_s > reported;
+      },
+      10.0))
+      << daemon->stderr_text();
+}
+
+TEST(Hil, DaemonKilledTheVehicleHoversWithinHalfASecondOfSimTime) {
+  const int port = 7733;
+  const double scale = 5.0;
+  BusProbe probe(url_of(port));
+  auto daemon = start_daemon(port, scale, 2, "daemonkill");
+  auto sim = start_sim(port, scale, scenario("default"), "daemonkill");
+  ASSERT_TRUE(BusProbe::wait_for([&] { return nominal_and_flying(probe, 2.0); }, 30.0));
+  daemon->send(SIGKILL);
+  ASSERT_TRUE(daemon->wait(5.0));
+  const double last_command = *probe.last_command_wall_s();
+  ASSERT_TRUE(BusProbe::wait_for(
+      [&] {
+        const auto v = probe.vehicles();
+        return !v.empty() && v.back().wall_s > last_command + 2.0 / scale;
+      },
+      10.0));
+  const std::vector<TimedVehicle> vehicles = probe.vehicles();
+  // The sim time when the last command came, and when the vehicle first hovered after it.
+  double commanded_s = -1.0, hovering_s = -1.0;
+  for (const TimedVehicle& v : vehicles) {
+    if (v.wall_s <= last_command) commanded_s = v.state.sim_time_s;
+    if (v.wall_s > last_command && hovering_s < 0.0 &&
+        v.state.mode == vehicle_state_t::MODE_HOVERING && v.state.vx_mps == 0.0 &&
+        v.state.vy_mps == 0.0) {
+      hovering_s = v.state.sim_time_s;
+    }
+  }
+  ASSERT_GE(commanded_s, 0.0);
+  ASSERT_GE(hovering_s, 0.0);
+  // The sim's timeout is 0.5 s after the last command, checked every 0.05 s step; the state that
+  // preceded the last command may be one step older: 0.5 + 2 steps.
+  EXPECT_LE(hovering_s - commanded_s, 0.5 + 2 * 0.05);
+}
+
+std::vector<std::uint8_t> random_bytes(std::mt19937& engine) {
+  std::uniform_int_distribution<int> size(1, 300), byte(0, 255);
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size(engine)));
+  for (auto& b : bytes) b = static_cast<std::uint8_t>(byte(engine));
+  return bytes;
+}
+
+template <typename Message>
+std::vector<std::uint8_t> bytes_of(const Message& message) {
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
+  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  return bytes;
+}
+
+TEST(Hil, GarbageOnEveryInputChannelIsCountedAndTheDaemonKeepsFlying) {
+  const int port = 7734;
+  const double scale = 5.0;
+  BusProbe probe(url_of(port));
+  auto daemon = start_daemon(port, scale, 3, "garbage");
+  auto sim = start_sim(port, scale, scenario("default"), "garbage");
+  ASSERT_TRUE(BusProbe::wait_for([&] { return nominal_and_flying(probe, 1.0); }, 30.0));
+  std::mt19937 engine(7);
+  vehicle_state_t far{};
+  far.x_m = 1e9;
+  far.mode = vehicle_state_t::MODE_FLYING;
+  detections_t nan_frame{};
+  nan_frame.sim_time_s = std::nan("");
+  classification_t nobody{};
+  nobody.target_id = "nobody";
+  mission_t bad_mission{};
+  bad_mission.format_version = 99;
+  const std::vector<std::pair<std::string, std::vector<std::uint8_t>>> valid_looking = {
+      {"ALOFT_MISSION", bytes_of(bad_mission)},
+      {"ALOFT_VEHICLE_STATE", bytes_of(far)},
+      {"ALOFT_DETECTIONS", bytes_of(nan_frame)},
+      {"ALOFT_CLASSIFICATION", bytes_of(nobody)}};
+  // Per channel 1000: random bytes, truncated encodings, and well-formed out-of-range content.
+  for (int k = 0; k < 1000; ++k) {
+    for (const auto& [channel, good_shape] : valid_looking) {
+      std::vector<std::uint8_t> bytes;
+      if (k % 3 == 0) bytes = random_bytes(engine);
+      else if (k % 3 == 1)
+        bytes.assign(good_shape.begin(), good_shape.begin() + good_shape.size() / 2);
+      else bytes = good_shape;
+      probe.publish_raw(channel, bytes);
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  EXPECT_TRUE(BusProbe::wait_for(
+      [&] {
+        const auto s = last_status(probe);
+        return s && s->status.invalid_messages == 4000;
+      },
+      10.0))
+      << "last status counted " << last_status(probe)->status.invalid_messages;
+  // Still flying: the episode goes on to its end and the sim reports it.
+  ASSERT_EQ(sim->wait(120.0), 0) << sim->stderr_text();
+  EXPECT_TRUE(final_value(sim->stdout_text()));
+  EXPECT_NE(daemon->stderr_text().find("invalid message(s) dropped"), std::string::npos);
+}
+
+TEST(Hil, EstimatorJitterWhileThePlannerIsBusyIsReportedAndWithinTwoMilliseconds) {
+  const int port = 7735;
+  BusProbe probe(url_of(port));
+  // Real time (scale 1), so the jitter is in wall milliseconds; harbour's replans are the dearest.
+  auto daemon = start_daemon(port, 1.0, 4, "jitter");
+  auto sim = start_sim(port, 1.0, scenario("harbour"), "jitter");
+  ASSERT_TRUE(BusProbe::wait_for(
+      [&] {
+        const auto s = last_status(probe);
+        return s && s->status.uptime_s > 8.0 && s->status.planner_depth_reached > 0;
+      },
+      30.0));
+  double worst_p99 = 0.0;
+  int windows = 0;
+  for (const TimedStatus& s : probe.statuses()) {
+    if (s.status.uptime_s < 3.0) continue;  // the first windows include the start-up
+    for (const thread_status_t& t : s.status.threads) {
+      if (t.name != "estimator") continue;
+      worst_p99 = std::max(worst_p99, t.jitter_p99_ms);
+      ++windows;
+    }
+  }
+  RecordProperty("estimator_jitter_p99_ms_worst", std::to_string(worst_p99));
+  std::cout << "estimator jitter p99, worst of " << windows << " windows: " << worst_p99 << " ms\n";
+  ASSERT_GT(windows, 3);
+  EXPECT_LE(worst_p99, 2.0);
+}
+
+}  // namespace
+}  // namespace aloft::hil
