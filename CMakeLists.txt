@@ -31,5 +31,15 @@ add_subdirectory(lib)
 add_subdirectory(daemon)
 if(ALOFT_BUILD_TOOLS)
   add_subdirectory(tools)
+  add_subdirectory(systemd)
 endif()
 add_subdirectory(tests)
+
+# `cmake --install`: the programs (their folders' CMakeLists), the LCM types jar (lcmtypes/), the
+# systemd units (systemd/), and here the configuration: the documented defaults as aloftd's
+# /etc file, and the shipped scenarios.
+include(GNUInstallDirs)
+install(FILES config/default.yaml DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/aloft RENAME aloftd.yaml)
+install(FILES config/default.yaml config/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/aloft/config)
+install(DIRECTORY config/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aloft/scenarios
+        FILES_MATCHING PATTERN "*.yaml")

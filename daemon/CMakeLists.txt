@@ -19,4 +19,5 @@ if(ALOFT_BUILD_TOOLS)
   target_link_libraries(aloftd PRIVATE aloftd_core aloft_options CLI11::CLI11 spdlog::spdlog
                                        PkgConfig::SYSTEMD Threads::Threads)
   set_target_properties(aloftd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/daemon)
+  install(TARGETS aloftd RUNTIME DESTINATION bin)
 endif()

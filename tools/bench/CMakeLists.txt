@@ -7,6 +7,7 @@ target_link_libraries(aloft_bench_core PUBLIC aloft Threads::Threads PRIVATE alo
 add_executable(aloft-bench main.cpp)
 target_link_libraries(aloft-bench PRIVATE aloft_bench_core aloft_options CLI11::CLI11)
 set_target_properties(aloft-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/bench)
+install(TARGETS aloft-bench RUNTIME DESTINATION bin)
 
 # Unit tests of the bench's own code, beside their subjects (fit_costs_test.cpp tests fit_costs.*).
 include(GoogleTest)

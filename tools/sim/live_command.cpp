@@ -9,6 +9,7 @@
 #include "bridge/sim_messages.hpp"
 
 #include <lcm/lcm-cpp.hpp>
+#include <systemd/sd-daemon.h>
 
 #include <atomic>
 #include <chrono>
@@ -142,6 +143,7 @@ int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
   err << "aloft-sim: flying '" << mission.name << "' at " << options.rate
       << "x real time on LCM '" << options.lcm_url << "'\n";
   publish_mission();
+  sd_notify(0, "READY=1\nSTATUS=flying the mission");  // a no-op outside systemd
 
   using Clock = std::chrono::steady_clock;
   const auto wall_step = std::chrono::duration_cast<Clock::duration>(

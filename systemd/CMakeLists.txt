@@ -1,0 +1,29 @@
+# The unit files, configured twice: with the install paths (installed), and with this build's
+# paths for `systemd-analyze verify`, which checks that ExecStart's program exists.
+include(GNUInstallDirs)
+foreach(unit IN ITEMS aloftd aloft-sim)
+  set(ALOFT_UNIT_BINDIR ${CMAKE_INSTALL_FULL_BINDIR})
+  set(ALOFT_UNIT_CONFDIR ${CMAKE_INSTALL_FULL_SYSCONFDIR}/aloft)
+  set(ALOFT_UNIT_SCENARIODIR ${CMAKE_INSTALL_FULL_DATADIR}/aloft/scenarios)
+  configure_file(${unit}.service.in ${CMAKE_CURRENT_BINARY_DIR}/${unit}.service @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${unit}.service DESTINATION lib/systemd/system)
+
+  set(ALOFT_UNIT_BINDIR ${CMAKE_BINARY_DIR}/verify-bin)
+  set(ALOFT_UNIT_CONFDIR ${PROJECT_SOURCE_DIR}/config)
+  set(ALOFT_UNIT_SCENARIODIR ${PROJECT_SOURCE_DIR}/config/scenarios)
+  configure_file(${unit}.service.in ${CMAKE_CURRENT_BINARY_DIR}/verify/${unit}.service @ONLY)
+endforeach()
+
+# verify-bin/ holds links to the built programs, so the verify copies name real executables.
+add_custom_target(aloft_units_verify_bin ALL
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/verify-bin
+  COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:aloftd> ${CMAKE_BINARY_DIR}/verify-bin/aloftd
+  COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:aloft-sim> ${CMAKE_BINARY_DIR}/verify-bin/aloft-sim
+  DEPENDS aloftd aloft-sim)
+find_program(SYSTEMD_ANALYZE systemd-analyze)
+if(SYSTEMD_ANALYZE)
+  add_test(NAME systemd_units_verify
+    COMMAND ${SYSTEMD_ANALYZE} verify ${CMAKE_CURRENT_BINARY_DIR}/verify/aloftd.service
+            ${CMAKE_CURRENT_BINARY_DIR}/verify/aloft-sim.service)
+  set_tests_properties(systemd_units_verify PROPERTIES LABELS tool)
+endif()
