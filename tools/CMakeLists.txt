@@ -1,5 +1,6 @@
 add_subdirectory(sim)
 add_subdirectory(bench)
+add_subdirectory(demo)
 if(ALOFT_BUILD_BENCHMARKS)
   add_subdirectory(microbench)
 endif()
