@@ -12,6 +12,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ALOFT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ALOFT_SANITIZE_THREAD "Build with ThreadSanitizer (aloftd's threads; tools/aloft test --tsan)" OFF)
 option(ALOFT_BUILD_BENCHMARKS "Build aloft-microbench (Google Benchmark)" ON)
 # The sanitizer build of CI needs only the library and its unit tests.
 option(ALOFT_BUILD_TOOLS "Build the programs in tools/ (aloft-sim, aloft-bench, ...)" ON)

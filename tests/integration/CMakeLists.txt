@@ -13,7 +13,7 @@ target_compile_definitions(hil_test PRIVATE
   ALOFT_SIM_PATH="$<TARGET_FILE:aloft-sim>"
   ALOFT_BENCH_PATH="$<TARGET_FILE:aloft-bench>")
 foreach(test_name IN ITEMS
-    AMissionFliesToItsEndAndScoresWithinTheBenchsRange
+    AMissionFliesToItsEndAndTheDaemonAgreesWithTheBench
     SimKilledMidFlightTheDaemonReportsWithinASecondAndResumesWithANewSim
     DaemonKilledTheVehicleHoversWithinHalfASecondOfSimTime
     GarbageOnEveryInputChannelIsCountedAndTheDaemonKeepsFlying

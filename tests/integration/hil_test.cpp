@@ -99,14 +99,38 @@ std::vector<double> bench_values(int repeats) {
   return values;
 }
 
-TEST(Hil, AMissionFliesToItsEndAndScoresWithinTheBenchsRange) {
-  // The bench's range over 20 seeds, [min, max], must hold the mean of 5 live runs: the two drivers
-  // fly the same core, so a live mean outside every bench episode would mean they disagree.
-  const std::vector<double> bench = bench_values(20);
-  ASSERT_EQ(bench.size(), 20u);
+double mean_of(const std::vector<double>& v) {
+  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+double variance_of(const std::vector<double>& v) {
+  const double m = mean_of(v);
+  double sum = 0.0;
+  for (const double x : v) sum += (x - m) * (x - m);
+  return sum / static_cast<double>(v.size() - 1);
+}
+
+// Student's t, the 99.5 % quantile (a two-sided 1 % test: a CI run fails by chance once in a
+// hundred), for df = 1..30; the normal's beyond.
+double t_995(double df) {
+  static const double table[] = {63.657, 9.925, 5.841, 4.604, 4.032, 3.707, 3.499, 3.355, 3.250,
+                                 3.169,  3.106, 3.055, 3.012, 2.977, 2.947, 2.921, 2.898, 2.878,
+                                 2.861,  2.845, 2.831, 2.819, 2.807, 2.797, 2.787, 2.779, 2.771,
+                                 2.763,  2.756, 2.750};
+  const int k = static_cast<int>(std::floor(df));  // rounding df down is the conservative side
+  return k < 1 ? table[0] : k <= 30 ? table[k - 1] : 2.576;
+}
+
+TEST(Hil, AMissionFliesToItsEndAndTheDaemonAgreesWithTheBench) {
+  // The two drivers fly the same core: 8 live episodes (seeds 0-7, sim and daemon at 10x) and 30
+  // of the bench's (seeds 0-29, the planner's CPU time charged, flying while planning) must not
+  // differ in mean by Welch's two-sample t-test at 1 %, and the live mean must lie inside the
+  // bench's range.
+  const std::vector<double> bench = bench_values(30);
+  ASSERT_EQ(bench.size(), 30u);
   const auto [low, high] = std::minmax_element(bench.begin(), bench.end());
   std::vector<double> live;
-  for (int run = 0; run < 5; ++run) {
+  for (int run = 0; run < 8; ++run) {
     const int port = 7731;
     auto daemon = start_daemon(port, 10.0, run, "run" + std::to_string(run));
     auto sim = start_sim(port, 10.0, scenario("default"), "run" + std::to_string(run));
@@ -117,13 +141,19 @@ TEST(Hil, AMissionFliesToItsEndAndScoresWithinTheBenchsRange) {
     ASSERT_TRUE(value) << sim->stdout_text();
     live.push_back(*value);
   }
-  const double mean = std::accumulate(live.begin(), live.end(), 0.0) / live.size();
-  RecordProperty("live_mean", std::to_string(mean));
-  RecordProperty("bench_range", std::to_string(*low) + " .. " + std::to_string(*high));
-  std::cout << "live mean of 5 runs " << mean << ", bench range over 20 seeds " << *low << " .. "
-            << *high << '\n';
-  EXPECT_GE(mean, *low);
-  EXPECT_LE(mean, *high);
+  const double live_mean = mean_of(live), bench_mean = mean_of(bench);
+  const double a = variance_of(live) / live.size(), b = variance_of(bench) / bench.size();
+  const double se = std::sqrt(a + b);
+  const double df = (a + b) * (a + b) /
+                    (a * a / (live.size() - 1.0) + b * b / (bench.size() - 1.0));  // Welch
+  std::cout << "live mean of 8 runs " << live_mean << ", bench mean of 30 " << bench_mean
+            << " (range " << *low << " .. " << *high << "), Welch se " << se << ", df " << df
+            << '\n';
+  RecordProperty("live_mean", std::to_string(live_mean));
+  RecordProperty("bench_mean", std::to_string(bench_mean));
+  EXPECT_LE(std::abs(live_mean - bench_mean), t_995(df) * se);
+  EXPECT_GE(live_mean, *low);
+  EXPECT_LE(live_mean, *high);
 }
 
 TEST(Hil, SimKilledMidFlightTheDaemonReportsWithinASecondAndResumesWithANewSim) {
