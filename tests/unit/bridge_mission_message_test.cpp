@@ -6,6 +6,8 @@
 #include "aloft/world/random_world.hpp"
 #include "aloft/world/scenario_loader.hpp"
 
+#include "support/lcm_wire.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +18,9 @@
 
 namespace aloft::bridge {
 namespace {
+
+using test::bytes_of;
+using test::over_the_wire;
 
 void expect_same_mission(const Mission& a, const Mission& b) {
   EXPECT_EQ(a.name, b.name);
@@ -73,17 +78,6 @@ void expect_same_mission(const Mission& a, const Mission& b) {
     EXPECT_EQ(x.prior.mean, y.prior.mean);
     EXPECT_EQ(x.prior.sigma_m, y.prior.sigma_m);
   }
-}
-
-// Through the bytes LCM would send, and back.
-mission_t over_the_wire(const mission_t& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  EXPECT_EQ(message.encode(bytes.data(), 0, static_cast<int>(bytes.size())),
-            static_cast<int>(bytes.size()));
-  mission_t decoded;
-  EXPECT_EQ(decoded.decode(bytes.data(), 0, static_cast<int>(bytes.size())),
-            static_cast<int>(bytes.size()));
-  return decoded;
 }
 
 bool has_error(const MissionDecodeResult& result, const std::string& start) {

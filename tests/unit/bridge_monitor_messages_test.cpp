@@ -6,6 +6,8 @@
 #include "aloft/planning/planner.hpp"
 #include "aloft/world/random_world.hpp"
 
+#include "support/lcm_wire.hpp"
+
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -15,15 +17,8 @@
 namespace aloft::bridge {
 namespace {
 
-template <typename Message>
-Message over_the_wire(const Message& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  Message decoded;
-  EXPECT_EQ(decoded.decode(bytes.data(), 0, static_cast<int>(bytes.size())),
-            static_cast<int>(bytes.size()));
-  return decoded;
-}
+using test::bytes_of;
+using test::over_the_wire;
 
 std::shared_ptr<const BeliefSnapshot> belief_after_a_second(const Mission& mission) {
   Rng rng(5);

@@ -4,6 +4,8 @@
 
 #include "aloft/world/scenario_loader.hpp"
 
+#include "support/lcm_wire.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,16 +16,8 @@
 namespace aloft::bridge {
 namespace {
 
-template <typename Message>
-Message over_the_wire(const Message& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  EXPECT_EQ(message.encode(bytes.data(), 0, static_cast<int>(bytes.size())),
-            static_cast<int>(bytes.size()));
-  Message decoded;
-  EXPECT_EQ(decoded.decode(bytes.data(), 0, static_cast<int>(bytes.size())),
-            static_cast<int>(bytes.size()));
-  return decoded;
-}
+using test::bytes_of;
+using test::over_the_wire;
 
 Scenario default_scenario() {
   const ScenarioLoadResult loaded =

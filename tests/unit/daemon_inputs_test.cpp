@@ -7,6 +7,8 @@
 #include "aloft/world/scenario_loader.hpp"
 #include "bridge/mission_message.hpp"
 
+#include "support/lcm_wire.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -15,12 +17,8 @@
 namespace aloft::daemon {
 namespace {
 
-template <typename Message>
-std::vector<std::uint8_t> bytes_of(const Message& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  return bytes;
-}
+using test::bytes_of;
+using test::over_the_wire;
 
 Mission default_mission() {
   const ScenarioLoadResult loaded =
