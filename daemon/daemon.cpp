@@ -103,10 +103,20 @@ class Runtime {
   }
 
   void start() {
-    threads_.emplace_back([this] { io_loop(); });
-    threads_.emplace_back([this] { estimator_loop(); });
-    threads_.emplace_back([this] { planner_loop(); });
-    threads_.emplace_back([this] { executor_loop(); });
+    // Named for top -H, gdb and perf (15 characters at most).
+    threads_.emplace_back([this] { pthread_setname_np(pthread_self(), "lcm-io"); io_loop(); });
+    threads_.emplace_back([this] {
+      pthread_setname_np(pthread_self(), "estimator");
+      estimator_loop();
+    });
+    threads_.emplace_back([this] {
+      pthread_setname_np(pthread_self(), "planner");
+      planner_loop();
+    });
+    threads_.emplace_back([this] {
+      pthread_setname_np(pthread_self(), "executor");
+      executor_loop();
+    });
   }
 
   void stop() {
@@ -149,6 +159,8 @@ class Runtime {
     double scheduled = clock_.now_s();
     LoopTiming timing(scheduled);
     double next_window = scheduled + kHealthWindow_s;
+    double next_error_log = -std::numeric_limits<double>::infinity();
+    long errors_unlogged = 0;
     while (!g_stop.load()) {
       std::this_thread::sleep_until(clock_.wall_at(scheduled));
       const double woke = clock_.now_s();
@@ -157,7 +169,14 @@ class Runtime {
       try {
         body(woke);
       } catch (const std::exception& error) {
-        log_->error("{}", error.what());
+        // A cycle that fails fails again next period: one line a second, with the count.
+        ++errors_unlogged;
+        if (woke >= next_error_log) {
+          log_->error("{} ({} failed cycle(s) since the last such line)", error.what(),
+                      errors_unlogged);
+          errors_unlogged = 0;
+          next_error_log = woke + 1.0;
+        }
       }
       const double done = clock_.now_s();
       const NextWake next = next_wake(scheduled, period_s, done);
