@@ -84,6 +84,8 @@ constexpr double kStatusPeriod_s = 1.0;
 constexpr double kBeliefPeriod_s = 0.5;
 constexpr double kHealthWindow_s = 1.0;
 constexpr double kEstimatorPriority = 10;  // SCHED_FIFO, where the system allows it
+// A sensor frame this much older than the last is a restarted clock, not a late frame.
+constexpr double kClockRestart_s = 1.0;
 
 class Runtime {
  public:
@@ -224,8 +226,15 @@ class Runtime {
       }
       bool ticked = false;
       for (const SensorFrame& frame : inputs_.take_frames()) {
-        const double dt = frame.time_s - last_frame_s;
-        if (!(dt >= 0.0)) continue;  // out of order: the belief has moved past it
+        double dt = frame.time_s - last_frame_s;
+        if (dt < -kClockRestart_s) {
+          // The vehicle's clock went back: a restarted sim or vehicle. Carry on from its time.
+          log_->warn("estimator: sensor time went back from {:.2f} s to {:.2f} s; resyncing",
+                     last_frame_s, frame.time_s);
+          dt = 0.0;
+        } else if (!(dt >= 0.0)) {
+          continue;  // a frame out of order: the belief has moved past it
+        }
         estimator->tick(dt, frame.camera, frame.detections, rng);
         last_frame_s = frame.time_s;
         ticked = true;
