@@ -1,6 +1,7 @@
 add_subdirectory(sim)
 add_subdirectory(bench)
 add_subdirectory(demo)
+add_subdirectory(plot)
 if(ALOFT_BUILD_BENCHMARKS)
   add_subdirectory(microbench)
 endif()

@@ -1,0 +1,79 @@
+// aloft-plot: pictures of aloft's worlds (and, as they land, of beliefs, problems, flights and
+// sweeps), in PNG, SVG or PDF from one drawing code (Cairo). Parses the command line and hands
+// over to one picture.
+#include "canvas.hpp"
+#include "world_picture.hpp"
+
+#include "aloft/world/random_world.hpp"
+#include "aloft/world/scenario_loader.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+#include <optional>
+#include <string>
+
+namespace {
+
+std::optional<aloft::Scenario> load(const std::string& name) {
+  const std::string prefix = "random:";
+  if (name.rfind(prefix, 0) == 0) {
+    try {
+      std::size_t used = 0;
+      const std::string digits = name.substr(prefix.size());
+      const unsigned long long seed = std::stoull(digits, &used);
+      if (used == digits.size()) return aloft::make_random_world(seed);
+    } catch (const std::exception&) {
+    }
+    std::cerr << "aloft-plot: " << name << ": expected random:SEED with SEED a number\n";
+    return std::nullopt;
+  }
+  const aloft::ScenarioLoadResult loaded = aloft::load_scenario_file(name);
+  for (const aloft::ScenarioError& error : loaded.errors) std::cerr << error.to_string() << '\n';
+  return loaded.scenario;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"aloft-plot: pictures of aloft's worlds. The format follows the output file's "
+               "extension: .png, .svg or .pdf."};
+  app.set_help_flag("-h,--help", "Print this help and exit");
+  app.require_subcommand(1);
+  std::string out = "world.png";
+  int width = 900, height = 640;
+  const auto common = [&](CLI::App* command) {
+    command->add_option("-o,--out", out, "Output file (.png, .svg or .pdf; default world.png)")
+        ->type_name("FILE");
+    command->add_option("--width", width, "Width in pixels (PNG) or points (default 900)")
+        ->check(CLI::Range(300, 20000));
+    command->add_option("--height", height, "Height in pixels (PNG) or points (default 640)")
+        ->check(CLI::Range(200, 20000));
+  };
+  std::string scenario;
+  CLI::App* world = app.add_subcommand(
+      "world", "The world (Fig. 1): bounds, obstacles, finish areas, roads, agents' priors and "
+               "radii, the start");
+  world->add_option("SCENARIO", scenario, "Scenario file, or random:SEED")->required();
+  common(world);
+  app.footer("Exit status: 0 success, 2 bad input (scenario, size, format), 1 the file could not "
+             "be written.\nExamples: aloft-plot world config/scenarios/harbour.yaml -o harbour.svg"
+             "\n          aloft-plot world random:7 --width 1200 --height 800 -o w7.png");
+  CLI11_PARSE(app, argc, argv);
+
+  const std::optional<aloft::Scenario> loaded = load(scenario);
+  if (!loaded) return 2;
+  try {
+    aloft::plot::Canvas canvas(out, width, height);
+    aloft::plot::world_picture(canvas, loaded->mission);
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "aloft-plot: " << error.what() << '\n';
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "aloft-plot: " << error.what() << '\n';
+    return 1;
+  }
+  std::cerr << "aloft-plot: wrote " << out << '\n';
+  return 0;
+}
