@@ -47,6 +47,12 @@ class Canvas {
   double metres_to_picture(double metres) const { return metres * scale_; }
 
   cairo_t* cr() { return cr_; }
+  // The map panel, in picture coordinates (y down): what set_world fills and charts draw in.
+  double panel_left() const { return kMargin; }
+  double panel_top() const { return kMargin; }
+  double panel_right() const { return width_ - kLegendWidth - kMargin; }
+  double panel_bottom() const { return height_ - kMargin; }
+  double legend_left() const { return width_ - kLegendWidth + 10; }
   void polygon_path(const Polygon& polygon);
   void circle_path(const Vec2& centre, double radius_m);
   void set_colour(const Rgb& c, double alpha = 1.0);

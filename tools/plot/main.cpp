@@ -2,6 +2,9 @@
 // sweeps), in PNG, SVG or PDF from one drawing code (Cairo). Parses the command line and hands
 // over to one picture.
 #include "canvas.hpp"
+#include "csv_table.hpp"
+#include "summary.hpp"
+#include "sweep_picture.hpp"
 #include "world_picture.hpp"
 
 #include "aloft/world/random_world.hpp"
@@ -37,8 +40,8 @@ std::optional<aloft::Scenario> load(const std::string& name) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"aloft-plot: pictures of aloft's worlds. The format follows the output file's "
-               "extension: .png, .svg or .pdf."};
+  CLI::App app{"aloft-plot: pictures of aloft's worlds and of aloft-bench's sweeps. The format "
+               "follows the output file's extension: .png, .svg or .pdf."};
   app.set_help_flag("-h,--help", "Print this help and exit");
   app.require_subcommand(1);
   std::string out = "world.png";
@@ -57,10 +60,45 @@ int main(int argc, char** argv) {
                "radii, the start");
   world->add_option("SCENARIO", scenario, "Scenario file, or random:SEED")->required();
   common(world);
+  std::string csv;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "aloft-bench results (its --csv) over one swept key as a line with 95 % CIs, or "
+               "over two as a heat map (Fig. 3, Table 2)");
+  sweep->add_option("CSV", csv, "An aloft-bench --csv file")->required();
+  common(sweep);
   app.footer("Exit status: 0 success, 2 bad input (scenario, size, format), 1 the file could not "
              "be written.\nExamples: aloft-plot world config/scenarios/harbour.yaml -o harbour.svg"
-             "\n          aloft-plot world random:7 --width 1200 --height 800 -o w7.png");
+             "\n          aloft-plot world random:7 --width 1200 --height 800 -o w7.png"
+             "\n          aloft-plot sweep results/fig3.csv -o fig3.png");
   CLI11_PARSE(app, argc, argv);
+
+  if (sweep->parsed()) {
+    std::string error;
+    std::optional<aloft::bench::CsvTable> table = aloft::bench::read_csv(csv, error);
+    if (!table) {
+      std::cerr << "aloft-plot: " << error << '\n';
+      return 2;
+    }
+    const auto summaries = aloft::bench::summarise(*table, error);
+    if (!summaries) {
+      std::cerr << "aloft-plot: " << csv << ": " << error << '\n';
+      return 2;
+    }
+    try {
+      const aloft::plot::Sweep data = aloft::plot::sweep_of(*summaries);
+      aloft::plot::Canvas canvas(out, width, height);
+      const std::string name = csv.substr(csv.find_last_of('/') + 1);  // npos + 1 is 0
+      aloft::plot::sweep_picture(canvas, data, name + ": mean episode value");
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "aloft-plot: " << csv << ": " << e.what() << '\n';
+      return 2;
+    } catch (const std::exception& e) {
+      std::cerr << "aloft-plot: " << e.what() << '\n';
+      return 1;
+    }
+    std::cerr << "aloft-plot: wrote " << out << '\n';
+    return 0;
+  }
 
   const std::optional<aloft::Scenario> loaded = load(scenario);
   if (!loaded) return 2;
