@@ -2,6 +2,7 @@
 // sweeps), in PNG, SVG or PDF from one drawing code (Cairo). Parses the command line and hands
 // over to one picture.
 #include "canvas.hpp"
+#include "problem_picture.hpp"
 #include "csv_table.hpp"
 #include "summary.hpp"
 #include "sweep_picture.hpp"
@@ -60,6 +61,18 @@ int main(int argc, char** argv) {
                "radii, the start");
   world->add_option("SCENARIO", scenario, "Scenario file, or random:SEED")->required();
   common(world);
+  std::uint64_t seed = 0;
+  double at_s = 0.0;
+  CLI::App* problem = app.add_subcommand(
+      "problem", "One replan (Fig. 2): the belief's particles, the point-utility field, the "
+                 "selected points, the pruned problem graph and the chosen action");
+  problem->add_option("SCENARIO", scenario, "Scenario file, or random:SEED")->required();
+  problem->add_option("--seed", seed, "The estimator's and planner's seed (default 0)");
+  problem->add_option("--at", at_s,
+                      "Sim time of the replan (s, default 0): the belief after hovering at the "
+                      "start until then")
+      ->check(CLI::NonNegativeNumber);
+  common(problem);
   std::string csv;
   CLI::App* sweep = app.add_subcommand(
       "sweep", "aloft-bench results (its --csv) over one swept key as a line with 95 % CIs, or "
@@ -104,7 +117,11 @@ int main(int argc, char** argv) {
   if (!loaded) return 2;
   try {
     aloft::plot::Canvas canvas(out, width, height);
-    aloft::plot::world_picture(canvas, loaded->mission);
+    if (problem->parsed()) {
+      aloft::plot::problem_picture(canvas, aloft::plot::problem_scene(*loaded, seed, at_s));
+    } else {
+      aloft::plot::world_picture(canvas, loaded->mission);
+    }
   } catch (const std::invalid_argument& error) {
     std::cerr << "aloft-plot: " << error.what() << '\n';
     return 2;

@@ -101,7 +101,7 @@ void draw_world(Canvas& canvas, const Mission& mission) {
     std::snprintf(label, sizeof label, "R_fa %g", area.reward);
     canvas.text(Vec2(a.x() + 2, a.y() - 3), label, 9.0, {0.1, 0.4, 0.15});
   }
-  for (const Obstacle& obstacle : mission.obstacles) draw_obstacle(canvas, obstacle);
+  draw_obstacles(canvas, mission);
   for (const AgentSpec& agent : mission.agents) draw_agent(canvas, agent);
 
   const Vec2 s = canvas.to_picture(mission.vehicle.start);
@@ -112,6 +112,10 @@ void draw_world(Canvas& canvas, const Mission& mission) {
   cairo_close_path(cr);
   canvas.set_colour(kStart);
   cairo_fill(cr);
+}
+
+void draw_obstacles(Canvas& canvas, const Mission& mission) {
+  for (const Obstacle& obstacle : mission.obstacles) draw_obstacle(canvas, obstacle);
 }
 
 std::vector<LegendEntry> world_legend() {

@@ -24,6 +24,8 @@ inline constexpr Rgb kStart{0.05, 0.05, 0.05};
 
 // The map layers without furniture (other pictures draw on top of them).
 void draw_world(Canvas& canvas, const Mission& mission);
+// The obstacles alone, to draw again over a layer that must not hide them.
+void draw_obstacles(Canvas& canvas, const Mission& mission);
 // The legend rows of draw_world's layers.
 std::vector<LegendEntry> world_legend();
 
