@@ -156,8 +156,25 @@ struct PendingPlan {
 
 }  // namespace
 
+namespace {
+
+void record(EpisodeTrace& trace, const Simulator& sim, const BeliefSnapshot& belief) {
+  EpisodeTraceStep step;
+  step.time_s = sim.time_s();
+  step.vehicle = sim.vehicle_position();
+  step.camera = sim.camera();
+  for (std::size_t i = 0; i < sim.agent_count(); ++i) {
+    step.truth.push_back(sim.agent_position(i));
+    step.belief_mean.push_back(belief.agents[i].moments.mean);
+  }
+  step.score = sim.score();
+  trace.steps.push_back(std::move(step));
+}
+
+}  // namespace
+
 EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& options,
-                          std::uint64_t seed, const Clock* cpu_clock) {
+                          std::uint64_t seed, const Clock* cpu_clock, EpisodeTrace* trace) {
   check_options(options, cpu_clock);
   Simulator sim(scenario);
   const Mission& mission = sim.mission();
@@ -258,6 +275,11 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
         last_frame_s = frame.time_s;
       }
       belief = estimator.snapshot();
+    }
+    if (trace != nullptr &&
+        (trace->steps.empty() || sim.ended() ||
+         sim.time_s() >= trace->steps.back().time_s + trace->every_s - 1e-9)) {
+      record(*trace, sim, *belief);
     }
   }
 

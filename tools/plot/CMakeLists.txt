@@ -1,7 +1,7 @@
 # aloft-plot: pictures with Cairo (PNG, SVG, PDF). aloft_plot_core holds the drawing code, which
 # aloft-plot and its tests share.
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_library(aloft_plot_core STATIC canvas.cpp problem_picture.cpp sweep_picture.cpp
+add_library(aloft_plot_core STATIC canvas.cpp episode_picture.cpp problem_picture.cpp sweep_picture.cpp
                                    world_picture.cpp)
 target_include_directories(aloft_plot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aloft_plot_core PUBLIC aloft aloft_bench_core PkgConfig::CAIRO
@@ -14,7 +14,7 @@ install(TARGETS aloft-plot RUNTIME DESTINATION bin)
 
 include(GoogleTest)
 add_executable(aloft_plot_test world_picture_test.cpp sweep_picture_test.cpp
-                               problem_picture_test.cpp)
+                               problem_picture_test.cpp episode_picture_test.cpp)
 target_link_libraries(aloft_plot_test PRIVATE aloft_plot_core aloft_options GTest::gtest_main)
 target_compile_definitions(aloft_plot_test PRIVATE ALOFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            PLOT_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/test-output")

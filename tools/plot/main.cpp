@@ -2,6 +2,7 @@
 // sweeps), in PNG, SVG or PDF from one drawing code (Cairo). Parses the command line and hands
 // over to one picture.
 #include "canvas.hpp"
+#include "episode_picture.hpp"
 #include "problem_picture.hpp"
 #include "csv_table.hpp"
 #include "summary.hpp"
@@ -73,6 +74,12 @@ int main(int argc, char** argv) {
                       "start until then")
       ->check(CLI::NonNegativeNumber);
   common(problem);
+  CLI::App* episode = app.add_subcommand(
+      "episode", "One lock-step episode (Table 1, SD counted): the flown track with camera "
+                 "footprints, true and believed agent tracks, the score's terms over time");
+  episode->add_option("SCENARIO", scenario, "Scenario file, or random:SEED")->required();
+  episode->add_option("--seed", seed, "The episode's seed (default 0)");
+  common(episode);
   std::string csv;
   CLI::App* sweep = app.add_subcommand(
       "sweep", "aloft-bench results (its --csv) over one swept key as a line with 95 % CIs, or "
@@ -117,7 +124,9 @@ int main(int argc, char** argv) {
   if (!loaded) return 2;
   try {
     aloft::plot::Canvas canvas(out, width, height);
-    if (problem->parsed()) {
+    if (episode->parsed()) {
+      aloft::plot::episode_picture(canvas, aloft::plot::episode_scene(*loaded, seed));
+    } else if (problem->parsed()) {
       aloft::plot::problem_picture(canvas, aloft::plot::problem_scene(*loaded, seed, at_s));
     } else {
       aloft::plot::world_picture(canvas, loaded->mission);

@@ -131,6 +131,21 @@ struct EpisodeResult {
   std::vector<EpisodePlanRecord> plans;
 };
 
+// What an episode looked like, sampled for pictures (aloft-plot episode): filled by run_episode
+// when it is given one, every `every_s` of sim time and at the end.
+struct EpisodeTraceStep {
+  double time_s = 0.0;
+  Vec2 vehicle{0.0, 0.0};
+  Camera camera;                   // the vehicle's camera then
+  std::vector<Vec2> truth;         // per agent, its true position
+  std::vector<Vec2> belief_mean;   // per agent, the estimator's weighted mean
+  Score score;                     // so far
+};
+struct EpisodeTrace {
+  double every_s = 0.5;
+  std::vector<EpisodeTraceStep> steps;
+};
+
 // The executor's period in lock-step.
 inline constexpr double kEpisodeStep_s = 0.05;
 
@@ -139,6 +154,7 @@ inline constexpr double kEpisodeStep_s = 0.05;
 // cpu_clock, and whatever the Simulator, Estimator, PlanningContext, Executor or planner refuse
 // (an invalid scenario, bad parameters).
 EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& options,
-                          std::uint64_t seed, const Clock* cpu_clock = nullptr);
+                          std::uint64_t seed, const Clock* cpu_clock = nullptr,
+                          EpisodeTrace* trace = nullptr);
 
 }  // namespace aloft

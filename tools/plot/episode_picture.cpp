@@ -1,0 +1,168 @@
+#include "episode_picture.hpp"
+
+#include "world_picture.hpp"
+
+#include "aloft/config/config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace aloft::plot {
+namespace {
+
+const Rgb kTrack{0.05, 0.05, 0.05};
+const Rgb kFootprint{0.95, 0.75, 0.10};
+constexpr double kFootprintEvery_s = 5.0;
+
+void polyline(Canvas& canvas, const std::vector<Vec2>& points) {
+  cairo_t* cr = canvas.cr();
+  cairo_new_path(cr);
+  for (const Vec2& p : points) {
+    const Vec2 q = canvas.to_picture(p);
+    cairo_line_to(cr, q.x(), q.y());
+  }
+  cairo_stroke(cr);
+}
+
+void footprint(Canvas& canvas, const Camera& camera) {
+  cairo_t* cr = canvas.cr();
+  const Vec2 c = canvas.to_picture(camera.position());
+  const double r = canvas.metres_to_picture(camera.range_m());
+  // Picture y points down: a world angle a is −a on the picture.
+  const double a0 = -(camera.heading_rad() + 0.5 * camera.fov_rad());
+  const double a1 = -(camera.heading_rad() - 0.5 * camera.fov_rad());
+  cairo_new_path(cr);
+  cairo_move_to(cr, c.x(), c.y());
+  cairo_arc(cr, c.x(), c.y(), r, a0, a1);
+  cairo_close_path(cr);
+  canvas.set_colour(kFootprint, 0.12);
+  cairo_fill(cr);
+}
+
+// The score's terms against time, in the legend column's lower part.
+void timeline(Canvas& canvas, const EpisodeScene& scene, double top, double bottom) {
+  cairo_t* cr = canvas.cr();
+  const std::vector<EpisodeTraceStep>& steps = scene.trace.steps;
+  if (steps.size() < 2) return;
+  struct Term {
+    const char* name;
+    Rgb colour;
+    double (*of)(const Score&);
+  };
+  const Term terms[] = {
+      {"value", kTrack, [](const Score& s) { return s.value(); }},
+      {"- time cost", {0.5, 0.5, 0.5}, [](const Score& s) { return -s.time_cost; }},
+      {"- danger cost", kDanger, [](const Score& s) { return -s.danger_cost; }},
+      {"classification", kTarget, [](const Score& s) { return s.classification_reward; }},
+      {"finish", kFinishArea, [](const Score& s) { return s.finish_reward; }}};
+  double lo = 0.0, hi = 1.0;
+  for (const EpisodeTraceStep& step : steps) {
+    for (const Term& term : terms) {
+      lo = std::min(lo, term.of(step.score));
+      hi = std::max(hi, term.of(step.score));
+    }
+  }
+  const double left = canvas.legend_left() + 28, right = left + Canvas::kLegendWidth - 48;
+  const double t_end = std::max(1e-9, steps.back().time_s);
+  const auto x_of = [&](double t) { return left + (right - left) * t / t_end; };
+  const auto y_of = [&](double v) { return bottom - (bottom - top) * (v - lo) / (hi - lo); };
+  canvas.set_colour({0.4, 0.4, 0.4});
+  cairo_set_line_width(cr, 0.8);
+  cairo_move_to(cr, left, top);
+  cairo_line_to(cr, left, bottom);
+  cairo_move_to(cr, left, y_of(0.0));
+  cairo_line_to(cr, right, y_of(0.0));
+  cairo_stroke(cr);
+  double label_y = top - 70;
+  for (const Term& term : terms) {
+    canvas.set_colour(term.colour);
+    cairo_set_line_width(cr, 1.5);
+    cairo_new_path(cr);
+    for (const EpisodeTraceStep& step : steps)
+      cairo_line_to(cr, x_of(step.time_s), y_of(term.of(step.score)));
+    cairo_stroke(cr);
+    canvas.text(Vec2(left, label_y), term.name, 9.0, term.colour);
+    label_y += 12;
+  }
+  char text[48];
+  std::snprintf(text, sizeof text, "%.0f", hi);
+  canvas.text(Vec2(canvas.legend_left() - 4, top + 8), text, 8.0, kTrack);
+  std::snprintf(text, sizeof text, "%.0f", lo);
+  canvas.text(Vec2(canvas.legend_left() - 4, bottom), text, 8.0, kTrack);
+  std::snprintf(text, sizeof text, "0 .. %.0f s", t_end);
+  canvas.text(Vec2(left, bottom + 12), text, 8.0, kTrack);
+}
+
+}  // namespace
+
+EpisodeScene episode_scene(const Scenario& scenario, std::uint64_t seed) {
+  EpisodeScene scene;
+  scene.scenario = scenario;
+  const AloftConfig config;
+  EpisodeOptions options;
+  options.parameters = config.planner;
+  options.dynamics = config.simulated_dynamics;
+  options.executor = executor_options(config);
+  scene.result = run_episode(scenario, options, seed, nullptr, &scene.trace);
+  return scene;
+}
+
+void episode_picture(Canvas& canvas, const EpisodeScene& scene) {
+  const Mission& mission = scene.scenario.mission;
+  canvas.set_world(mission.bounds);
+  draw_world(canvas, mission);
+  cairo_t* cr = canvas.cr();
+  // Footprints reach past the world's edge: keep them inside it.
+  cairo_save(cr);
+  const Vec2 lo = canvas.to_picture(Vec2(mission.bounds.min.x(), mission.bounds.max.y()));
+  const Vec2 hi = canvas.to_picture(Vec2(mission.bounds.max.x(), mission.bounds.min.y()));
+  cairo_rectangle(cr, lo.x(), lo.y(), hi.x() - lo.x(), hi.y() - lo.y());
+  cairo_clip(cr);
+  double next_footprint = 0.0;
+  for (const EpisodeTraceStep& step : scene.trace.steps) {
+    if (step.time_s + 1e-9 < next_footprint) continue;
+    footprint(canvas, step.camera);
+    next_footprint = step.time_s + kFootprintEvery_s;
+  }
+  cairo_restore(cr);
+  for (std::size_t i = 0; i < mission.agents.size(); ++i) {
+    std::vector<Vec2> truth, believed;
+    for (const EpisodeTraceStep& step : scene.trace.steps) {
+      truth.push_back(step.truth[i]);
+      believed.push_back(step.belief_mean[i]);
+    }
+    const Rgb colour = mission.agents[i].kind == AgentKind::danger ? kDanger : kTarget;
+    canvas.set_colour(colour);
+    cairo_set_line_width(cr, 2.0);
+    polyline(canvas, truth);
+    const double dashes[] = {3.0, 3.0};
+    cairo_set_dash(cr, dashes, 2, 0.0);
+    canvas.set_colour(colour, 0.7);
+    cairo_set_line_width(cr, 1.2);
+    polyline(canvas, believed);
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+  }
+  std::vector<Vec2> flown;
+  for (const EpisodeTraceStep& step : scene.trace.steps) flown.push_back(step.vehicle);
+  canvas.set_colour(kTrack);
+  cairo_set_line_width(cr, 2.5);
+  polyline(canvas, flown);
+  char title[160];
+  std::snprintf(title, sizeof title, "%s: value %.2f in %.1f s (%s, %d classified)",
+                mission.name.c_str(), scene.result.value, scene.result.sim_time_s,
+                scene.result.finished ? "finished" : "not finished", scene.result.classified);
+  canvas.title(title);
+  canvas.scale_bar();
+  canvas.legend({{"flown track", kTrack, Swatch::line},
+                 {"camera footprint (every 5 s)", kFootprint, Swatch::fill},
+                 {"danger: true / believed", kDanger, Swatch::line},
+                 {"target: true / believed", kTarget, Swatch::line},
+                 {"finish area", kFinishArea, Swatch::fill},
+                 {"building", kBuilding, Swatch::fill}});
+  timeline(canvas, scene, canvas.panel_bottom() - 150, canvas.panel_bottom() - 10);
+  canvas.finish();
+}
+
+}  // namespace aloft::plot
