@@ -40,6 +40,10 @@ add_library(aloft_lcmtypes INTERFACE)
 # not ours to fix, and our own code stays under the full warning set.
 target_include_directories(aloft_lcmtypes SYSTEM INTERFACE ${ALOFT_LCM_CPP_DIR})
 target_link_libraries(aloft_lcmtypes INTERFACE PkgConfig::LCM)
+# lcm_coretypes.h decodes a double by writing it through an int64_t pointer. Under strict aliasing
+# GCC may then keep a double's earlier value: a value-initialised message decoded at -O2 read back
+# all zeros (found drawing a logged episode). Everything that touches the types compiles without it.
+target_compile_options(aloft_lcmtypes INTERFACE -fno-strict-aliasing)
 target_compile_features(aloft_lcmtypes INTERFACE cxx_std_11)
 # Anything that links aloft_lcmtypes waits for the headers (CMake >= 3.19 follows dependencies of
 # INTERFACE libraries).

@@ -104,6 +104,20 @@ TEST(BridgeSimMessages, VehicleStateAndScoreSurviveTheWire) {
   EXPECT_EQ(score.value->refused_commands, 2);
 }
 
+TEST(BridgeSimMessages, AValueInitialisedMessageDecodesItsDoubles) {
+  // lcm_coretypes.h writes doubles through int64_t pointers; with strict aliasing GCC kept the
+  // zeros of `{}` (lcmtypes/CMakeLists.txt compiles the types' users without it).
+  VehicleState state;
+  state.time_s = 3.25;
+  state.position = {12.0, 34.0};
+  const std::vector<std::uint8_t> bytes = bytes_of(to_message(state, 9));
+  vehicle_state_t decoded{};
+  ASSERT_EQ(decoded.decode(bytes.data(), 0, static_cast<int>(bytes.size())),
+            static_cast<int>(bytes.size()));
+  EXPECT_EQ(decoded.sim_time_s, 3.25);
+  EXPECT_EQ(decoded.x_m, 12.0);
+}
+
 vehicle_state_t good_state() {
   VehicleState state;
   state.position = {50.0, 50.0};

@@ -2,7 +2,16 @@
 
 #include "world_picture.hpp"
 
+#include "aloft/belief_t.hpp"
 #include "aloft/config/config.hpp"
+#include "aloft/detections_t.hpp"
+#include "aloft/mission_t.hpp"
+#include "aloft/score_t.hpp"
+#include "aloft/vehicle_state_t.hpp"
+#include "bridge/mission_message.hpp"
+
+#include <lcm/lcm-cpp.hpp>
+#include <stdexcept>
 
 #include <algorithm>
 #include <cmath>
@@ -109,6 +118,78 @@ EpisodeScene episode_scene(const Scenario& scenario, std::uint64_t seed) {
   return scene;
 }
 
+namespace {
+
+template <typename Message>
+bool decode(Message& message, const lcm::LogEvent& event) {
+  return message.decode(event.data, 0, event.datalen) == event.datalen;
+}
+
+}  // namespace
+
+EpisodeScene episode_scene_from_log(const std::string& log_file) {
+  lcm::LogFile log(log_file, "r");
+  if (!log.good()) throw std::invalid_argument(log_file + ": cannot open as an LCM log");
+  EpisodeScene scene;
+  bool have_mission = false;
+  EpisodeTraceStep current;
+  bool have_vehicle = false;
+  const ChannelNames channels;
+  for (const lcm::LogEvent* event = log.readNextEvent(); event != nullptr;
+       event = log.readNextEvent()) {
+    if (event->channel == channels.mission && !have_mission) {
+      mission_t message{};
+      if (!decode(message, *event)) continue;
+      bridge::MissionDecodeResult decoded = bridge::from_message(message);
+      if (!decoded.mission) continue;
+      scene.scenario.mission = std::move(*decoded.mission);
+      current.belief_mean.assign(scene.scenario.mission.agents.size(), Vec2(NAN, NAN));
+      have_mission = true;
+    } else if (!have_mission) {
+      continue;
+    } else if (event->channel == channels.vehicle_state) {
+      vehicle_state_t message{};
+      if (!decode(message, *event)) continue;
+      current.time_s = message.sim_time_s;
+      current.vehicle = Vec2(message.x_m, message.y_m);
+      have_vehicle = true;
+      auto& steps = scene.trace.steps;
+      if (steps.empty() || current.time_s >= steps.back().time_s + scene.trace.every_s - 1e-9)
+        steps.push_back(current);
+    } else if (event->channel == channels.detections) {
+      detections_t message{};
+      if (!decode(message, *event)) continue;
+      current.camera = Camera(Vec2(message.camera_x_m, message.camera_y_m),
+                              message.camera_heading_rad, message.camera_fov_rad,
+                              message.camera_range_m);
+    } else if (event->channel == channels.belief) {
+      belief_t message{};
+      if (!decode(message, *event)) continue;
+      const Mission& mission = scene.scenario.mission;
+      for (const agent_belief_t& agent : message.agents) {
+        for (std::size_t i = 0; i < mission.agents.size(); ++i) {
+          if (mission.agents[i].id == agent.agent_id)
+            current.belief_mean[i] = Vec2(agent.mean_x_m, agent.mean_y_m);
+        }
+      }
+    } else if (event->channel == channels.score) {
+      score_t message{};
+      if (!decode(message, *event)) continue;
+      current.score = {message.time_cost, message.danger_cost, message.classification_reward,
+                       message.finish_reward};
+      scene.result.score = current.score;
+      scene.result.value = current.score.value();
+      scene.result.classified = message.classified_targets;
+      scene.result.finished = message.finished != 0;
+      scene.result.sim_time_s = message.sim_time_s;
+    }
+  }
+  if (!have_mission) throw std::invalid_argument(log_file + ": no ALOFT_MISSION in the log");
+  if (!have_vehicle) throw std::invalid_argument(log_file + ": no ALOFT_VEHICLE_STATE in the log");
+  scene.trace.steps.push_back(current);  // the last state, with the final score
+  return scene;
+}
+
 void episode_picture(Canvas& canvas, const EpisodeScene& scene) {
   const Mission& mission = scene.scenario.mission;
   canvas.set_world(mission.bounds);
@@ -122,7 +203,7 @@ void episode_picture(Canvas& canvas, const EpisodeScene& scene) {
   cairo_clip(cr);
   double next_footprint = 0.0;
   for (const EpisodeTraceStep& step : scene.trace.steps) {
-    if (step.time_s + 1e-9 < next_footprint) continue;
+    if (step.time_s + 1e-9 < next_footprint || !(step.camera.range_m() > 0.0)) continue;
     footprint(canvas, step.camera);
     next_footprint = step.time_s + kFootprintEvery_s;
   }
@@ -130,8 +211,9 @@ void episode_picture(Canvas& canvas, const EpisodeScene& scene) {
   for (std::size_t i = 0; i < mission.agents.size(); ++i) {
     std::vector<Vec2> truth, believed;
     for (const EpisodeTraceStep& step : scene.trace.steps) {
-      truth.push_back(step.truth[i]);
-      believed.push_back(step.belief_mean[i]);
+      if (i < step.truth.size()) truth.push_back(step.truth[i]);
+      if (i < step.belief_mean.size() && std::isfinite(step.belief_mean[i].x()))
+        believed.push_back(step.belief_mean[i]);
     }
     const Rgb colour = mission.agents[i].kind == AgentKind::danger ? kDanger : kTarget;
     canvas.set_colour(colour);

@@ -9,6 +9,7 @@
 #include "aloft/world/scenario.hpp"
 
 #include <cstdint>
+#include <string>
 
 namespace aloft::plot {
 
@@ -20,6 +21,14 @@ struct EpisodeScene {
 
 // Flies the episode with the default configuration (SD counted) and episode seed `seed`.
 EpisodeScene episode_scene(const Scenario& scenario, std::uint64_t seed);
+
+// The episode of a daemon run, from an lcm-logger file of its bus: the mission (its first
+// ALOFT_MISSION), the vehicle's states, the camera of each ALOFT_DETECTIONS, the believed means of
+// ALOFT_BELIEF and the running ALOFT_SCORE, sampled every 0.5 s of sim time. The agents' truth is
+// not on the bus, so the picture has believed tracks only. Throws std::invalid_argument, naming
+// the file, for one that does not open or holds no mission or no vehicle state; undecodable
+// events are skipped.
+EpisodeScene episode_scene_from_log(const std::string& log_file);
 
 void episode_picture(Canvas& canvas, const EpisodeScene& scene);
 

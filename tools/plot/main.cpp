@@ -77,8 +77,16 @@ int main(int argc, char** argv) {
   CLI::App* episode = app.add_subcommand(
       "episode", "One lock-step episode (Table 1, SD counted): the flown track with camera "
                  "footprints, true and believed agent tracks, the score's terms over time");
-  episode->add_option("SCENARIO", scenario, "Scenario file, or random:SEED")->required();
+  std::string log_file;
+  auto* scenario_arg =
+      episode->add_option("SCENARIO", scenario,
+                          "Scenario file, or random:SEED (flown in lock-step)");
   episode->add_option("--seed", seed, "The episode's seed (default 0)");
+  episode->add_option("--log", log_file,
+                      "Draw a daemon run instead, from an lcm-logger file of its bus "
+                      "(tools/aloft demo --record)")
+      ->type_name("FILE")
+      ->excludes(scenario_arg);
   common(episode);
   std::string csv;
   CLI::App* sweep = app.add_subcommand(
@@ -120,6 +128,24 @@ int main(int argc, char** argv) {
     return 0;
   }
 
+  if (episode->parsed() && !log_file.empty()) {
+    try {
+      aloft::plot::Canvas canvas(out, width, height);
+      aloft::plot::episode_picture(canvas, aloft::plot::episode_scene_from_log(log_file));
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "aloft-plot: " << e.what() << '\n';
+      return 2;
+    } catch (const std::exception& e) {
+      std::cerr << "aloft-plot: " << e.what() << '\n';
+      return 1;
+    }
+    std::cerr << "aloft-plot: wrote " << out << '\n';
+    return 0;
+  }
+  if (scenario.empty()) {
+    std::cerr << "aloft-plot: give a SCENARIO (see --help)\n";
+    return 2;
+  }
   const std::optional<aloft::Scenario> loaded = load(scenario);
   if (!loaded) return 2;
   try {
