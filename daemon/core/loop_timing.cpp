@@ -32,7 +32,14 @@ NextWake next_wake(double previous_s, double period_s, double now_s) {
 LoopTiming::LoopTiming(double window_start_s) : window_start_s_(window_start_s) {}
 
 void LoopTiming::record_wake(double scheduled_s, double woke_s) {
-  jitter_s_.push_back(std::abs(woke_s - scheduled_s));
+  const double jitter = std::abs(woke_s - scheduled_s);
+  if (jitter_s_.size() < kJitterSamples) {
+    jitter_s_.push_back(jitter);
+  } else {
+    jitter_s_[next_] = jitter;
+    next_ = (next_ + 1) % kJitterSamples;
+  }
+  ++window_cycles_;
 }
 
 void LoopTiming::record_overruns(std::int64_t skipped_periods) {
@@ -41,17 +48,18 @@ void LoopTiming::record_overruns(std::int64_t skipped_periods) {
 
 LoopHealth LoopTiming::take_window(double now_s) {
   LoopHealth health;
-  health.cycles = static_cast<std::int64_t>(jitter_s_.size());
+  health.cycles = window_cycles_;
   health.overruns = overruns_;
   const double length_s = now_s - window_start_s_;
   if (length_s > 0.0) health.rate_hz = static_cast<double>(health.cycles) / length_s;
   if (!jitter_s_.empty()) {
-    std::sort(jitter_s_.begin(), jitter_s_.end());
-    health.jitter_p50_ms = 1e3 * percentile(jitter_s_, 0.50);
-    health.jitter_p99_ms = 1e3 * percentile(jitter_s_, 0.99);
-    health.jitter_max_ms = 1e3 * jitter_s_.back();
+    std::vector<double> sorted = jitter_s_;
+    std::sort(sorted.begin(), sorted.end());
+    health.jitter_p50_ms = 1e3 * percentile(sorted, 0.50);
+    health.jitter_p99_ms = 1e3 * percentile(sorted, 0.99);
+    health.jitter_max_ms = 1e3 * sorted.back();
   }
-  jitter_s_.clear();
+  window_cycles_ = 0;
   window_start_s_ = now_s;
   return health;
 }

@@ -5,6 +5,7 @@
 // status publisher.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -21,12 +22,17 @@ NextWake next_wake(double previous_s, double period_s, double now_s);
 
 struct LoopHealth {
   double rate_hz = 0.0;  // cycles in the window / its length
-  double jitter_p50_ms = 0.0;  // |woke − scheduled|, nearest-rank percentiles over the window
+  // |woke − scheduled|, nearest-rank percentiles over the last kJitterSamples wakes (a 1 s window
+  // of a 10 Hz loop holds 10: its "p99" would only be its maximum).
+  double jitter_p50_ms = 0.0;
   double jitter_p99_ms = 0.0;
   double jitter_max_ms = 0.0;
   std::int64_t cycles = 0;    // in the window
   std::int64_t overruns = 0;  // since start
 };
+
+// Wakes the jitter percentiles look back over: 100 s of a 10 Hz loop, 50 s of a 20 Hz one.
+inline constexpr std::size_t kJitterSamples = 1000;
 
 class LoopTiming {
  public:
@@ -36,13 +42,16 @@ class LoopTiming {
   void record_wake(double scheduled_s, double woke_s);
   void record_overruns(std::int64_t skipped_periods);
 
-  // The figures of the window since the last call (or the start), then a new window from now_s.
-  // A window of zero length reports rate 0.
+  // The figures of the window since the last call (or the start) — rate and cycles; the jitter
+  // over the last kJitterSamples wakes — then a new window from now_s. A window of zero length
+  // reports rate 0.
   LoopHealth take_window(double now_s);
 
  private:
   double window_start_s_;
-  std::vector<double> jitter_s_;
+  std::int64_t window_cycles_ = 0;
+  std::vector<double> jitter_s_;  // a ring of the last kJitterSamples
+  std::size_t next_ = 0;          // where the next sample goes once the ring is full
   std::int64_t overruns_ = 0;
 };
 

@@ -284,28 +284,27 @@ TEST(Hil, EstimatorJitterWhileThePlannerIsBusyIsReportedAndWithinTwoMilliseconds
   const int port = 7735;
   BusProbe probe(url_of(port));
   // Real time (scale 1), so the jitter is in wall milliseconds; harbour's replans are the dearest.
+  // 15 s at 10 Hz: 150 wakes, so the status's p99 (over the last 1000) is more than their maximum.
   auto daemon = start_daemon(port, 1.0, 4, "jitter");
   auto sim = start_sim(port, 1.0, scenario("harbour"), "jitter");
   ASSERT_TRUE(BusProbe::wait_for(
       [&] {
         const auto s = last_status(probe);
-        return s && s->status.uptime_s > 8.0 && s->status.planner_depth_reached > 0;
+        return s && s->status.uptime_s > 15.0 && s->status.planner_depth_reached > 0;
       },
-      30.0));
-  double worst_p99 = 0.0;
-  int windows = 0;
-  for (const TimedStatus& s : probe.statuses()) {
-    if (s.status.uptime_s < 3.0) continue;  // the first windows include the start-up
-    for (const thread_status_t& t : s.status.threads) {
-      if (t.name != "estimator") continue;
-      worst_p99 = std::max(worst_p99, t.jitter_p99_ms);
-      ++windows;
-    }
+      40.0));
+  const auto s = last_status(probe);
+  double p99 = -1.0, max = -1.0;
+  for (const thread_status_t& t : s->status.threads) {
+    if (t.name != "estimator") continue;
+    p99 = t.jitter_p99_ms;
+    max = t.jitter_max_ms;
   }
-  RecordProperty("estimator_jitter_p99_ms_worst", std::to_string(worst_p99));
-  std::cout << "estimator jitter p99, worst of " << windows << " windows: " << worst_p99 << " ms\n";
-  ASSERT_GT(windows, 3);
-  EXPECT_LE(worst_p99, 2.0);
+  RecordProperty("estimator_jitter_p99_ms", std::to_string(p99));
+  std::cout << "estimator jitter over " << s->status.uptime_s << " s: p99 " << p99 << " ms, max "
+            << max << " ms\n";
+  ASSERT_GE(p99, 0.0);
+  EXPECT_LE(p99, 2.0);
 }
 
 }  // namespace

@@ -38,19 +38,35 @@ TEST(LoopTiming, AWindowReportsRateJitterPercentilesAndOverruns) {
   EXPECT_NEAR(health.jitter_p99_ms, 20.0, 1e-9);
   EXPECT_NEAR(health.jitter_max_ms, 20.0, 1e-9);
   EXPECT_EQ(health.overruns, 3);
-  // The next window starts empty; overruns are counted since start.
+  // The next window counts its own cycles; the jitter looks back over the last kJitterSamples
+  // wakes (here all 21), and overruns are counted since start.
   timing.record_wake(1.0, 0.9995);  // early by 0.5 ms counts as 0.5 ms
   timing.record_overruns(0);
   health = timing.take_window(1.5);
   EXPECT_EQ(health.cycles, 1);
   EXPECT_DOUBLE_EQ(health.rate_hz, 2.0);
-  EXPECT_NEAR(health.jitter_max_ms, 0.5, 1e-9);
+  EXPECT_NEAR(health.jitter_max_ms, 20.0, 1e-9);
+  EXPECT_NEAR(health.jitter_p50_ms, 10.0, 1e-9);  // the 11th of 0.5, 1, ..., 20
   EXPECT_EQ(health.overruns, 3);
   // An empty window of zero length.
   health = timing.take_window(1.5);
   EXPECT_EQ(health.cycles, 0);
   EXPECT_EQ(health.rate_hz, 0.0);
-  EXPECT_EQ(health.jitter_p99_ms, 0.0);
+}
+
+TEST(LoopTiming, TheJitterPercentilesAreOverTheLastThousandWakes) {
+  LoopTiming timing(0.0);
+  // 1000 wakes of 0.1 ms and then one of 50 ms: p99 stays 0.1 ms, the maximum shows the outlier.
+  for (int k = 0; k < 1000; ++k) timing.record_wake(0.1 * k, 0.1 * k + 1e-4);
+  timing.record_wake(100.0, 100.05);
+  LoopHealth health = timing.take_window(101.0);
+  EXPECT_NEAR(health.jitter_p99_ms, 0.1, 1e-9);
+  EXPECT_NEAR(health.jitter_max_ms, 50.0, 1e-9);
+  // 1000 more wakes of 0.2 ms push the old ones, and the outlier, out of the ring.
+  for (int k = 0; k < 1000; ++k) timing.record_wake(101.0 + 0.1 * k, 101.0 + 0.1 * k + 2e-4);
+  health = timing.take_window(201.0);
+  EXPECT_NEAR(health.jitter_max_ms, 0.2, 1e-9);
+  EXPECT_EQ(health.cycles, 1000);
 }
 
 }  // namespace
