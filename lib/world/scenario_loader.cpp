@@ -4,11 +4,14 @@
 #include "aloft/world/scenario_loader.hpp"
 
 #include "aloft/config/yaml_reading.hpp"
+#include "aloft/world/random_world.hpp"
 
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cstdint>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -672,6 +675,21 @@ class YamlScenarioReader {
 
 ScenarioLoadResult parse_scenario(const std::string& yaml_text, const std::string& file_name) {
   return YamlScenarioReader(file_name).read(yaml_text);
+}
+
+ScenarioLoadResult load_scenario_source(const std::string& source) {
+  const std::string prefix = "random:";
+  if (source.rfind(prefix, 0) != 0) return load_scenario_file(source);
+  const std::string digits = source.substr(prefix.size());
+  std::uint64_t seed = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), seed);
+  ScenarioLoadResult result;
+  if (digits.empty() || error != std::errc() || end != digits.data() + digits.size()) {
+    result.errors.push_back({source, 0, "", "expected random:SEED with SEED a number"});
+    return result;
+  }
+  result.scenario = make_random_world(seed);
+  return result;
 }
 
 ScenarioLoadResult load_scenario_file(const std::string& path) {

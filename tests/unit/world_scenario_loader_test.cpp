@@ -2,6 +2,8 @@
 // Scenario, and each kind of bad input is reported with its exact line and key path.
 #include "aloft/world/scenario_loader.hpp"
 
+#include "aloft/world/random_world.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -90,6 +92,19 @@ TEST(ValidateScenario, AMissionAloneIsCheckedAsInItsScenarioButForTheTruth) {
   ASSERT_EQ(errors.size(), 1u) << all_messages(errors);
   EXPECT_TRUE(has_error(errors, "agents[1].prior.sigma", "> 0"));
   EXPECT_EQ(validate_scenario(scenario).size(), 2u);
+}
+
+TEST(LoadScenarioSource, RandomSeedOrAFile) {
+  const ScenarioLoadResult random = load_scenario_source("random:7");
+  ASSERT_TRUE(random.scenario);
+  EXPECT_EQ(random.scenario->seed, make_random_world(7).seed);
+  for (const char* bad : {"random:", "random:x", "random:7x"}) {
+    const ScenarioLoadResult result = load_scenario_source(bad);
+    EXPECT_FALSE(result.scenario) << bad;
+    ASSERT_EQ(result.errors.size(), 1u) << bad;
+    EXPECT_EQ(result.errors[0].to_string(), std::string(bad) + ": expected random:SEED with SEED a number");
+  }
+  EXPECT_FALSE(load_scenario_source("/nonexistent.yaml").scenario);
 }
 
 TEST(ValidateScenario, AllowsAFollowedTargetWithNegativeCMax) {

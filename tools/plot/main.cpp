@@ -9,7 +9,6 @@
 #include "sweep_picture.hpp"
 #include "world_picture.hpp"
 
-#include "aloft/world/random_world.hpp"
 #include "aloft/world/scenario_loader.hpp"
 
 #include <CLI/CLI.hpp>
@@ -21,22 +20,29 @@
 
 namespace {
 
-std::optional<aloft::Scenario> load(const std::string& name) {
-  const std::string prefix = "random:";
-  if (name.rfind(prefix, 0) == 0) {
-    try {
-      std::size_t used = 0;
-      const std::string digits = name.substr(prefix.size());
-      const unsigned long long seed = std::stoull(digits, &used);
-      if (used == digits.size()) return aloft::make_random_world(seed);
-    } catch (const std::exception&) {
-    }
-    std::cerr << "aloft-plot: " << name << ": expected random:SEED with SEED a number\n";
-    return std::nullopt;
-  }
-  const aloft::ScenarioLoadResult loaded = aloft::load_scenario_file(name);
+std::optional<aloft::Scenario> load(const std::string& source) {
+  const aloft::ScenarioLoadResult loaded = aloft::load_scenario_source(source);
   for (const aloft::ScenarioError& error : loaded.errors) std::cerr << error.to_string() << '\n';
   return loaded.scenario;
+}
+
+// Draws one picture into `out` and reports it: exit 0; 2 for bad input (std::invalid_argument,
+// prefixed with `what`), 1 when the file cannot be written.
+template <typename Draw>
+int draw_and_report(const std::string& out, int width, int height, const std::string& what,
+                    Draw draw) {
+  try {
+    aloft::plot::Canvas canvas(out, width, height);
+    draw(canvas);
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "aloft-plot: " << what << error.what() << '\n';
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "aloft-plot: " << error.what() << '\n';
+    return 1;
+  }
+  std::cerr << "aloft-plot: wrote " << out << '\n';
+  return 0;
 }
 
 }  // namespace
@@ -112,35 +118,17 @@ int main(int argc, char** argv) {
       std::cerr << "aloft-plot: " << csv << ": " << error << '\n';
       return 2;
     }
-    try {
-      const aloft::plot::Sweep data = aloft::plot::sweep_of(*summaries);
-      aloft::plot::Canvas canvas(out, width, height);
-      const std::string name = csv.substr(csv.find_last_of('/') + 1);  // npos + 1 is 0
-      aloft::plot::sweep_picture(canvas, data, name + ": mean episode value");
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "aloft-plot: " << csv << ": " << e.what() << '\n';
-      return 2;
-    } catch (const std::exception& e) {
-      std::cerr << "aloft-plot: " << e.what() << '\n';
-      return 1;
-    }
-    std::cerr << "aloft-plot: wrote " << out << '\n';
-    return 0;
+    const std::string name = csv.substr(csv.find_last_of('/') + 1);  // npos + 1 is 0
+    return draw_and_report(out, width, height, csv + ": ", [&](aloft::plot::Canvas& canvas) {
+      aloft::plot::sweep_picture(canvas, aloft::plot::sweep_of(*summaries),
+                                 name + ": mean episode value");
+    });
   }
 
   if (episode->parsed() && !log_file.empty()) {
-    try {
-      aloft::plot::Canvas canvas(out, width, height);
+    return draw_and_report(out, width, height, "", [&](aloft::plot::Canvas& canvas) {
       aloft::plot::episode_picture(canvas, aloft::plot::episode_scene_from_log(log_file));
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "aloft-plot: " << e.what() << '\n';
-      return 2;
-    } catch (const std::exception& e) {
-      std::cerr << "aloft-plot: " << e.what() << '\n';
-      return 1;
-    }
-    std::cerr << "aloft-plot: wrote " << out << '\n';
-    return 0;
+    });
   }
   if (scenario.empty()) {
     std::cerr << "aloft-plot: give a SCENARIO (see --help)\n";
@@ -148,8 +136,7 @@ int main(int argc, char** argv) {
   }
   const std::optional<aloft::Scenario> loaded = load(scenario);
   if (!loaded) return 2;
-  try {
-    aloft::plot::Canvas canvas(out, width, height);
+  return draw_and_report(out, width, height, "", [&](aloft::plot::Canvas& canvas) {
     if (episode->parsed()) {
       aloft::plot::episode_picture(canvas, aloft::plot::episode_scene(*loaded, seed));
     } else if (problem->parsed()) {
@@ -157,13 +144,5 @@ int main(int argc, char** argv) {
     } else {
       aloft::plot::world_picture(canvas, loaded->mission);
     }
-  } catch (const std::invalid_argument& error) {
-    std::cerr << "aloft-plot: " << error.what() << '\n';
-    return 2;
-  } catch (const std::exception& error) {
-    std::cerr << "aloft-plot: " << error.what() << '\n';
-    return 1;
-  }
-  std::cerr << "aloft-plot: wrote " << out << '\n';
-  return 0;
+  });
 }

@@ -2,7 +2,6 @@
 
 #include "aloft/config/config.hpp"
 #include "aloft/sim/scripted_pilot.hpp"
-#include "aloft/world/random_world.hpp"
 #include "aloft/world/scenario_loader.hpp"
 #include "bridge/command_message.hpp"
 #include "bridge/mission_message.hpp"
@@ -37,25 +36,10 @@ std::int64_t utime_now() {
       .count();
 }
 
-std::optional<Scenario> load(const std::string& name, std::ostream& err) {
-  const std::string prefix = "random:";
-  if (name.rfind(prefix, 0) == 0) {
-    try {
-      std::size_t used = 0;
-      const std::string digits = name.substr(prefix.size());
-      const unsigned long long seed = std::stoull(digits, &used);
-      if (used == digits.size()) return make_random_world(seed);
-    } catch (const std::exception&) {
-    }
-    err << "aloft-sim: --scenario " << name << ": expected random:SEED with SEED a number\n";
-    return std::nullopt;
-  }
-  ScenarioLoadResult loaded = load_scenario_file(name);
-  if (!loaded.scenario) {
-    for (const ScenarioError& error : loaded.errors) err << error.to_string() << '\n';
-    return std::nullopt;
-  }
-  return std::move(*loaded.scenario);
+std::optional<Scenario> load(const std::string& source, std::ostream& err) {
+  ScenarioLoadResult loaded = load_scenario_source(source);
+  for (const ScenarioError& error : loaded.errors) err << error.to_string() << '\n';
+  return std::move(loaded.scenario);
 }
 
 bridge::VehicleMode mode_of(const Simulator& sim, bool commanded) {

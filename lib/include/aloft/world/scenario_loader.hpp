@@ -26,6 +26,9 @@ struct ScenarioLoadResult {
 
 // Reads and validates the file at `path`.
 ScenarioLoadResult load_scenario_file(const std::string& path);
+// What the tools' SCENARIO arguments name: "random:SEED" (make_random_world(SEED)), else a file
+// as load_scenario_file reads it. A SEED that is not a number is one error on the whole text.
+ScenarioLoadResult load_scenario_source(const std::string& source);
 // Parses and validates YAML text; `file_name` is used in error messages.
 ScenarioLoadResult parse_scenario(const std::string& yaml_text, const std::string& file_name);
 
