@@ -21,13 +21,41 @@ target_compile_definitions(aloft_plot_test PRIVATE ALOFT_SOURCE_DIR="${PROJECT_S
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test-output)
 gtest_discover_tests(aloft_plot_test PROPERTIES LABELS unit)
 
-add_test(NAME aloft_plot_bad_format
-  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-plot>
-          "-DARGS=world;${PROJECT_SOURCE_DIR}/config/scenarios/default.yaml;-o;x.gif"
-          -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=x.gif: the picture's format comes from its extension"
-          -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
-add_test(NAME aloft_plot_missing_scenario
-  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-plot> "-DARGS=world;/nonexistent.yaml"
-          -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=nonexistent.yaml: cannot open"
-          -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
-set_tests_properties(aloft_plot_bad_format aloft_plot_missing_scenario PROPERTIES LABELS tool)
+# aloft_plot_cli(NAME EXIT STDERR_REGEX ARGS...): aloft-plot run as a user would, its exit status
+# and stderr checked.
+set(PLOT_OUT ${CMAKE_CURRENT_BINARY_DIR}/test-output)
+set(SCENARIOS ${PROJECT_SOURCE_DIR}/config/scenarios)
+function(aloft_plot_cli name exit_status stderr_regex)
+  string(REPLACE ";" "\\;" args "${ARGN}")  # keep the list one -DARGS value
+  add_test(NAME aloft_plot_${name}
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-plot> "-DARGS=${ARGN}"
+            -DEXPECTED_EXIT=${exit_status} "-DEXPECTED_STDERR=${stderr_regex}"
+            -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
+  set_tests_properties(aloft_plot_${name} PROPERTIES LABELS tool)
+endfunction()
+
+aloft_plot_cli(world_svg 0 "wrote .*cli-world.svg" world ${SCENARIOS}/harbour.yaml -o ${PLOT_OUT}/cli-world.svg)
+aloft_plot_cli(problem_pdf 0 "wrote .*cli-problem.pdf"
+               problem ${SCENARIOS}/default.yaml --seed 3 --at 2 -o ${PLOT_OUT}/cli-problem.pdf)
+aloft_plot_cli(episode_png 0 "wrote .*cli-episode.png"
+               episode random:4 --seed 4 --width 1200 --height 800 -o ${PLOT_OUT}/cli-episode.png)
+aloft_plot_cli(bad_format 2 "x.gif: the picture's format comes from its extension"
+               world ${SCENARIOS}/default.yaml -o x.gif)
+aloft_plot_cli(missing_scenario 2 "nonexistent.yaml: cannot open" world /nonexistent.yaml)
+aloft_plot_cli(missing_log 2 "none.lcmlog: cannot open as an LCM log" episode --log ${PLOT_OUT}/none.lcmlog)
+aloft_plot_cli(missing_csv 2 "none.csv" sweep ${PLOT_OUT}/none.csv)
+aloft_plot_cli(tiny_picture 2 "--width: Value 10 not in range" world ${SCENARIOS}/default.yaml --width 10
+               -o ${PLOT_OUT}/tiny.png)
+
+# A real sweep from aloft-bench (2 × 2 configurations, 2 short worlds each) for the sweep pictures.
+add_test(NAME aloft_plot_sweep_csv
+  COMMAND aloft-bench --worlds 2 --duration 30 --sweep depth=1,2 --sweep n_obs=1,2 --quiet
+          --csv ${PLOT_OUT}/cli-sweep.csv)
+set_tests_properties(aloft_plot_sweep_csv PROPERTIES LABELS tool FIXTURES_SETUP plot_sweep_csv)
+aloft_plot_cli(sweep_heat_map 0 "wrote .*cli-sweep.png" sweep ${PLOT_OUT}/cli-sweep.csv -o ${PLOT_OUT}/cli-sweep.png)
+aloft_plot_cli(sweep_lines 0 "wrote .*cli-sweep-lines.svg"
+               sweep ${PLOT_OUT}/cli-sweep.csv --lines-over n_obs -o ${PLOT_OUT}/cli-sweep-lines.svg)
+aloft_plot_cli(sweep_bad_key 2 "--lines-over n_pfs: the sweep's keys are depth, n_obs"
+               sweep ${PLOT_OUT}/cli-sweep.csv --lines-over n_pfs -o ${PLOT_OUT}/bad.png)
+set_tests_properties(aloft_plot_sweep_heat_map aloft_plot_sweep_lines aloft_plot_sweep_bad_key
+                     PROPERTIES FIXTURES_REQUIRED plot_sweep_csv)

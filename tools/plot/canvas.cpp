@@ -136,7 +136,17 @@ void Canvas::scale_bar() {
   text(Vec2(x + length + 6, y + 4), label, 10.0, kInk);
 }
 
-void Canvas::legend(const std::vector<LegendEntry>& entries) {
+void Canvas::start_marker(const Vec2& at, const Rgb& colour) {
+  cairo_new_path(cr_);
+  cairo_move_to(cr_, at.x(), at.y() - 8);
+  cairo_line_to(cr_, at.x() - 6, at.y() + 5);
+  cairo_line_to(cr_, at.x() + 6, at.y() + 5);
+  cairo_close_path(cr_);
+  set_colour(colour);
+  cairo_fill(cr_);
+}
+
+double Canvas::legend(const std::vector<LegendEntry>& entries) {
   const double x = width_ - kLegendWidth + 10, row = 18.0;
   double y = kMargin + 6;
   for (const LegendEntry& entry : entries) {
@@ -167,10 +177,22 @@ void Canvas::legend(const std::vector<LegendEntry>& entries) {
         cairo_arc(cr_, x + 8, y - 3.5, 6, 0, 2 * std::numbers::pi);
         cairo_stroke(cr_);
         break;
+      case Swatch::triangle:
+        start_marker(Vec2(x + 8, y - 2), entry.colour);
+        break;
+      case Swatch::point:
+        cairo_arc(cr_, x + 8, y - 3.5, 4.5, 0, 2 * std::numbers::pi);
+        set_colour({1, 1, 1});
+        cairo_fill_preserve(cr_);
+        set_colour(entry.colour);
+        cairo_set_line_width(cr_, 1.2);
+        cairo_stroke(cr_);
+        break;
     }
     text(Vec2(x + 24, y), entry.label, 10.0, kInk);
     y += row;
   }
+  return y - row + 8;
 }
 
 void Canvas::finish() {

@@ -25,7 +25,9 @@ struct Rgb {
 };
 
 // What one legend row shows.
-enum class Swatch { fill, outline, dot, line, ring };
+// fill: a filled box; outline: a box's edge; dot: a filled circle; line: a stroke; ring: a
+// circle's edge; triangle: the start's marker; point: a white circle edged in the colour.
+enum class Swatch { fill, outline, dot, line, ring, triangle, point };
 struct LegendEntry {
   std::string label;
   Rgb colour;
@@ -60,7 +62,10 @@ class Canvas {
 
   void title(const std::string& text);
   void scale_bar();
-  void legend(const std::vector<LegendEntry>& entries);
+  // The legend's rows from the top of its column; returns the picture y below the last row.
+  double legend(const std::vector<LegendEntry>& entries);
+  // The start's marker (an upward triangle) at a picture position.
+  void start_marker(const Vec2& at_picture, const Rgb& colour);
 
   // Writes the file (PNG: now; SVG and PDF: as the surface closes). Throws std::runtime_error,
   // naming the file, when Cairo cannot write it.

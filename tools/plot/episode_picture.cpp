@@ -11,12 +11,13 @@
 #include "bridge/mission_message.hpp"
 
 #include <lcm/lcm-cpp.hpp>
-#include <stdexcept>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <numbers>
+#include <stdexcept>
 
 namespace aloft::plot {
 namespace {
@@ -50,11 +51,12 @@ void footprint(Canvas& canvas, const Camera& camera) {
   cairo_fill(cr);
 }
 
-// The score's terms against time, in the legend column's lower part.
+// The score's terms (points) against time (s), in the legend column below the legend: a
+// heading, the terms' names in their colours, then the chart down to `bottom`. Left out when the
+// picture is too short to hold a readable chart.
 void timeline(Canvas& canvas, const EpisodeScene& scene, double top, double bottom) {
   cairo_t* cr = canvas.cr();
   const std::vector<EpisodeTraceStep>& steps = scene.trace.steps;
-  if (steps.size() < 2) return;
   struct Term {
     const char* name;
     Rgb colour;
@@ -64,8 +66,17 @@ void timeline(Canvas& canvas, const EpisodeScene& scene, double top, double bott
       {"value", kTrack, [](const Score& s) { return s.value(); }},
       {"- time cost", {0.5, 0.5, 0.5}, [](const Score& s) { return -s.time_cost; }},
       {"- danger cost", kDanger, [](const Score& s) { return -s.danger_cost; }},
-      {"classification", kTarget, [](const Score& s) { return s.classification_reward; }},
-      {"finish", kFinishArea, [](const Score& s) { return s.finish_reward; }}};
+      {"classification reward", kTarget, [](const Score& s) { return s.classification_reward; }},
+      {"finish reward", kFinishArea, [](const Score& s) { return s.finish_reward; }}};
+  constexpr double kRow = 12.0, kHeading = 16.0;
+  const double chart_top = top + kHeading + std::size(terms) * kRow + 8;
+  if (steps.size() < 2 || bottom - chart_top < 60.0) return;
+  canvas.text(Vec2(canvas.legend_left(), top + 10), "score's terms (points)", 10.0, kTrack);
+  double label_y = top + kHeading + 10;
+  for (const Term& term : terms) {
+    canvas.text(Vec2(canvas.legend_left() + 8, label_y), term.name, 9.0, term.colour);
+    label_y += kRow;
+  }
   double lo = 0.0, hi = 1.0;
   for (const EpisodeTraceStep& step : steps) {
     for (const Term& term : terms) {
@@ -76,15 +87,14 @@ void timeline(Canvas& canvas, const EpisodeScene& scene, double top, double bott
   const double left = canvas.legend_left() + 28, right = left + Canvas::kLegendWidth - 48;
   const double t_end = std::max(1e-9, steps.back().time_s);
   const auto x_of = [&](double t) { return left + (right - left) * t / t_end; };
-  const auto y_of = [&](double v) { return bottom - (bottom - top) * (v - lo) / (hi - lo); };
+  const auto y_of = [&](double v) { return bottom - (bottom - chart_top) * (v - lo) / (hi - lo); };
   canvas.set_colour({0.4, 0.4, 0.4});
   cairo_set_line_width(cr, 0.8);
-  cairo_move_to(cr, left, top);
+  cairo_move_to(cr, left, chart_top);
   cairo_line_to(cr, left, bottom);
   cairo_move_to(cr, left, y_of(0.0));
   cairo_line_to(cr, right, y_of(0.0));
   cairo_stroke(cr);
-  double label_y = top - 70;
   for (const Term& term : terms) {
     canvas.set_colour(term.colour);
     cairo_set_line_width(cr, 1.5);
@@ -92,16 +102,18 @@ void timeline(Canvas& canvas, const EpisodeScene& scene, double top, double bott
     for (const EpisodeTraceStep& step : steps)
       cairo_line_to(cr, x_of(step.time_s), y_of(term.of(step.score)));
     cairo_stroke(cr);
-    canvas.text(Vec2(left, label_y), term.name, 9.0, term.colour);
-    label_y += 12;
   }
   char text[48];
+  const double label_x = canvas.legend_left() - 4;
   std::snprintf(text, sizeof text, "%.0f", hi);
-  canvas.text(Vec2(canvas.legend_left() - 4, top + 8), text, 8.0, kTrack);
+  canvas.text(Vec2(label_x, chart_top + 8), text, 8.0, kTrack);
+  canvas.text(Vec2(label_x + 10, y_of(0.0) + 3), "0", 8.0, kTrack);
   std::snprintf(text, sizeof text, "%.0f", lo);
-  canvas.text(Vec2(canvas.legend_left() - 4, bottom), text, 8.0, kTrack);
-  std::snprintf(text, sizeof text, "0 .. %.0f s", t_end);
-  canvas.text(Vec2(left, bottom + 12), text, 8.0, kTrack);
+  canvas.text(Vec2(label_x, bottom), text, 8.0, kTrack);
+  canvas.text(Vec2(left - 3, bottom + 12), "0", 8.0, kTrack);
+  std::snprintf(text, sizeof text, "%.0f s", t_end);
+  canvas.text(Vec2(right - 16, bottom + 12), text, 8.0, kTrack);
+  canvas.text(Vec2(left + 0.5 * (right - left) - 18, bottom + 12), "time", 8.0, kTrack);
 }
 
 }  // namespace
@@ -208,6 +220,8 @@ void episode_picture(Canvas& canvas, const EpisodeScene& scene) {
     next_footprint = step.time_s + kFootprintEvery_s;
   }
   cairo_restore(cr);
+  // Buildings stop the camera: a footprint drawn over one would say it saw inside.
+  draw_obstacles(canvas, mission);
   for (std::size_t i = 0; i < mission.agents.size(); ++i) {
     std::vector<Vec2> truth, believed;
     for (const EpisodeTraceStep& step : scene.trace.steps) {
@@ -237,13 +251,18 @@ void episode_picture(Canvas& canvas, const EpisodeScene& scene) {
                 scene.result.finished ? "finished" : "not finished", scene.result.classified);
   canvas.title(title);
   canvas.scale_bar();
-  canvas.legend({{"flown track", kTrack, Swatch::line},
-                 {"camera footprint (every 5 s)", kFootprint, Swatch::fill},
-                 {"danger: true / believed", kDanger, Swatch::line},
-                 {"target: true / believed", kTarget, Swatch::line},
-                 {"finish area", kFinishArea, Swatch::fill},
-                 {"building", kBuilding, Swatch::fill}});
-  timeline(canvas, scene, canvas.panel_bottom() - 150, canvas.panel_bottom() - 10);
+  const double legend_end =
+      canvas.legend({{"flown track", kTrack, Swatch::line},
+                     {"camera footprint (every 5 s)", kFootprint, Swatch::fill},
+                     {"danger: true / believed (dashed)", kDanger, Swatch::line},
+                     {"target: true / believed (dashed)", kTarget, Swatch::line},
+                     {"finish area", kFinishArea, Swatch::fill},
+                     {"building (no fly, no sight)", kBuilding, Swatch::fill},
+                     {"no-fly zone (seen into)", kNoFlyZone, Swatch::outline},
+                     {"sight blocker (overflown)", kSightBlocker, Swatch::fill},
+                     {"road", kRoad, Swatch::line},
+                     {"start", kStart, Swatch::triangle}});
+  timeline(canvas, scene, legend_end + 16, canvas.panel_bottom() - 10);
   canvas.finish();
 }
 

@@ -1,7 +1,10 @@
 // The episode picture (tools/plot/episode_picture.*): the traced episode is the bench's own (same
 // value as run_episode without a trace), sampled to its end, and drawn at the asked size with the
-// flown track's colour in it.
+// buildings in their colour where they are (over the camera footprints); the SVG has the asked
+// size; a daemon run is read back from its LCM log.
 #include "episode_picture.hpp"
+#include "picture_test_support.hpp"
+#include "world_picture.hpp"
 
 #include "aloft/config/config.hpp"
 #include "aloft/world/scenario_loader.hpp"
@@ -12,7 +15,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include <cairo.h>
 #include <gtest/gtest.h>
 
 #include <string>
@@ -20,11 +22,13 @@
 namespace aloft::plot {
 namespace {
 
-const std::string kWork = PLOT_WORK_DIR;
+using testing::kScenarios;
+using testing::kWork;
+using testing::Png;
 
 TEST(PlotEpisode, TheTracedEpisodeIsTheBenchsAndIsDrawn) {
   const ScenarioLoadResult loaded =
-      load_scenario_file(std::string(ALOFT_SOURCE_DIR) + "/config/scenarios/default.yaml");
+      load_scenario_file(kScenarios + "default.yaml");
   ASSERT_TRUE(loaded.scenario);
   const EpisodeScene scene = episode_scene(*loaded.scenario, 2);
   const AloftConfig config;
@@ -38,15 +42,27 @@ TEST(PlotEpisode, TheTracedEpisodeIsTheBenchsAndIsDrawn) {
   EXPECT_EQ(scene.trace.steps.back().time_s, scene.result.sim_time_s);
   EXPECT_EQ(scene.trace.steps.back().score.value(), scene.result.value);
   const std::string file = kWork + "/episode.png";
-  {
-    Canvas canvas(file, 900, 640);
-    episode_picture(canvas, scene);
+  Canvas canvas(file, 900, 640);
+  episode_picture(canvas, scene);
+
+  const Png image(file);
+  ASSERT_TRUE(image.valid());
+  EXPECT_EQ(image.width(), 900);
+  EXPECT_EQ(image.height(), 640);
+  // Over the footprints, only agents' tracks (lines: at most a row or column of the 9 × 9 samples
+  // each) can cross a building.
+  int buildings = 0;
+  for (const Obstacle& obstacle : scene.scenario.mission.obstacles) {
+    if (!(obstacle.no_fly && obstacle.blocks_sight)) continue;
+    EXPECT_GT(image.share_of(canvas, obstacle.polygon, kBuilding), 0.75);
+    ++buildings;
   }
-  cairo_surface_t* image = cairo_image_surface_create_from_png(file.c_str());
-  ASSERT_EQ(cairo_surface_status(image), CAIRO_STATUS_SUCCESS);
-  EXPECT_EQ(cairo_image_surface_get_width(image), 900);
-  EXPECT_EQ(cairo_image_surface_get_height(image), 640);
-  cairo_surface_destroy(image);
+  EXPECT_EQ(buildings, 4);
+  {
+    Canvas svg(kWork + "/episode.svg", 700, 500);
+    episode_picture(svg, scene);
+  }
+  testing::expect_svg(kWork + "/episode.svg", 700, 500);
 }
 
 template <typename Message>
@@ -64,7 +80,7 @@ void write(lcm::LogFile& log, const std::string& channel, const Message& message
 
 TEST(PlotEpisode, ADaemonRunIsReadBackFromItsLcmLog) {
   const ScenarioLoadResult loaded =
-      load_scenario_file(std::string(ALOFT_SOURCE_DIR) + "/config/scenarios/default.yaml");
+      load_scenario_file(kScenarios + "default.yaml");
   ASSERT_TRUE(loaded.scenario);
   const std::string file = kWork + "/run.lcmlog";
   {

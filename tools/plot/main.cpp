@@ -1,6 +1,6 @@
-// aloft-plot: pictures of aloft's worlds (and, as they land, of beliefs, problems, flights and
-// sweeps), in PNG, SVG or PDF from one drawing code (Cairo). Parses the command line and hands
-// over to one picture.
+// aloft-plot: pictures of aloft's worlds, of one replan's belief and problem, of an episode's
+// flight and of aloft-bench's sweeps, in PNG, SVG or PDF from one drawing code (Cairo). Parses
+// the command line and hands over to one picture.
 #include "canvas.hpp"
 #include "episode_picture.hpp"
 #include "problem_picture.hpp"
@@ -48,14 +48,15 @@ int draw_and_report(const std::string& out, int width, int height, const std::st
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"aloft-plot: pictures of aloft's worlds and of aloft-bench's sweeps. The format "
-               "follows the output file's extension: .png, .svg or .pdf."};
+  CLI::App app{"aloft-plot: pictures of aloft's worlds, replans, episodes and aloft-bench's "
+               "sweeps. The format follows the output file's extension: .png, .svg or .pdf."};
   app.set_help_flag("-h,--help", "Print this help and exit");
   app.require_subcommand(1);
-  std::string out = "world.png";
+  std::string out;  // default: the subcommand's name, .png
   int width = 900, height = 640;
   const auto common = [&](CLI::App* command) {
-    command->add_option("-o,--out", out, "Output file (.png, .svg or .pdf; default world.png)")
+    command->add_option("-o,--out", out,
+                        "Output file (.png, .svg or .pdf; default " + command->get_name() + ".png)")
         ->type_name("FILE");
     command->add_option("--width", width, "Width in pixels (PNG) or points (default 900)")
         ->check(CLI::Range(300, 20000));
@@ -97,14 +98,28 @@ int main(int argc, char** argv) {
   std::string csv;
   CLI::App* sweep = app.add_subcommand(
       "sweep", "aloft-bench results (its --csv) over one swept key as a line with 95 % CIs, or "
-               "over two as a heat map (Fig. 3, Table 2)");
+               "over two as a heat map (Fig. 3) or lines over one of them (Table 2)");
   sweep->add_option("CSV", csv, "An aloft-bench --csv file")->required();
+  std::string lines_over;
+  sweep->add_option("--lines-over", lines_over,
+                    "Draw a two-key sweep as lines over this key, one line per value of the other "
+                    "(default: a heat map)")
+      ->type_name("KEY");
   common(sweep);
-  app.footer("Exit status: 0 success, 2 bad input (scenario, size, format), 1 the file could not "
-             "be written.\nExamples: aloft-plot world config/scenarios/harbour.yaml -o harbour.svg"
+  app.footer("Exit status: 0 success, 2 bad input (usage, scenario, log, CSV, size, format), 1 the "
+             "file could not be written.\n"
+             "Examples: aloft-plot world config/scenarios/harbour.yaml -o harbour.svg"
+             "\n          aloft-plot problem config/scenarios/default.yaml --seed 3 --at 2"
+             "\n          aloft-plot episode --log build/demo/last.lcmlog -o last.pdf"
              "\n          aloft-plot world random:7 --width 1200 --height 800 -o w7.png"
-             "\n          aloft-plot sweep results/fig3.csv -o fig3.png");
-  CLI11_PARSE(app, argc, argv);
+             "\n          aloft-plot sweep results/fig3.csv -o fig3.png"
+             "\n          aloft-plot sweep results/table2.csv --lines-over n_obs -o table2.svg");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error) == 0 ? 0 : 2;  // --help is 0; any usage error is bad input
+  }
+  if (out.empty()) out = app.get_subcommands().front()->get_name() + ".png";
 
   if (sweep->parsed()) {
     std::string error;
@@ -121,7 +136,7 @@ int main(int argc, char** argv) {
     const std::string name = csv.substr(csv.find_last_of('/') + 1);  // npos + 1 is 0
     return draw_and_report(out, width, height, csv + ": ", [&](aloft::plot::Canvas& canvas) {
       aloft::plot::sweep_picture(canvas, aloft::plot::sweep_of(*summaries),
-                                 name + ": mean episode value");
+                                 name + ": mean episode value", lines_over);
     });
   }
 

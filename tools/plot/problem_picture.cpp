@@ -177,7 +177,10 @@ void problem_picture(Canvas& canvas, const ProblemScene& scene) {
   std::vector<LegendEntry> legend = world_legend();
   legend.push_back({"point utility > 0", kGood, Swatch::fill});
   legend.push_back({"point utility < 0", kBad, Swatch::fill});
-  legend.push_back({"danger / target particles", kDanger, Swatch::dot});
+  legend.push_back({"danger particles", kDanger, Swatch::dot});
+  legend.push_back({"target particles", kTarget, Swatch::dot});
+  legend.push_back({"vehicle (node 0)", kStart, Swatch::dot});
+  legend.push_back({"selected point (node n)", kGraph, Swatch::point});
   legend.push_back({"problem path", kGraph, Swatch::line});
   legend.push_back({"chosen action", kChosen, Swatch::line});
   canvas.legend(legend);

@@ -1,40 +1,64 @@
 // The problem picture (tools/plot/problem_picture.*): a replan's scene is built as documented
-// (belief at the asked time, a plan with an action from node 0) and drawn at the asked size with
-// the chosen action's colour in it.
+// (belief at the asked time, a plan with an action from node 0) and drawn at the asked size, with
+// the buildings in their colour where they are and the chosen action's colour in it; the SVG
+// has the asked size too.
+#include "picture_test_support.hpp"
 #include "problem_picture.hpp"
+#include "world_picture.hpp"
 
 #include "aloft/world/scenario_loader.hpp"
 
-#include <cairo.h>
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <string>
 
 namespace aloft::plot {
 namespace {
 
-const std::string kWork = PLOT_WORK_DIR;
+using testing::kScenarios;
+using testing::kWork;
+using testing::Png;
 
-TEST(PlotProblem, ASceneAtTwoSecondsIsDrawnWithItsChosenAction) {
-  const ScenarioLoadResult loaded =
-      load_scenario_file(std::string(ALOFT_SOURCE_DIR) + "/config/scenarios/default.yaml");
-  ASSERT_TRUE(loaded.scenario);
-  const ProblemScene scene = problem_scene(*loaded.scenario, 3, 2.0);
+ProblemScene scene_at_two_seconds() {
+  const ScenarioLoadResult loaded = load_scenario_file(kScenarios + "default.yaml");
+  EXPECT_TRUE(loaded.scenario);
+  return problem_scene(*loaded.scenario, 3, 2.0);
+}
+
+TEST(PlotProblem, ASceneAtTwoSecondsIsDrawnWithItsBuildingsAndChosenAction) {
+  const ProblemScene scene = scene_at_two_seconds();
   EXPECT_NEAR(scene.time_s, 2.0, 1e-9);
   EXPECT_NEAR(scene.belief->time_s, 2.0, 0.1 + 1e-9);  // the last sensor frame, at 10 Hz
   ASSERT_TRUE(scene.plan.has_action);
   EXPECT_GT(scene.plan.problem.nodes.size(), 1u);
   const std::string file = kWork + "/problem.png";
+  Canvas canvas(file, 900, 640);
+  problem_picture(canvas, scene);
+
+  const Png image(file);
+  ASSERT_TRUE(image.valid());
+  EXPECT_EQ(image.width(), 900);
+  EXPECT_EQ(image.height(), 640);
+  // Buildings are drawn over the utility field; the problem's paths, the particles and the labels
+  // go over them. A path crosses at most one row or column of the 9 × 9 samples, so a building
+  // crossed by two still keeps more than 3/4 of them.
+  int buildings = 0;
+  for (const Obstacle& obstacle : scene.scenario.mission.obstacles) {
+    if (!(obstacle.no_fly && obstacle.blocks_sight)) continue;
+    EXPECT_GT(image.share_of(canvas, obstacle.polygon, kBuilding), 0.75);
+    ++buildings;
+  }
+  EXPECT_EQ(buildings, 4);
+  EXPECT_TRUE(image.has({0.95, 0.55, 0.0}));  // the chosen action's orange
+}
+
+TEST(PlotProblem, TheSvgHasTheAskedSize) {
+  const ProblemScene scene = scene_at_two_seconds();
   {
-    Canvas canvas(file, 900, 640);
+    Canvas canvas(kWork + "/problem.svg", 1000, 700);
     problem_picture(canvas, scene);
   }
-  cairo_surface_t* image = cairo_image_surface_create_from_png(file.c_str());
-  ASSERT_EQ(cairo_surface_status(image), CAIRO_STATUS_SUCCESS);
-  EXPECT_EQ(cairo_image_surface_get_width(image), 900);
-  EXPECT_EQ(cairo_image_surface_get_height(image), 640);
-  cairo_surface_destroy(image);
+  testing::expect_svg(kWork + "/problem.svg", 1000, 700);
 }
 
 }  // namespace

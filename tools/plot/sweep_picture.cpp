@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -10,7 +12,6 @@ namespace aloft::plot {
 namespace {
 
 const Rgb kInk{0.1, 0.1, 0.1};
-const Rgb kLine{0.15, 0.40, 0.85};
 
 // A colour between dark blue (t = 0) and yellow (t = 1), through teal and green.
 Rgb ramp(double t) {
@@ -30,6 +31,21 @@ std::vector<std::string> distinct(const Sweep& sweep, std::size_t key) {
       seen.push_back(p.values[key]);
   }
   return seen;
+}
+
+// The step between an axis's ticks: 1, 2 or 5 × 10^k, for four to ten ticks over `span`.
+double tick_step(double span) {
+  const double decade = std::pow(10.0, std::floor(std::log10(span / 4.0)));
+  for (const double step : {1.0, 2.0, 5.0, 10.0}) {
+    if (span / (step * decade) <= 10.0) return step * decade;
+  }
+  return 10.0 * decade;
+}
+
+std::string join(const std::vector<std::string>& words) {
+  std::string out;
+  for (const std::string& word : words) out += (out.empty() ? "" : ", ") + word;
+  return out;
 }
 
 std::string figure(double mean, double ci) {
@@ -77,12 +93,24 @@ void heat_map(Canvas& canvas, const Sweep& sweep) {
   canvas.text(Vec2(x + 24, bar_top + 8), label, 10.0, kInk);
   std::snprintf(label, sizeof label, "%.1f", lo);
   canvas.text(Vec2(x + 24, bar_top + bar_h), label, 10.0, kInk);
-  canvas.text(Vec2(x, bar_top - 8), "mean episode value", 10.0, kInk);
+  canvas.text(Vec2(x, bar_top - 8), "mean episode value (points)", 10.0, kInk);
   canvas.text(Vec2(x, bar_top + bar_h + 24), "cells: mean ± 95 % CI", 9.0, kInk);
 }
 
-void line_chart(Canvas& canvas, const Sweep& sweep) {
+// The series' colours, in order; the first is a one-key sweep's.
+const Rgb kSeries[] = {{0.15, 0.40, 0.85}, {0.85, 0.35, 0.10}, {0.20, 0.60, 0.25},
+                       {0.55, 0.25, 0.70}, {0.80, 0.15, 0.45}, {0.10, 0.60, 0.65},
+                       {0.55, 0.45, 0.10}, {0.35, 0.35, 0.35}};
+
+// Lines over key `over`: one per value of the other key (or one line for a one-key sweep), each
+// point with its 95 % CI as a bar; the series are spread a little sideways so bars don't hide
+// each other.
+void line_chart(Canvas& canvas, const Sweep& sweep, std::size_t over) {
   cairo_t* cr = canvas.cr();
+  const std::vector<std::string> xs = distinct(sweep, over);
+  const std::size_t other = 1 - over;  // only read for two keys
+  const std::vector<std::string> series =
+      sweep.keys.size() == 2 ? distinct(sweep, other) : std::vector<std::string>{""};
   double lo = HUGE_VAL, hi = -HUGE_VAL;
   for (const SweepPoint& p : sweep.points) {
     lo = std::min(lo, p.mean - p.ci95);
@@ -93,50 +121,72 @@ void line_chart(Canvas& canvas, const Sweep& sweep) {
   lo -= pad;
   hi += pad;
   const double left = canvas.panel_left() + 50, right = canvas.panel_right();
-  const double top = canvas.panel_top() + 10, bottom = canvas.panel_bottom() - 30;
+  const double top = canvas.panel_top() + 24, bottom = canvas.panel_bottom() - 30;
   const auto y_of = [&](double v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
-  const double step = (right - left) / std::max<std::size_t>(1, sweep.points.size());
-  const auto x_of = [&](std::size_t i) { return left + step * (i + 0.5); };
-  // Axes, five value ticks.
+  const double step = (right - left) / static_cast<double>(xs.size());
+  const double dodge = std::min(8.0, 0.4 * step / static_cast<double>(series.size()));
+  const auto x_of = [&](std::size_t i, std::size_t s) {
+    return left + step * (static_cast<double>(i) + 0.5) +
+           dodge * (static_cast<double>(s) - 0.5 * static_cast<double>(series.size() - 1));
+  };
+  // Axes; ticks at round values with faint grid lines, the zero line darker.
   canvas.set_colour(kInk);
   cairo_set_line_width(cr, 1.0);
   cairo_move_to(cr, left, top);
   cairo_line_to(cr, left, bottom);
   cairo_line_to(cr, right, bottom);
   cairo_stroke(cr);
-  for (int k = 0; k <= 4; ++k) {
-    const double v = lo + (hi - lo) * k / 4.0;
-    char label[32];
-    std::snprintf(label, sizeof label, "%.1f", v);
-    canvas.text(Vec2(canvas.panel_left(), y_of(v) + 4), label, 9.0, kInk);
-  }
-  canvas.set_colour(kLine);
-  cairo_set_line_width(cr, 2.0);
-  for (std::size_t i = 0; i < sweep.points.size(); ++i) {
-    const double y = y_of(sweep.points[i].mean);
-    if (i == 0) cairo_move_to(cr, x_of(i), y);
-    else cairo_line_to(cr, x_of(i), y);
-  }
-  cairo_stroke(cr);
-  for (std::size_t i = 0; i < sweep.points.size(); ++i) {
-    const SweepPoint& p = sweep.points[i];
-    const double x = x_of(i);
-    canvas.set_colour(kLine);
-    cairo_set_line_width(cr, 1.5);
-    cairo_move_to(cr, x, y_of(p.mean - p.ci95));
-    cairo_line_to(cr, x, y_of(p.mean + p.ci95));
-    cairo_move_to(cr, x - 5, y_of(p.mean - p.ci95));
-    cairo_line_to(cr, x + 5, y_of(p.mean - p.ci95));
-    cairo_move_to(cr, x - 5, y_of(p.mean + p.ci95));
-    cairo_line_to(cr, x + 5, y_of(p.mean + p.ci95));
+  const double tick = tick_step(hi - lo);
+  for (double v = std::ceil(lo / tick) * tick; v <= hi; v += tick) {
+    const bool zero = std::abs(v) < 1e-9 * tick;
+    canvas.set_colour(kInk, zero ? 0.45 : 0.12);
+    cairo_set_line_width(cr, zero ? 1.0 : 0.6);
+    cairo_move_to(cr, left - 4, y_of(v));
+    cairo_line_to(cr, right, y_of(v));
     cairo_stroke(cr);
-    cairo_new_path(cr);
-    cairo_arc(cr, x, y_of(p.mean), 3.5, 0, 2 * 3.14159265358979);
-    cairo_fill(cr);
-    canvas.text(Vec2(x - 8, bottom + 16), p.values[0], 10.0, kInk);
+    char label[32];
+    std::snprintf(label, sizeof label, "%g", zero ? 0.0 : v);
+    canvas.text(Vec2(canvas.panel_left() + 6, y_of(v) + 4), label, 9.0, kInk);
   }
-  canvas.text(Vec2(left, canvas.panel_bottom() + 4), sweep.keys[0] + " →", 11.0, kInk);
-  canvas.legend({{"mean episode value", kLine, Swatch::line}, {"95 % CI", kLine, Swatch::outline}});
+  for (std::size_t i = 0; i < xs.size(); ++i)
+    canvas.text(Vec2(left + step * (i + 0.5) - 8, bottom + 16), xs[i], 10.0, kInk);
+  std::vector<LegendEntry> legend;
+  for (std::size_t s = 0; s < series.size(); ++s) {
+    const Rgb colour = kSeries[s % std::size(kSeries)];
+    std::vector<std::pair<std::size_t, const SweepPoint*>> line;  // x index, point
+    for (const SweepPoint& p : sweep.points) {
+      if (sweep.keys.size() == 2 && p.values[other] != series[s]) continue;
+      line.emplace_back(std::find(xs.begin(), xs.end(), p.values[over]) - xs.begin(), &p);
+    }
+    std::sort(line.begin(), line.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    canvas.set_colour(colour);
+    cairo_set_line_width(cr, 2.0);
+    cairo_new_path(cr);
+    for (const auto& [i, p] : line) cairo_line_to(cr, x_of(i, s), y_of(p->mean));
+    cairo_stroke(cr);
+    for (const auto& [i, p] : line) {
+      const double x = x_of(i, s), y_low = y_of(p->mean - p->ci95), y_high = y_of(p->mean + p->ci95);
+      cairo_set_line_width(cr, 1.5);
+      cairo_move_to(cr, x, y_low);
+      cairo_line_to(cr, x, y_high);
+      cairo_move_to(cr, x - 4, y_low);
+      cairo_line_to(cr, x + 4, y_low);
+      cairo_move_to(cr, x - 4, y_high);
+      cairo_line_to(cr, x + 4, y_high);
+      cairo_stroke(cr);
+      cairo_new_path(cr);
+      cairo_arc(cr, x, y_of(p->mean), 3.5, 0, 2 * std::numbers::pi);
+      cairo_fill(cr);
+    }
+    legend.push_back({sweep.keys.size() == 2 ? sweep.keys[other] + "=" + series[s]
+                                              : "mean episode value",
+                      colour, Swatch::line});
+  }
+  canvas.text(Vec2(left, canvas.panel_bottom() + 4), sweep.keys[over] + " →", 11.0, kInk);
+  canvas.text(Vec2(canvas.panel_left(), canvas.panel_top() + 6), "mean episode value (points)",
+              10.0, kInk);
+  const double below = canvas.legend(legend);
+  canvas.text(Vec2(canvas.legend_left(), below + 16), "bars: 95 % CI of the mean", 9.0, kInk);
 }
 
 }  // namespace
@@ -168,9 +218,19 @@ Sweep sweep_of(const std::vector<bench::ConfigSummary>& summaries) {
   return sweep;
 }
 
-void sweep_picture(Canvas& canvas, const Sweep& sweep, const std::string& title) {
-  if (sweep.keys.size() == 2) heat_map(canvas, sweep);
-  else line_chart(canvas, sweep);
+void sweep_picture(Canvas& canvas, const Sweep& sweep, const std::string& title,
+                   const std::string& lines_over) {
+  if (lines_over.empty() && sweep.keys.size() == 2) {
+    heat_map(canvas, sweep);
+  } else if (lines_over.empty()) {
+    line_chart(canvas, sweep, 0);
+  } else {
+    const auto key = std::find(sweep.keys.begin(), sweep.keys.end(), lines_over);
+    if (key == sweep.keys.end())
+      throw std::invalid_argument("--lines-over " + lines_over + ": the sweep's keys are " +
+                                  join(sweep.keys));
+    line_chart(canvas, sweep, static_cast<std::size_t>(key - sweep.keys.begin()));
+  }
   canvas.title(title);
   canvas.finish();
 }

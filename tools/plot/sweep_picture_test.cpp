@@ -1,12 +1,12 @@
 // The sweep picture (tools/plot/sweep_picture.*): the swept keys come from the labels, a bad sweep
 // is refused with why, and a two-key heat map holds its best and worst cells in the colour
-// ramp's two ends; a one-key sweep draws as lines.
+// ramp's two ends; a one-key sweep draws as a line, a two-key one as lines over the key asked,
+// one colour per value of the other; the SVG has the asked size.
+#include "picture_test_support.hpp"
 #include "sweep_picture.hpp"
 
-#include <cairo.h>
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,7 +14,8 @@
 namespace aloft::plot {
 namespace {
 
-const std::string kWork = PLOT_WORK_DIR;
+using testing::kWork;
+using testing::Png;
 
 bench::ConfigSummary summary(const std::string& label, double mean) {
   bench::ConfigSummary s;
@@ -23,24 +24,6 @@ bench::ConfigSummary summary(const std::string& label, double mean) {
   s.ci95 = 2.0;
   s.episodes = 500;
   return s;
-}
-
-// Whether some pixel of the image has this colour, within one 8-bit step per channel.
-bool has_colour(cairo_surface_t* image, double r, double g, double b) {
-  const int w = cairo_image_surface_get_width(image), h = cairo_image_surface_get_height(image);
-  const int stride = cairo_image_surface_get_stride(image);
-  const unsigned char* data = cairo_image_surface_get_data(image);
-  for (int y = 0; y < h; ++y) {
-    const auto* row = reinterpret_cast<const std::uint32_t*>(data + y * stride);
-    for (int x = 0; x < w; ++x) {
-      const double pr = ((row[x] >> 16) & 0xFF) / 255.0, pg = ((row[x] >> 8) & 0xFF) / 255.0,
-                   pb = (row[x] & 0xFF) / 255.0;
-      if (std::abs(pr - r) <= 1.0 / 255 && std::abs(pg - g) <= 1.0 / 255 &&
-          std::abs(pb - b) <= 1.0 / 255)
-        return true;
-    }
-  }
-  return false;
 }
 
 TEST(PlotSweep, TheKeysComeFromTheLabels) {
@@ -71,13 +54,23 @@ TEST(PlotSweep, AHeatMapHoldsItsBestAndWorstCellsInTheRampsEnds) {
     Canvas canvas(file, 800, 600);
     sweep_picture(canvas, sweep_of(grid), "test grid");
   }
-  cairo_surface_t* image = cairo_image_surface_create_from_png(file.c_str());
-  ASSERT_EQ(cairo_surface_status(image), CAIRO_STATUS_SUCCESS);
-  EXPECT_EQ(cairo_image_surface_get_width(image), 800);
-  EXPECT_EQ(cairo_image_surface_get_height(image), 600);
-  EXPECT_TRUE(has_colour(image, 0.98, 0.90, 0.15));  // the ramp's top: the best cell
-  EXPECT_TRUE(has_colour(image, 0.18, 0.10, 0.45));  // its bottom: the worst
-  cairo_surface_destroy(image);
+  const Png image(file);
+  ASSERT_TRUE(image.valid());
+  EXPECT_EQ(image.width(), 800);
+  EXPECT_EQ(image.height(), 600);
+  EXPECT_TRUE(image.has({0.98, 0.90, 0.15}));  // the ramp's top: the best cell
+  EXPECT_TRUE(image.has({0.18, 0.10, 0.45}));  // its bottom: the worst
+}
+
+std::vector<bench::ConfigSummary> depth_by_n_obs() {
+  std::vector<bench::ConfigSummary> grid;
+  for (const int depth : {1, 2}) {
+    for (const int n_obs : {1, 2, 4}) {
+      grid.push_back(summary("depth=" + std::to_string(depth) + " n_obs=" + std::to_string(n_obs),
+                             50.0 - depth * n_obs));
+    }
+  }
+  return grid;
 }
 
 TEST(PlotSweep, OneKeyDrawsLinesWithConfidenceBars) {
@@ -88,11 +81,44 @@ TEST(PlotSweep, OneKeyDrawsLinesWithConfidenceBars) {
                                     summary("depth=3", 22.3)}),
                   "test line");
   }
-  cairo_surface_t* image = cairo_image_surface_create_from_png(file.c_str());
-  ASSERT_EQ(cairo_surface_status(image), CAIRO_STATUS_SUCCESS);
-  EXPECT_EQ(cairo_image_surface_get_width(image), 640);
-  EXPECT_TRUE(has_colour(image, 0.15, 0.40, 0.85));  // the line's colour
-  cairo_surface_destroy(image);
+  const Png image(file);
+  ASSERT_TRUE(image.valid());
+  EXPECT_EQ(image.width(), 640);
+  EXPECT_EQ(image.height(), 480);
+  EXPECT_TRUE(image.has({0.15, 0.40, 0.85}));  // the first series' colour
+  EXPECT_FALSE(image.has({0.85, 0.35, 0.10}));  // and no second series
+}
+
+TEST(PlotSweep, TwoKeysDrawAsLinesOverTheAskedKeyOnePerValueOfTheOther) {
+  const std::string file = kWork + "/sweep-lines.png";
+  {
+    Canvas canvas(file, 800, 600);
+    sweep_picture(canvas, sweep_of(depth_by_n_obs()), "test lines", "n_obs");
+  }
+  const Png image(file);
+  ASSERT_TRUE(image.valid());
+  EXPECT_TRUE(image.has({0.15, 0.40, 0.85}));   // depth=1
+  EXPECT_TRUE(image.has({0.85, 0.35, 0.10}));   // depth=2
+  EXPECT_FALSE(image.has({0.20, 0.60, 0.25}));  // no third depth
+  EXPECT_FALSE(image.has({0.98, 0.90, 0.15}));  // and no heat map
+}
+
+TEST(PlotSweep, LinesOverAKeyTheSweepLacksAreRefusedNamingItsKeys) {
+  Canvas canvas(kWork + "/sweep-bad.png", 800, 600);
+  try {
+    sweep_picture(canvas, sweep_of(depth_by_n_obs()), "bad", "n_pfs");
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_STREQ(error.what(), "--lines-over n_pfs: the sweep's keys are depth, n_obs");
+  }
+}
+
+TEST(PlotSweep, TheSvgHasTheAskedSize) {
+  {
+    Canvas canvas(kWork + "/sweep.svg", 720, 400);
+    sweep_picture(canvas, sweep_of(depth_by_n_obs()), "svg");
+  }
+  testing::expect_svg(kWork + "/sweep.svg", 720, 400);
 }
 
 }  // namespace

@@ -98,20 +98,13 @@ void draw_world(Canvas& canvas, const Mission& mission) {
     canvas.set_colour(kFinishArea, 0.55);
     cairo_fill(cr);
     char label[32];
-    std::snprintf(label, sizeof label, "R_fa %g", area.reward);
+    std::snprintf(label, sizeof label, "R_fa = %g", area.reward);
     canvas.text(Vec2(a.x() + 2, a.y() - 3), label, 9.0, {0.1, 0.4, 0.15});
   }
   draw_obstacles(canvas, mission);
   for (const AgentSpec& agent : mission.agents) draw_agent(canvas, agent);
 
-  const Vec2 s = canvas.to_picture(mission.vehicle.start);
-  cairo_new_path(cr);
-  cairo_move_to(cr, s.x(), s.y() - 8);
-  cairo_line_to(cr, s.x() - 6, s.y() + 5);
-  cairo_line_to(cr, s.x() + 6, s.y() + 5);
-  cairo_close_path(cr);
-  canvas.set_colour(kStart);
-  cairo_fill(cr);
+  canvas.start_marker(canvas.to_picture(mission.vehicle.start), kStart);
 }
 
 void draw_obstacles(Canvas& canvas, const Mission& mission) {
@@ -126,7 +119,7 @@ std::vector<LegendEntry> world_legend() {
           {"road", kRoad, Swatch::line},
           {"danger: prior, cost radius", kDanger, Swatch::ring},
           {"target: prior, classify radius", kTarget, Swatch::ring},
-          {"start", kStart, Swatch::dot}};
+          {"start", kStart, Swatch::triangle}};
 }
 
 void world_picture(Canvas& canvas, const Mission& mission) {

@@ -1,0 +1,103 @@
+// What aloft-plot's tests read back from a written picture: a PNG's size and pixels, an SVG's
+// declared size, and whether an area of the picture holds a colour. Test-only; one thread.
+#pragma once
+
+#include "canvas.hpp"
+
+#include "aloft/geometry/polygon.hpp"
+
+#include <cairo.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace aloft::plot::testing {
+
+inline const std::string kWork = PLOT_WORK_DIR;
+inline const std::string kScenarios = std::string(ALOFT_SOURCE_DIR) + "/config/scenarios/";
+
+inline std::string read_all(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A PNG read back with Cairo; invalid() when the file is no PNG Cairo can read.
+class Png {
+ public:
+  explicit Png(const std::string& file) : image_(cairo_image_surface_create_from_png(file.c_str())) {}
+  ~Png() { cairo_surface_destroy(image_); }
+  Png(const Png&) = delete;
+  Png& operator=(const Png&) = delete;
+
+  bool valid() const { return cairo_surface_status(image_) == CAIRO_STATUS_SUCCESS; }
+  int width() const { return cairo_image_surface_get_width(image_); }
+  int height() const { return cairo_image_surface_get_height(image_); }
+
+  // The pixel's colour, 0..1 per channel (the pictures are opaque: no premultiplying to undo).
+  Rgb at(int x, int y) const {
+    const unsigned char* row = cairo_image_surface_get_data(image_) +
+                               static_cast<std::ptrdiff_t>(y) * cairo_image_surface_get_stride(image_);
+    const std::uint32_t p = reinterpret_cast<const std::uint32_t*>(row)[x];
+    return {((p >> 16) & 0xFF) / 255.0, ((p >> 8) & 0xFF) / 255.0, (p & 0xFF) / 255.0};
+  }
+  Rgb at(const Vec2& picture) const {
+    return at(static_cast<int>(std::lround(picture.x())), static_cast<int>(std::lround(picture.y())));
+  }
+
+  // Whether some pixel is `colour`, within one 8-bit step per channel (a flat fill's rounding).
+  bool has(const Rgb& colour) const {
+    for (int y = 0; y < height(); ++y) {
+      for (int x = 0; x < width(); ++x) {
+        if (same(at(x, y), colour)) return true;
+      }
+    }
+    return false;
+  }
+
+  // Of a 9 × 9 grid over the polygon's bounds, the share of the points inside it (more than 1.5
+  // pixels from its edge, so no anti-aliased rim counts) whose pixel is `colour`. A line or a few
+  // dots drawn over the polygon lower it a little; a picture without the polygon makes it 0.
+  // `tolerance` per channel, 0..1.
+  double share_of(const Canvas& canvas, const Polygon& polygon, const Rgb& colour,
+                  double tolerance = 1.0 / 255) const {
+    const Box box = polygon.bounds();
+    const double rim_m = 1.5 / canvas.metres_to_picture(1.0);
+    int inside = 0, matching = 0;
+    for (int i = 1; i <= 9; ++i) {
+      for (int j = 1; j <= 9; ++j) {
+        const Vec2 p(box.min.x() + (box.max.x() - box.min.x()) * i / 10.0,
+                     box.min.y() + (box.max.y() - box.min.y()) * j / 10.0);
+        if (!polygon.contains(p) || polygon.distance_to_boundary(p) < rim_m) continue;
+        ++inside;
+        if (same(at(canvas.to_picture(p)), colour, tolerance)) ++matching;
+      }
+    }
+    return inside == 0 ? 0.0 : static_cast<double>(matching) / inside;
+  }
+
+  static bool same(const Rgb& a, const Rgb& b, double tolerance = 1.0 / 255) {
+    return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance &&
+           std::abs(a.b - b.b) <= tolerance;
+  }
+
+ private:
+  cairo_surface_t* image_;
+};
+
+// An SVG file of the asked size in points, with something drawn in it.
+inline void expect_svg(const std::string& file, int width, int height) {
+  const std::string svg = read_all(file);
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u) << file;
+  const std::string size =
+      "width=\"" + std::to_string(width) + "pt\" height=\"" + std::to_string(height) + "pt\"";
+  EXPECT_NE(svg.find(size), std::string::npos) << file << " lacks " << size;
+  EXPECT_NE(svg.find("<path"), std::string::npos) << file << " draws nothing";
+}
+
+}  // namespace aloft::plot::testing
