@@ -5,6 +5,7 @@
 #include "aloft/world/scenario_loader.hpp"
 
 #include "support/lcm_wire.hpp"
+#include "support/shipped_scenario.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,12 +20,7 @@ namespace {
 using test::bytes_of;
 using test::over_the_wire;
 
-Scenario default_scenario() {
-  const ScenarioLoadResult loaded =
-      load_scenario_file(std::string(ALOFT_SOURCE_DIR) + "/config/scenarios/default.yaml");
-  EXPECT_TRUE(loaded.scenario);
-  return *loaded.scenario;
-}
+Scenario default_scenario() { return test::shipped_scenario("default"); }
 
 const double kNan = std::numeric_limits<double>::quiet_NaN();
 

@@ -8,6 +8,7 @@
 #include "bridge/mission_message.hpp"
 
 #include "support/lcm_wire.hpp"
+#include "support/shipped_scenario.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,12 +21,7 @@ namespace {
 using test::bytes_of;
 using test::over_the_wire;
 
-Mission default_mission() {
-  const ScenarioLoadResult loaded =
-      load_scenario_file(std::string(ALOFT_SOURCE_DIR) + "/config/scenarios/default.yaml");
-  EXPECT_TRUE(loaded.scenario);
-  return loaded.scenario->mission;
-}
+Mission default_mission() { return test::shipped_scenario("default").mission; }
 
 struct Bus {
   ChannelNames channels;

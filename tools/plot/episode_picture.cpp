@@ -251,11 +251,15 @@ void episode_picture(Canvas& canvas, const EpisodeScene& scene) {
                 scene.result.finished ? "finished" : "not finished", scene.result.classified);
   canvas.title(title);
   canvas.scale_bar();
+  // A daemon run's log has no truth (it is not on the bus): its legend says so.
+  const bool has_truth = std::any_of(scene.trace.steps.begin(), scene.trace.steps.end(),
+                                     [](const EpisodeTraceStep& step) { return !step.truth.empty(); });
+  const std::string tracks = has_truth ? ": true / believed (dashed)" : ": believed (dashed)";
   const double legend_end =
       canvas.legend({{"flown track", kTrack, Swatch::line},
                      {"camera footprint (every 5 s)", kFootprint, Swatch::fill},
-                     {"danger: true / believed (dashed)", kDanger, Swatch::line},
-                     {"target: true / believed (dashed)", kTarget, Swatch::line},
+                     {"danger" + tracks, kDanger, Swatch::line},
+                     {"target" + tracks, kTarget, Swatch::line},
                      {"finish area", kFinishArea, Swatch::fill},
                      {"building (no fly, no sight)", kBuilding, Swatch::fill},
                      {"no-fly zone (seen into)", kNoFlyZone, Swatch::outline},

@@ -149,12 +149,12 @@ ProblemScene problem_scene(const Scenario& scenario, std::uint64_t seed, double 
   scene.belief = estimator.snapshot();
   scene.time_s = sim.time_s();
   const PlannerParameters parameters;
-  const PlanningContext context(mission, parameters);
+  scene.context = std::make_shared<const PlanningContext>(mission, parameters);
   MissionProgress progress;
   progress.classified.assign(mission.agents.size(), false);
   Rng planner = Rng(seed).split(2);
-  scene.plan = replan(context, parameters, *scene.belief, sim.vehicle_position(), scene.time_s,
-                      progress, Deadline::never(), planner);
+  scene.plan = replan(*scene.context, parameters, *scene.belief, sim.vehicle_position(),
+                      scene.time_s, progress, Deadline::never(), planner);
   return scene;
 }
 
@@ -162,9 +162,7 @@ void problem_picture(Canvas& canvas, const ProblemScene& scene) {
   const Mission& mission = scene.scenario.mission;
   canvas.set_world(mission.bounds);
   draw_world(canvas, mission);
-  const PlannerParameters parameters;
-  const PlanningContext context(mission, parameters);
-  draw_field(canvas, scene, context);
+  draw_field(canvas, scene, *scene.context);
   draw_obstacles(canvas, mission);
   draw_particles(canvas, scene);
   draw_problem(canvas, scene);

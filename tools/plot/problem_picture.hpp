@@ -7,6 +7,7 @@
 
 #include "aloft/belief/estimator.hpp"
 #include "aloft/planning/plan.hpp"
+#include "aloft/planning/planning_context.hpp"
 #include "aloft/world/scenario.hpp"
 
 #include <cstdint>
@@ -16,6 +17,9 @@ namespace aloft::plot {
 
 struct ProblemScene {
   Scenario scenario;
+  // The replan's context (Table 1's parameters), kept for the picture's utility field: building
+  // it again would repeat the roadmap's construction.
+  std::shared_ptr<const PlanningContext> context;
   std::shared_ptr<const BeliefSnapshot> belief;
   Plan plan;
   double time_s = 0.0;
