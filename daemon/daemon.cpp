@@ -84,8 +84,6 @@ constexpr double kStatusPeriod_s = 1.0;
 constexpr double kBeliefPeriod_s = 0.5;
 constexpr double kHealthWindow_s = 1.0;
 constexpr double kEstimatorPriority = 10;  // SCHED_FIFO, where the system allows it
-// A sensor frame this much older than the last is a restarted clock, not a late frame.
-constexpr double kClockRestart_s = 1.0;
 
 class Runtime {
  public:
@@ -227,7 +225,7 @@ class Runtime {
       bool ticked = false;
       for (const SensorFrame& frame : inputs_.take_frames()) {
         double dt = frame.time_s - last_frame_s;
-        if (dt < -kClockRestart_s) {
+        if (dt < -kVehicleRestart_s) {
           // The vehicle's clock went back: a restarted sim or vehicle. Carry on from its time.
           log_->warn("estimator: sensor time went back from {:.2f} s to {:.2f} s; resyncing",
                      last_frame_s, frame.time_s);
@@ -314,7 +312,7 @@ class Runtime {
     std::uint64_t hovered_for_cycle = 0;
     double last_tick_s = -std::numeric_limits<double>::infinity(), next_status_s = 0.0;
     double last_heading_rad = 0.0;
-    std::int64_t invalid_reported = 0;
+    std::int64_t invalid_reported = 0, restarts_reported = 0;
     fixed_rate(config_.daemon.executor_rate_hz, executor_beat_, executor_health_,
                [&](double now) {
       const auto mission = inputs_.mission();
@@ -355,7 +353,7 @@ class Runtime {
       // At 1 Hz, and at once when the failsafe changes: monitors hear of it within a tick.
       if (now >= next_status_s || report.changed) {
         if (now >= next_status_s) next_status_s = now + kStatusPeriod_s;
-        publish_status(report, now, invalid_reported);
+        publish_status(report, now, invalid_reported, restarts_reported);
       }
     });
   }
@@ -392,7 +390,8 @@ class Runtime {
     }
   }
 
-  void publish_status(const FailsafeReport& failsafe, double now, std::int64_t& invalid_reported) {
+  void publish_status(const FailsafeReport& failsafe, double now, std::int64_t& invalid_reported,
+                      std::int64_t& restarts_reported) {
     const double elapsed_s = std::max(1e-3, now - last_status_s_);
     last_status_s_ = now;
     StatusReport report;
@@ -426,6 +425,11 @@ class Runtime {
       log_->warn("{} invalid message(s) dropped in the last {:.1f} s; the last: {}",
                  counters.invalid - invalid_reported, elapsed_s, counters.last_invalid);
       invalid_reported = counters.invalid;
+    }
+    if (counters.vehicle_restarts > restarts_reported) {
+      log_->warn("the vehicle restarted ({}): its mission begins again as a new run, belief, "
+                 "plan and progress afresh", counters.last_restart);
+      restarts_reported = counters.vehicle_restarts;
     }
   }
 

@@ -7,6 +7,7 @@
 #include "aloft/world/scenario_loader.hpp"
 #include "bridge/mission_message.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 #include <utility>
 
@@ -98,6 +99,22 @@ void DaemonInputs::file_vehicle(const LoadedMission& mission, const void* data, 
   if (!decode(message, data, size)) return invalid(channels_.vehicle_state, "does not decode");
   bridge::Decoded<bridge::VehicleState> decoded = bridge::from_message(message, mission.mission);
   if (!decoded.value) return invalid(channels_.vehicle_state, decoded.error);
+  const std::shared_ptr<const TimedVehicleState> last = vehicle_.get();
+  if (last && decoded.value->time_s < last->state.time_s - kVehicleRestart_s) {
+    {
+      const std::lock_guard lock(mutex_);
+      ++counters_.vehicle_restarts;
+      char text[96];
+      std::snprintf(text, sizeof text, "vehicle time went back from %.2f s to %.2f s",
+                    last->state.time_s, decoded.value->time_s);
+      counters_.last_restart = text;
+    }
+    install(mission.mission, now_s);  // a copy: `mission` is the generation being replaced
+  } else if (last && decoded.value->time_s < last->state.time_s) {
+    const std::lock_guard lock(mutex_);
+    ++counters_.late_vehicle_states;  // overtaken on the way: the newer state stands
+    return;
+  }
   if (decoded.value->mode == bridge::VehicleMode::finished) {
     const std::lock_guard lock(mutex_);
     finished_ = true;

@@ -183,6 +183,11 @@ TEST(Hil, SimKilledMidFlightTheDaemonReportsWithinASecondAndResumesWithANewSim) 
       },
       10.0))
       << daemon->stderr_text();
+  // The new sim's clock began again: a new run of the mission, and the log says so.
+  EXPECT_TRUE(BusProbe::wait_for(
+      [&] { return daemon->stderr_text().find("the vehicle restarted") != std::string::npos; },
+      3.0))
+      << daemon->stderr_text();
 }
 
 TEST(Hil, DaemonKilledTheVehicleHoversWithinHalfASecondOfSimTime) {

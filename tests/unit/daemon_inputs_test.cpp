@@ -147,6 +147,47 @@ TEST(DaemonInputs, GarbageOnEveryChannelIsCountedAndChangesNothing) {
   EXPECT_EQ(bus.inputs.counters().invalid, sent);
 }
 
+vehicle_state_t vehicle_at_time(double time_s) {
+  bridge::VehicleState state;
+  state.time_s = time_s;
+  state.position = {10, 10};
+  return bridge::to_message(state, 1);
+}
+
+TEST(DaemonInputs, AVehicleWhoseClockGoesBackBeginsTheMissionAgain) {
+  Bus bus;
+  const Mission mission = default_mission();
+  bus.send(bus.channels.mission, bridge::to_message(mission, 1), 0.0);
+  bus.send(bus.channels.vehicle_state, vehicle_at_time(50.0), 0.1);
+  int target = -1;
+  for (std::size_t i = 0; i < mission.agents.size(); ++i)
+    if (mission.agents[i].kind == AgentKind::target) target = static_cast<int>(i);
+  ASSERT_GE(target, 0);
+  bus.send(bus.channels.classification,
+           bridge::to_message(ClassificationEvent{49.0, target}, mission, 1), 0.2);
+  ASSERT_TRUE(bus.inputs.progress().classified[target]);
+  // Late by less than kVehicleRestart_s: a reordered message, dropped; the newer state stands.
+  bus.send(bus.channels.vehicle_state, vehicle_at_time(49.5), 0.3);
+  EXPECT_EQ(bus.inputs.mission()->generation, 1u);
+  EXPECT_EQ(bus.inputs.counters().vehicle_restarts, 0);
+  EXPECT_EQ(bus.inputs.counters().late_vehicle_states, 1);
+  EXPECT_EQ(bus.inputs.vehicle()->state.time_s, 50.0);
+  // Back by 48 s: a new run of the same mission, progress afresh, the new state kept.
+  bus.send(bus.channels.vehicle_state, vehicle_at_time(2.0), 0.4);
+  EXPECT_EQ(bus.inputs.mission()->generation, 2u);
+  EXPECT_EQ(bus.inputs.mission()->mission.name, mission.name);
+  EXPECT_EQ(bus.inputs.mission()->loaded_s, 0.4);
+  EXPECT_FALSE(bus.inputs.progress().classified[target]);
+  ASSERT_NE(bus.inputs.vehicle(), nullptr);
+  EXPECT_EQ(bus.inputs.vehicle()->state.time_s, 2.0);
+  EXPECT_EQ(bus.inputs.counters().vehicle_restarts, 1);
+  EXPECT_NE(bus.inputs.counters().last_restart.find("from 50.00 s to 2.00 s"),
+            std::string::npos);
+  // The 1 Hz mission repeat of the new run is the same mission: no third generation.
+  bus.send(bus.channels.mission, bridge::to_message(mission, 2), 0.5);
+  EXPECT_EQ(bus.inputs.mission()->generation, 2u);
+}
+
 TEST(DaemonInputs, AFixedMissionIgnoresTheBusAndAnInvalidOneIsRefused) {
   Bus bus;
   Mission mission = default_mission();
