@@ -18,15 +18,11 @@ namespace aloft::bridge {
 namespace {
 
 using test::bytes_of;
+using test::first_target;
 using test::over_the_wire;
 
 Mission default_mission() { return test::shipped_scenario("default").mission; }
 
-int first_target(const Mission& mission) {
-  for (std::size_t i = 0; i < mission.agents.size(); ++i)
-    if (mission.agents[i].kind == AgentKind::target) return static_cast<int>(i);
-  return -1;
-}
 
 TEST(BridgeCommandMessage, EveryActionSurvivesTheWire) {
   const Mission mission = default_mission();

@@ -86,9 +86,7 @@ TEST(DaemonInputs, FilesVehicleStatesFramesAndProgress) {
   EXPECT_DOUBLE_EQ(frames.front().time_s, 0.2);
   EXPECT_EQ(bus.inputs.counters().frame_drops, 2);
 
-  int target = -1;
-  for (std::size_t i = 0; i < mission.agents.size(); ++i)
-    if (mission.agents[i].kind == AgentKind::target) target = static_cast<int>(i);
+  const int target = test::first_target(mission);
   ASSERT_GE(target, 0);
   bus.send(bus.channels.classification,
            bridge::to_message(ClassificationEvent{5.0, target}, mission, 1), 0.4);
@@ -159,9 +157,7 @@ TEST(DaemonInputs, AVehicleWhoseClockGoesBackBeginsTheMissionAgain) {
   const Mission mission = default_mission();
   bus.send(bus.channels.mission, bridge::to_message(mission, 1), 0.0);
   bus.send(bus.channels.vehicle_state, vehicle_at_time(50.0), 0.1);
-  int target = -1;
-  for (std::size_t i = 0; i < mission.agents.size(); ++i)
-    if (mission.agents[i].kind == AgentKind::target) target = static_cast<int>(i);
+  const int target = test::first_target(mission);
   ASSERT_GE(target, 0);
   bus.send(bus.channels.classification,
            bridge::to_message(ClassificationEvent{49.0, target}, mission, 1), 0.2);
