@@ -17,6 +17,7 @@ foreach(test_name IN ITEMS
     SimKilledMidFlightTheDaemonReportsWithinASecondAndResumesWithANewSim
     DaemonKilledTheVehicleHoversWithinHalfASecondOfSimTime
     GarbageOnEveryInputChannelIsCountedAndTheDaemonKeepsFlying
+    GarbageCommandsAreRefusedAndCountedByTheSim
     EstimatorJitterWhileThePlannerIsBusyIsReportedAndWithinTwoMilliseconds)
   add_test(NAME hil_${test_name} COMMAND hil_test --gtest_filter=Hil.${test_name})
   set_tests_properties(hil_${test_name} PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 400)

@@ -5,6 +5,7 @@
 #include "hil_support.hpp"
 
 #include "aloft/classification_t.hpp"
+#include "aloft/command_t.hpp"
 #include "aloft/detections_t.hpp"
 #include "aloft/mission_t.hpp"
 
@@ -12,10 +13,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iostream>
-#include <memory>
 #include <csignal>
 #include <fstream>
+#include <iostream>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <regex>
@@ -283,6 +284,40 @@ TEST(Hil, GarbageOnEveryInputChannelIsCountedAndTheDaemonKeepsFlying) {
   ASSERT_EQ(sim->wait(120.0), 0) << sim->stderr_text();
   EXPECT_TRUE(final_value(sim->stdout_text()));
   EXPECT_NE(daemon->stderr_text().find("invalid message(s) dropped"), std::string::npos);
+}
+
+TEST(Hil, GarbageCommandsAreRefusedAndCountedByTheSim) {
+  // No daemon: every command on the bus is one of ours. 300 of them, a third random bytes, a
+  // third truncated, a third well-formed with a non-finite waypoint; the sim refuses each, keeps
+  // flying, and counts all 300 in its summary's refused_commands.
+  const int port = 7736;
+  BusProbe probe(url_of(port));
+  auto sim = start_sim(port, 5.0, scenario("default"), "badcommands");
+  ASSERT_TRUE(BusProbe::wait_for([&] { return !probe.vehicles().empty(); }, 10.0))
+      << sim->stderr_text();
+  std::mt19937 engine(11);
+  command_t nan_waypoint{};
+  nan_waypoint.sequence = 1;
+  nan_waypoint.action = command_t::ACTION_FLY;
+  nan_waypoint.num_waypoints = 1;
+  nan_waypoint.waypoints.resize(1);
+  nan_waypoint.waypoints[0].x_m = std::nan("");
+  const std::vector<std::uint8_t> well_formed = bytes_of(nan_waypoint);
+  for (int k = 0; k < 300; ++k) {
+    std::vector<std::uint8_t> bytes;
+    if (k % 3 == 0) bytes = random_bytes(engine);
+    else if (k % 3 == 1) bytes.assign(well_formed.begin(), well_formed.begin() + well_formed.size() / 2);
+    else bytes = well_formed;
+    probe.publish_raw("ALOFT_COMMAND", bytes);
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // delivered and handled
+  sim->send(SIGINT);
+  ASSERT_EQ(sim->wait(10.0), 0) << sim->stderr_text();
+  EXPECT_NE(sim->stdout_text().find("\"refused_commands\": 300,"), std::string::npos)
+      << sim->stdout_text();
+  EXPECT_NE(sim->stderr_text().find("invalid command(s), last:"), std::string::npos)
+      << sim->stderr_text();
 }
 
 TEST(Hil, EstimatorJitterWhileThePlannerIsBusyIsReportedAndWithinTwoMilliseconds) {

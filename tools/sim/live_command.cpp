@@ -118,9 +118,11 @@ int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
     bus.publish(channels.mission, &message);
   };
   const auto publish_score = [&] {
+    // Refused: commands the bus delivered but that did not decode or check, and those the
+    // simulator would not carry out.
     bridge::ScoreReport report{sim->time_s(), sim->score(), sim->classified_count(),
                                sim->episode_end() == EpisodeEnd::finished,
-                               sim->refused_commands()};
+                               sim->refused_commands() + commands.invalid()};
     const score_t message = bridge::to_message(report, utime_now());
     bus.publish(channels.score, &message);
   };
@@ -198,7 +200,7 @@ int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
   EpisodeSummary summary;
   summary.score = sim->score();
   summary.sim_time_s = sim->time_s();
-  summary.refused_commands = sim->refused_commands();
+  summary.refused_commands = sim->refused_commands() + commands.invalid();
   summary.classified = sim->classified_count();
   summary.finished = sim->episode_end() == EpisodeEnd::finished;
   err << "aloft-sim: " << (sim->ended() ? "episode over" : "stopped") << " at " << sim->time_s()
