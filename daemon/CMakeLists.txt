@@ -20,4 +20,22 @@ if(ALOFT_BUILD_TOOLS)
                                        PkgConfig::SYSTEMD Threads::Threads)
   set_target_properties(aloftd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/daemon)
   install(TARGETS aloftd RUNTIME DESTINATION bin)
+
+  # Bad input on the command line: a clear message and exit 2 (which systemd does not restart).
+  add_test(NAME aloftd_help COMMAND aloftd --help)
+  function(aloftd_refuses name stderr_regex)
+    string(REPLACE ";" "\\;" args "${ARGN}")
+    add_test(NAME aloftd_refuses_${name}
+      COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloftd> "-DARGS=${ARGN}" -DEXPECTED_EXIT=2
+              "-DEXPECTED_STDERR=${stderr_regex}" -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
+  endfunction()
+  aloftd_refuses(unknown_option "The following argument was not expected: --frob" --frob)
+  aloftd_refuses(bad_time_scale "--time-scale: Value 0 not in range" --time-scale 0)
+  aloftd_refuses(missing_config "none.yaml: cannot open: no such file" --config ${CMAKE_CURRENT_BINARY_DIR}/none.yaml)
+  aloftd_refuses(unknown_key "--set bogus=1: unknown key 'bogus'" --set bogus=1)
+  aloftd_refuses(bad_mission "bad_misspelt_key.yaml:9: agents\\[0\\].cost_radus: unknown key"
+                 --mission ${PROJECT_SOURCE_DIR}/tests/data/scenarios/bad_misspelt_key.yaml)
+  set_tests_properties(aloftd_help aloftd_refuses_unknown_option aloftd_refuses_bad_time_scale
+                       aloftd_refuses_missing_config aloftd_refuses_unknown_key
+                       aloftd_refuses_bad_mission PROPERTIES LABELS tool)
 endif()

@@ -71,12 +71,17 @@ int main(int argc, char** argv) {
       ->type_name("S")
       ->check(CLI::PositiveNumber);
   app.footer(
-      "Exit status: 0 after SIGINT/SIGTERM (or --max-runtime), 2 bad configuration or mission, "
+      "Exit status: 0 after SIGINT/SIGTERM (or --max-runtime), 2 bad usage, configuration or "
+      "mission, "
       "1 LCM could not start.\n"
       "Examples: aloftd --config /etc/aloft/aloftd.yaml\n"
       "          aloftd --mission config/scenarios/harbour.yaml --time-scale 10 \\\n"
       "                 --lcm-url 'udpm://239.255.76.67:7701?ttl=0'");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error) == 0 ? 0 : 2;  // --help is 0; a usage error is bad input
+  }
 
   auto log = spdlog::stderr_color_mt("aloftd");
   log->set_level(spdlog::level::from_str(log_level));

@@ -66,14 +66,17 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->needs(scenario);
   app.footer(
-      "Exit status: 0 success, 2 an invalid scenario, 1 LCM could not start, other non-zero bad "
-      "usage.\n"
+      "Exit status: 0 success, 2 bad usage or an invalid scenario, 1 LCM could not start.\n"
       "Examples: aloft-sim --check config/scenarios/*.yaml\n"
       "          aloft-sim --scripted-demo config/scenarios/default.yaml\n"
       "          aloft-sim --scenario config/scenarios/harbour.yaml --rate 10 \\\n"
       "                    --lcm-url 'udpm://239.255.76.67:7701?ttl=0'");
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error) == 0 ? 0 : 2;  // --help is 0; a usage error is bad input
+  }
   if (check_files.empty() && demo_file.empty() && live.scenario.empty()) {
     std::cerr << "aloft-sim: give one of --check, --scripted-demo or --scenario (see --help)\n";
     return 2;
