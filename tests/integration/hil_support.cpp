@@ -1,11 +1,15 @@
 #include "hil_support.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <fcntl.h>
 #include <fstream>
+#include <pthread.h>
+#include <sched.h>
 #include <sstream>
 #include <stdexcept>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 namespace aloft::hil {
@@ -133,6 +137,46 @@ bool BusProbe::wait_for(const std::function<bool()>& condition, double timeout_s
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return condition();
+}
+
+StallWatch::StallWatch() {
+  const unsigned cpus = std::max(1u, std::thread::hardware_concurrency());
+  for (unsigned cpu = 0; cpu < cpus; ++cpu) threads_.emplace_back([this, cpu] { watch(cpu); });
+}
+
+StallWatch::~StallWatch() {
+  stop_.store(true);
+  for (std::thread& thread : threads_) thread.join();
+}
+
+double StallWatch::max_late_ms() const { return max_late_ms_.load(); }
+
+void StallWatch::watch(unsigned cpu) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  pthread_setaffinity_np(pthread_self(), sizeof set, &set);  // best effort, as the priority
+  sched_param priority{};
+  priority.sched_priority = 30;
+  pthread_setschedparam(pthread_self(), SCHED_FIFO, &priority);
+  constexpr long kPeriod_ns = 10'000'000;  // 100 Hz
+  timespec at{};
+  clock_gettime(CLOCK_MONOTONIC, &at);
+  while (!stop_.load()) {
+    at.tv_nsec += kPeriod_ns;
+    if (at.tv_nsec >= 1'000'000'000L) {
+      at.tv_nsec -= 1'000'000'000L;
+      ++at.tv_sec;
+    }
+    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &at, nullptr);
+    timespec now{};
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    const double late_ms = static_cast<double>(now.tv_sec - at.tv_sec) * 1e3 +
+                           static_cast<double>(now.tv_nsec - at.tv_nsec) * 1e-6;
+    double seen = max_late_ms_.load();
+    while (late_ms > seen && !max_late_ms_.compare_exchange_weak(seen, late_ms)) {
+    }
+  }
 }
 
 }  // namespace aloft::hil

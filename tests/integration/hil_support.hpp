@@ -1,5 +1,6 @@
-// Helpers of the hardware-in-the-loop tests: real child processes (aloftd, aloft-sim, aloft-bench)
-// and a probe on their LCM bus that records what they publish and can publish anything itself.
+// Helpers of the hardware-in-the-loop tests: real child processes (aloftd, aloft-sim, aloft-bench),
+// a probe on their LCM bus that records what they publish and can publish anything itself, and a
+// watch on the machine's own scheduling stalls.
 #pragma once
 
 #include "aloft/command_t.hpp"
@@ -83,5 +84,28 @@ class BusProbe {
 };
 
 double wall_now_s();
+
+// The machine's own wake-up latency, as cyclictest measures it: one thread pinned to each CPU,
+// SCHED_FIFO 30 where allowed (above aloftd's estimator, 10), waking at 100 Hz on an absolute
+// schedule and doing nothing else. Its worst lateness is what the machine imposes on any thread
+// (a virtual machine's host can stall a vCPU for tens of milliseconds), so a timing bound on
+// aloftd is only meaningful in a window where this stays within it.
+class StallWatch {
+ public:
+  StallWatch();
+  ~StallWatch();  // stops and joins
+  StallWatch(const StallWatch&) = delete;
+  StallWatch& operator=(const StallWatch&) = delete;
+
+  // The worst lateness (ms) of any wake so far, over all CPUs.
+  double max_late_ms() const;
+
+ private:
+  void watch(unsigned cpu);
+
+  std::atomic<bool> stop_{false};
+  std::atomic<double> max_late_ms_{0.0};
+  std::vector<std::thread> threads_;
+};
 
 }  // namespace aloft::hil

@@ -18,6 +18,7 @@
 #include <iostream>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <regex>
 #include <sstream>
@@ -320,31 +321,65 @@ TEST(Hil, GarbageCommandsAreRefusedAndCountedByTheSim) {
       << sim->stderr_text();
 }
 
-TEST(Hil, EstimatorJitterWhileThePlannerIsBusyIsReportedAndWithinTwoMilliseconds) {
+struct JitterReading {
+  double p99_ms = -1.0, max_ms = -1.0, uptime_s = 0.0;
+  double machine_late_ms = 0.0;  // the StallWatch's worst over the same run
+};
+
+// One 15 s run of aloftd and aloft-sim at real time on harbour (whose replans are the dearest),
+// the estimator's jitter read from ALOFT_STATUS; 15 s at 10 Hz is 150 wakes, so the p99 (over the
+// last 1000) is their second worst.
+std::optional<JitterReading> read_jitter(int attempt) {
   const int port = 7735;
   BusProbe probe(url_of(port));
-  // Real time (scale 1), so the jitter is in wall milliseconds; harbour's replans are the dearest.
-  // 15 s at 10 Hz: 150 wakes, so the status's p99 (over the last 1000) is more than their maximum.
-  auto daemon = start_daemon(port, 1.0, 4, "jitter");
-  auto sim = start_sim(port, 1.0, scenario("harbour"), "jitter");
-  ASSERT_TRUE(BusProbe::wait_for(
+  const StallWatch machine;
+  const std::string tag = "jitter" + std::to_string(attempt);
+  auto daemon = start_daemon(port, 1.0, 4, tag);
+  auto sim = start_sim(port, 1.0, scenario("harbour"), tag);
+  const bool got = BusProbe::wait_for(
       [&] {
         const auto s = last_status(probe);
         return s && s->status.uptime_s > 15.0 && s->status.planner_depth_reached > 0;
       },
-      40.0));
+      40.0);
+  if (!got) return std::nullopt;
+  JitterReading reading;
   const auto s = last_status(probe);
-  double p99 = -1.0, max = -1.0;
+  reading.uptime_s = s->status.uptime_s;
+  reading.machine_late_ms = machine.max_late_ms();
   for (const thread_status_t& t : s->status.threads) {
     if (t.name != "estimator") continue;
-    p99 = t.jitter_p99_ms;
-    max = t.jitter_max_ms;
+    reading.p99_ms = t.jitter_p99_ms;
+    reading.max_ms = t.jitter_max_ms;
   }
-  RecordProperty("estimator_jitter_p99_ms", std::to_string(p99));
-  std::cout << "estimator jitter over " << s->status.uptime_s << " s: p99 " << p99 << " ms, max "
-            << max << " ms\n";
-  ASSERT_GE(p99, 0.0);
-  EXPECT_LE(p99, 2.0);
+  return reading;
+}
+
+TEST(Hil, EstimatorJitterWhileThePlannerIsBusyIsReportedAndWithinTwoMilliseconds) {
+  // The bound holds the daemon to what the machine can give: a run in which the machine itself
+  // woke a do-nothing top-priority thread more than 2 ms late (a VM host's stall) says nothing
+  // about aloftd and is run again, up to four times. The test fails on a run over 2 ms in which
+  // the machine stayed within 2 ms, and is skipped, saying so, if the machine stalled in all four.
+  constexpr double kBound_ms = 2.0;
+  std::string stalled;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    const std::optional<JitterReading> r = read_jitter(attempt);
+    ASSERT_TRUE(r) << "no status with 15 s of uptime and a plan";
+    ASSERT_GE(r->p99_ms, 0.0) << "no estimator in the status";
+    std::cout << "estimator jitter over " << r->uptime_s << " s: p99 " << r->p99_ms << " ms, max "
+              << r->max_ms << " ms; the machine's worst wake " << r->machine_late_ms << " ms late\n";
+    if (r->p99_ms <= kBound_ms) {
+      RecordProperty("estimator_jitter_p99_ms", std::to_string(r->p99_ms));
+      return;
+    }
+    if (r->machine_late_ms <= kBound_ms) {
+      FAIL() << "estimator jitter p99 " << r->p99_ms << " ms while the machine stayed within "
+             << r->machine_late_ms << " ms";
+    }
+    stalled += " " + std::to_string(r->machine_late_ms);
+  }
+  GTEST_SKIP() << "the machine itself stalled by more than " << kBound_ms
+               << " ms in every run (ms:" << stalled << "): the bound could not be checked";
 }
 
 }  // namespace
