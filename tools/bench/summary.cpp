@@ -101,6 +101,10 @@ std::optional<std::vector<ConfigSummary>> summarise(CsvTable& table, std::string
               " is not a number ('" + get(bad) + "')";
       return std::nullopt;
     }
+    if (!std::isfinite(*v)) {  // an episode's value is always finite: this file was edited
+      error = "episode " + get(episode) + ": value is not finite ('" + get(value) + "')";
+      return std::nullopt;
+    }
     Accumulator& group = groups[*id];
     if (group.values.empty()) {
       group.label = get(config);

@@ -57,6 +57,10 @@ TEST(BenchSummary, DuplicateEpisodesAndBadCellsAreRefused) {
   EXPECT_FALSE(summarise(bad, error));
   EXPECT_NE(error.find("value"), std::string::npos) << error;
 
+  CsvTable not_finite = table_of({{"0", "0", "a", "nan", "1", "1", "1"}});
+  EXPECT_FALSE(summarise(not_finite, error));
+  EXPECT_EQ(error, "episode 0: value is not finite ('nan')");
+
   CsvTable missing;
   missing.header = {kColEpisode};
   EXPECT_FALSE(summarise(missing, error));

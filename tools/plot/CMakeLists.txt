@@ -41,6 +41,8 @@ aloft_plot_cli(episode_png 0 "wrote .*cli-episode.png"
                episode random:4 --seed 4 --width 1200 --height 800 -o ${PLOT_OUT}/cli-episode.png)
 aloft_plot_cli(bad_format 2 "x.gif: the picture's format comes from its extension"
                world ${SCENARIOS}/default.yaml -o x.gif)
+aloft_plot_cli(problem_after_the_end 2 "--at 400: a replan's time is from 0 to before the mission's end \\(300 s\\)"
+               problem ${SCENARIOS}/default.yaml --at 400 -o ${PLOT_OUT}/late.svg)
 aloft_plot_cli(missing_scenario 2 "nonexistent.yaml: cannot open" world /nonexistent.yaml)
 aloft_plot_cli(missing_log 2 "none.lcmlog: cannot open as an LCM log" episode --log ${PLOT_OUT}/none.lcmlog)
 aloft_plot_cli(missing_csv 2 "none.csv" sweep ${PLOT_OUT}/none.csv)

@@ -4,6 +4,7 @@
 #include <cairo-svg.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -69,6 +70,9 @@ Canvas::Canvas(const std::string& file, int width, int height)
 Canvas::~Canvas() {
   if (cr_ != nullptr) cairo_destroy(cr_);
   if (surface_ != nullptr) cairo_surface_destroy(surface_);
+  // SVG and PDF surfaces write their file as they go: a picture never finished (its drawing
+  // threw) leaves no half-written file behind. A PNG is written only by finish().
+  if (!finished_ && format_ != Format::png) std::remove(file_.c_str());
 }
 
 void Canvas::set_world(const Box& world) {
@@ -211,8 +215,10 @@ void Canvas::finish() {
   const cairo_status_t status = cairo_surface_status(surface_);
   cairo_surface_destroy(surface_);
   surface_ = nullptr;
-  if (status != CAIRO_STATUS_SUCCESS)
+  if (status != CAIRO_STATUS_SUCCESS) {
+    std::remove(file_.c_str());  // what was written of it is not a picture
     throw std::runtime_error(file_ + ": cannot write: " + cairo_status_to_string(status));
+  }
 }
 
 }  // namespace aloft::plot

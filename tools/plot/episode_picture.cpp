@@ -9,13 +9,17 @@
 #include "aloft/score_t.hpp"
 #include "aloft/vehicle_state_t.hpp"
 #include "bridge/mission_message.hpp"
+#include "bridge/sim_messages.hpp"
+#include "bridge/world_checks.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdio>
 #include <iterator>
+#include <map>
 #include <numbers>
 #include <stdexcept>
 
@@ -137,67 +141,146 @@ bool decode(Message& message, const lcm::LogEvent& event) {
   return message.decode(event.data, 0, event.datalen) == event.datalen;
 }
 
+// What a log's reading skipped, per channel: "ALOFT_SCORE: 2 skipped, the last: value: not finite".
+class SkipCounts {
+ public:
+  void add(const std::string& channel, const std::string& why) {
+    Count& count = counts_[channel];
+    ++count.n;
+    count.last = why;
+  }
+  void report(std::vector<std::string>& notes) const {
+    for (const auto& [channel, count] : counts_) {
+      notes.push_back(channel + ": " + std::to_string(count.n) +
+                      " event(s) skipped, the last: " + count.last);
+    }
+  }
+
+ private:
+  struct Count {
+    long n = 0;
+    std::string last;
+  };
+  std::map<std::string, Count> counts_;
+};
+
 }  // namespace
 
 EpisodeScene episode_scene_from_log(const std::string& log_file) {
   lcm::LogFile log(log_file, "r");
   if (!log.good()) throw std::invalid_argument(log_file + ": cannot open as an LCM log");
+  FILE* file = log.getFilePtr();
   EpisodeScene scene;
   bool have_mission = false;
   EpisodeTraceStep current;
   bool have_vehicle = false;
   const ChannelNames channels;
+  SkipCounts skipped;
+  const auto undecodable = [&](const lcm::LogEvent& event) {
+    skipped.add(event.channel, "does not decode as its type");
+  };
+  long events = 0, before_mission = 0;
+  off_t event_start = ftello(file);
   for (const lcm::LogEvent* event = log.readNextEvent(); event != nullptr;
-       event = log.readNextEvent()) {
+       event_start = ftello(file), event = log.readNextEvent()) {
+    ++events;
+    const Mission& mission = scene.scenario.mission;
     if (event->channel == channels.mission && !have_mission) {
       mission_t message{};
-      if (!decode(message, *event)) continue;
+      if (!decode(message, *event)) {
+        undecodable(*event);
+        continue;
+      }
       bridge::MissionDecodeResult decoded = bridge::from_message(message);
-      if (!decoded.mission) continue;
+      if (!decoded.mission) {
+        skipped.add(event->channel, decoded.errors.empty() ? "invalid" : decoded.errors.front());
+        continue;
+      }
       scene.scenario.mission = std::move(*decoded.mission);
       current.belief_mean.assign(scene.scenario.mission.agents.size(), Vec2(NAN, NAN));
       have_mission = true;
     } else if (!have_mission) {
-      continue;
+      ++before_mission;  // nothing before the mission can be checked; a daemon drops it too
     } else if (event->channel == channels.vehicle_state) {
       vehicle_state_t message{};
-      if (!decode(message, *event)) continue;
-      current.time_s = message.sim_time_s;
-      current.vehicle = Vec2(message.x_m, message.y_m);
+      if (!decode(message, *event)) {
+        undecodable(*event);
+        continue;
+      }
+      const bridge::Decoded<bridge::VehicleState> state = bridge::from_message(message, mission);
+      if (!state.value) {
+        skipped.add(event->channel, state.error);
+        continue;
+      }
+      current.time_s = state.value->time_s;
+      current.vehicle = state.value->position;
       have_vehicle = true;
       auto& steps = scene.trace.steps;
       if (steps.empty() || current.time_s >= steps.back().time_s + scene.trace.every_s - 1e-9)
         steps.push_back(current);
     } else if (event->channel == channels.detections) {
       detections_t message{};
-      if (!decode(message, *event)) continue;
-      current.camera = Camera(Vec2(message.camera_x_m, message.camera_y_m),
-                              message.camera_heading_rad, message.camera_fov_rad,
-                              message.camera_range_m);
+      if (!decode(message, *event)) {
+        undecodable(*event);
+        continue;
+      }
+      const bridge::Decoded<SensorFrame> frame = bridge::from_message(message, mission);
+      if (!frame.value) {
+        skipped.add(event->channel, frame.error);
+        continue;
+      }
+      current.camera = frame.value->camera;
     } else if (event->channel == channels.belief) {
       belief_t message{};
-      if (!decode(message, *event)) continue;
-      const Mission& mission = scene.scenario.mission;
+      if (!decode(message, *event)) {
+        undecodable(*event);
+        continue;
+      }
       for (const agent_belief_t& agent : message.agents) {
+        const Vec2 mean(agent.mean_x_m, agent.mean_y_m);
+        if (!bridge::finite(mean) || !bridge::inside_world(mean, mission)) {
+          skipped.add(event->channel, agent.agent_id + ": mean outside the world or not finite");
+          continue;
+        }
         for (std::size_t i = 0; i < mission.agents.size(); ++i) {
-          if (mission.agents[i].id == agent.agent_id)
-            current.belief_mean[i] = Vec2(agent.mean_x_m, agent.mean_y_m);
+          if (mission.agents[i].id == agent.agent_id) current.belief_mean[i] = mean;
         }
       }
     } else if (event->channel == channels.score) {
       score_t message{};
-      if (!decode(message, *event)) continue;
-      current.score = {message.time_cost, message.danger_cost, message.classification_reward,
-                       message.finish_reward};
+      if (!decode(message, *event)) {
+        undecodable(*event);
+        continue;
+      }
+      const bridge::Decoded<bridge::ScoreReport> report = bridge::from_message(message);
+      if (!report.value) {
+        skipped.add(event->channel, report.error);
+        continue;
+      }
+      current.score = report.value->score;
       scene.result.score = current.score;
       scene.result.value = current.score.value();
-      scene.result.classified = message.classified_targets;
-      scene.result.finished = message.finished != 0;
-      scene.result.sim_time_s = message.sim_time_s;
+      scene.result.classified = report.value->classified_targets;
+      scene.result.finished = report.value->finished;
+      scene.result.sim_time_s = report.value->time_s;
     }
   }
-  if (!have_mission) throw std::invalid_argument(log_file + ": no ALOFT_MISSION in the log");
-  if (!have_vehicle) throw std::invalid_argument(log_file + ": no ALOFT_VEHICLE_STATE in the log");
+  if (before_mission > 0) {
+    scene.notes.push_back(std::to_string(before_mission) +
+                          " event(s) before the first valid ALOFT_MISSION, not drawn");
+  }
+  skipped.report(scene.notes);
+  // The reader stops at the first event it cannot frame; anything after it is not drawn.
+  fseeko(file, 0, SEEK_END);
+  const off_t size = ftello(file);
+  if (event_start >= 0 && event_start < size) {
+    scene.notes.push_back("the log cannot be read on from byte " + std::to_string(event_start) +
+                          " of " + std::to_string(size) +
+                          " (a truncated or corrupt event); drawn: the " + std::to_string(events) +
+                          " event(s) before it");
+  }
+  if (!have_mission) throw std::invalid_argument(log_file + ": no valid ALOFT_MISSION in the log (an lcm-logger file of aloft's bus has one a second)");
+  if (!have_vehicle) throw std::invalid_argument(log_file + ": no valid ALOFT_VEHICLE_STATE after its mission");
   scene.trace.steps.push_back(current);  // the last state, with the final score
   return scene;
 }

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace aloft::plot {
 
@@ -17,6 +18,8 @@ struct EpisodeScene {
   Scenario scenario;
   EpisodeResult result;
   EpisodeTrace trace;
+  // From a log: what its reading skipped or could not reach, one line each (empty otherwise).
+  std::vector<std::string> notes;
 };
 
 // Flies the episode with the default configuration (SD counted) and episode seed `seed`.
@@ -25,9 +28,11 @@ EpisodeScene episode_scene(const Scenario& scenario, std::uint64_t seed);
 // The episode of a daemon run, from an lcm-logger file of its bus: the mission (its first
 // ALOFT_MISSION), the vehicle's states, the camera of each ALOFT_DETECTIONS, the believed means of
 // ALOFT_BELIEF and the running ALOFT_SCORE, sampled every 0.5 s of sim time. The agents' truth is
-// not on the bus, so the picture has believed tracks only. Throws std::invalid_argument, naming
-// the file, for one that does not open or holds no mission or no vehicle state; undecodable
-// events are skipped.
+// not on the bus, so the picture has believed tracks only. Events are checked as aloftd checks
+// them (daemon/bridge); one that does not decode or check is skipped and counted in `notes`, as
+// is a tail the reader cannot frame (a log cut off mid-event, or corrupt). Throws
+// std::invalid_argument, naming the file, for one that does not open or holds no valid mission or
+// no valid vehicle state.
 EpisodeScene episode_scene_from_log(const std::string& log_file);
 
 void episode_picture(Canvas& canvas, const EpisodeScene& scene);

@@ -11,13 +11,13 @@
 #include "bridge/mission_message.hpp"
 #include "bridge/sim_messages.hpp"
 
-#include <lcm/lcm-cpp.hpp>
-#include <stdexcept>
-#include <vector>
-
 #include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
 
+#include <fstream>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace aloft::plot {
 namespace {
@@ -99,8 +99,39 @@ TEST(PlotEpisode, ADaemonRunIsReadBackFromItsLcmLog) {
     report.score = {0.4, 0.0, 50.0, 0.0};
     report.classified_targets = 1;
     write(log, "ALOFT_SCORE", bridge::to_message(report, 1));
+    // Bad events, each skipped and counted: a state outside the world, a score that does not
+    // decode.
+    bridge::VehicleState far;
+    far.time_s = 2.05;
+    far.position = {1e6, 10.0};
+    write(log, "ALOFT_VEHICLE_STATE", bridge::to_message(far, 1));
+    lcm::LogEvent garbage;
+    garbage.eventnum = 0;
+    garbage.timestamp = 0;
+    garbage.channel = "ALOFT_SCORE";
+    std::uint8_t bytes[5] = {1, 2, 3, 4, 5};
+    garbage.datalen = 5;
+    garbage.data = bytes;
+    ASSERT_EQ(log.writeEvent(&garbage), 0);
   }
-  const EpisodeScene scene = episode_scene_from_log(file);
+  const std::size_t whole = testing::read_all(file).size();
+  {
+    // A last event cut off mid-write, as when lcm-logger is killed: its sync word and half a
+    // header.
+    std::ofstream tail(file, std::ios::binary | std::ios::app);
+    const unsigned char cut[] = {0xED, 0xA1, 0xDA, 0x01, 0, 0, 0, 0, 0, 0};
+    tail.write(reinterpret_cast<const char*>(cut), sizeof cut);
+  }
+  EpisodeScene scene = episode_scene_from_log(file);
+  ASSERT_EQ(scene.notes.size(), 4u);
+  EXPECT_EQ(scene.notes[0], "1 event(s) before the first valid ALOFT_MISSION, not drawn");
+  scene.notes.erase(scene.notes.begin());
+  EXPECT_EQ(scene.notes[0], "ALOFT_SCORE: 1 event(s) skipped, the last: does not decode as its type");
+  EXPECT_EQ(scene.notes[1].rfind("ALOFT_VEHICLE_STATE: 1 event(s) skipped, the last: ", 0), 0u)
+      << scene.notes[1];
+  EXPECT_EQ(scene.notes[2], "the log cannot be read on from byte " + std::to_string(whole) +
+                                " of " + std::to_string(whole + 10) +
+                                " (a truncated or corrupt event); drawn: the 45 event(s) before it");
   EXPECT_EQ(scene.scenario.mission.name, loaded.scenario->mission.name);
   // Sampled every 0.5 s from the first state after the mission (0.05 s), and the last one.
   ASSERT_EQ(scene.trace.steps.size(), 5u);

@@ -77,9 +77,8 @@ int main(int argc, char** argv) {
   problem->add_option("SCENARIO", scenario, "Scenario file, or random:SEED")->required();
   problem->add_option("--seed", seed, "The estimator's and planner's seed (default 0)");
   problem->add_option("--at", at_s,
-                      "Sim time of the replan (s, default 0): the belief after hovering at the "
-                      "start until then")
-      ->check(CLI::NonNegativeNumber);
+                      "Sim time of the replan (s, default 0: the prior alone): the belief after hovering at the "
+                      "start until then; before the mission's end)");
   common(problem);
   CLI::App* episode = app.add_subcommand(
       "episode", "One lock-step episode (Table 1, SD counted): the flown track with camera "
@@ -142,7 +141,10 @@ int main(int argc, char** argv) {
 
   if (episode->parsed() && !log_file.empty()) {
     return draw_and_report(out, width, height, "", [&](aloft::plot::Canvas& canvas) {
-      aloft::plot::episode_picture(canvas, aloft::plot::episode_scene_from_log(log_file));
+      const aloft::plot::EpisodeScene scene = aloft::plot::episode_scene_from_log(log_file);
+      for (const std::string& note : scene.notes)
+        std::cerr << "aloft-plot: " << log_file << ": " << note << '\n';
+      aloft::plot::episode_picture(canvas, scene);
     });
   }
   if (scenario.empty()) {

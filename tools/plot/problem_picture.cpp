@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <stdexcept>
 
 namespace aloft::plot {
 namespace {
@@ -132,6 +133,13 @@ std::string action_words(const ProblemScene& scene) {
 }  // namespace
 
 ProblemScene problem_scene(const Scenario& scenario, std::uint64_t seed, double at_s) {
+  const double duration_s = scenario.mission.duration_s;
+  if (!(at_s >= 0.0 && at_s < duration_s)) {
+    char why[160];
+    std::snprintf(why, sizeof why, "--at %g: a replan's time is from 0 to before the mission's "
+                  "end (%g s)", at_s, duration_s);
+    throw std::invalid_argument(why);
+  }
   ProblemScene scene;
   scene.scenario = scenario;
   const Mission& mission = scenario.mission;

@@ -27,7 +27,8 @@ struct ProblemScene {
 
 // The scene at `at_s`: the estimator (seeded by `seed`) fed the simulator's sensor frames while
 // the vehicle hovers at its start until at_s (0: the prior alone), then one replan there with
-// Table 1's parameters and no deadline. Throws what the simulator or planner throw.
+// Table 1's parameters and no deadline. Throws std::invalid_argument for an at_s that is not in
+// [0, the mission's duration), and what the simulator or planner throw.
 ProblemScene problem_scene(const Scenario& scenario, std::uint64_t seed, double at_s);
 
 void problem_picture(Canvas& canvas, const ProblemScene& scene);

@@ -10,6 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
 #include <string>
 
 namespace aloft::plot {
@@ -50,6 +53,22 @@ TEST(PlotProblem, ASceneAtTwoSecondsIsDrawnWithItsBuildingsAndChosenAction) {
   }
   EXPECT_EQ(buildings, 4);
   EXPECT_TRUE(image.has({0.95, 0.55, 0.0}));  // the chosen action's orange
+}
+
+TEST(PlotProblem, ATimeOutsideTheMissionIsRefusedAndLeavesNoFile) {
+  const ScenarioLoadResult loaded = load_scenario_file(kScenarios + "default.yaml");
+  ASSERT_TRUE(loaded.scenario);
+  for (const double at_s : {-1.0, std::nan(""), 300.0, 1e9}) {
+    EXPECT_THROW(problem_scene(*loaded.scenario, 0, at_s), std::invalid_argument) << at_s;
+  }
+  // An SVG or PDF is written as it is drawn: one whose drawing threw is removed, not left half.
+  const std::string file = kWork + "/unfinished.svg";
+  try {
+    Canvas canvas(file, 640, 480);
+    problem_picture(canvas, problem_scene(*loaded.scenario, 0, 1e9));
+  } catch (const std::invalid_argument&) {
+  }
+  EXPECT_FALSE(std::ifstream(file).good());
 }
 
 TEST(PlotProblem, TheSvgHasTheAskedSize) {

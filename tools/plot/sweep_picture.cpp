@@ -205,6 +205,10 @@ Sweep sweep_of(const std::vector<bench::ConfigSummary>& summaries) {
       keys.push_back(word.substr(0, eq));
       values.push_back(word.substr(eq + 1));
     }
+    if (!std::isfinite(s.mean_value) || !std::isfinite(s.ci95)) {
+      throw std::invalid_argument("configuration '" + s.label +
+                                  "': its mean or 95 % CI is not finite (values too large?)");
+    }
     if (sweep.points.empty()) sweep.keys = keys;
     else if (keys != sweep.keys)
       throw std::invalid_argument("configuration '" + s.label + "' sweeps other keys than the first");

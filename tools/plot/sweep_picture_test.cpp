@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -39,6 +40,9 @@ TEST(PlotSweep, RefusesWhatIsNoSweepOfOneOrTwoKeys) {
   EXPECT_THROW(sweep_of({summary("a=1", 1), summary("b=2", 1)}), std::invalid_argument);
   EXPECT_THROW(sweep_of({summary("a=1 b=1 c=1", 1)}), std::invalid_argument);
   EXPECT_THROW(sweep_of({}), std::invalid_argument);
+  bench::ConfigSummary overflowed = summary("a=1", 0.0);
+  overflowed.ci95 = HUGE_VAL;  // ±1e308 values: a finite mean, an infinite spread
+  EXPECT_THROW(sweep_of({overflowed}), std::invalid_argument);
 }
 
 TEST(PlotSweep, AHeatMapHoldsItsBestAndWorstCellsInTheRampsEnds) {
