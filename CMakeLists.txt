@@ -29,6 +29,10 @@ enable_testing()
 
 add_subdirectory(lcmtypes)
 add_subdirectory(lib)
+# The programs' shared command-line checks (tools/cli, header-only over CLI11).
+add_library(aloft_cli INTERFACE)
+target_include_directories(aloft_cli INTERFACE ${PROJECT_SOURCE_DIR}/tools/cli)
+target_link_libraries(aloft_cli INTERFACE CLI11::CLI11)
 add_subdirectory(daemon)
 if(ALOFT_BUILD_TOOLS)
   add_subdirectory(tools)

@@ -5,6 +5,8 @@
 #include "aloft/config/config.hpp"
 #include "aloft/world/scenario_loader.hpp"
 
+#include "cli_checks.hpp"
+
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -57,7 +59,7 @@ int main(int argc, char** argv) {
                  "Run the daemon's clock R times faster than the wall clock, to fly with an "
                  "aloft-sim at --rate R (default 1)")
       ->type_name("R")
-      ->check(CLI::Range(0.01, 1000.0));
+      ->check(aloft::cli::finite_in(0.01, 1000.0));
   std::uint64_t seed = 0;
   app.add_option("--seed", seed, "Seed of the estimator's and the planner's random engines")
       ->type_name("N");
@@ -69,7 +71,7 @@ int main(int argc, char** argv) {
                  "Stop after this many seconds of daemon time (tests; default: run until "
                  "signalled)")
       ->type_name("S")
-      ->check(CLI::PositiveNumber);
+      ->check(aloft::cli::finite_positive());
   app.footer(
       "Exit status: 0 after SIGINT/SIGTERM (or --max-runtime), 2 bad usage, configuration or "
       "mission, "

@@ -5,7 +5,7 @@ target_include_directories(aloft_bench_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${PROJECT_SOURCE_DIR}/tools/common)
 target_link_libraries(aloft_bench_core PUBLIC aloft Threads::Threads PRIVATE aloft_options)
 add_executable(aloft-bench main.cpp)
-target_link_libraries(aloft-bench PRIVATE aloft_bench_core aloft_options CLI11::CLI11)
+target_link_libraries(aloft-bench PRIVATE aloft_bench_core aloft_options aloft_cli)
 set_target_properties(aloft-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/bench)
 install(TARGETS aloft-bench RUNTIME DESTINATION bin)
 
@@ -70,6 +70,7 @@ aloft_bench_expect(csv_unwritable "--worlds;1;--csv;/nonexistent/dir/out.csv"
 aloft_bench_expect(nothing_to_run "-q" "nothing to run")
 aloft_bench_expect(fit_costs_missing "--fit-costs;/nonexistent/m.csv" "m.csv: cannot open")
 aloft_bench_expect(slowdown_without_fit "--worlds;1;--slowdown;5" "--slowdown requires --fit-costs")
+aloft_bench_expect(nan_duration "--worlds;1;--duration;nan" "--duration: 'nan' is not a finite number")
 
 set_tests_properties(aloft_bench_help aloft_bench_outputs aloft_bench_scenario_repeats
   aloft_bench_measured aloft_bench_jobs_identical

@@ -10,6 +10,8 @@
 #include "aloft/config/config.hpp"
 #include "aloft/world/scenario_loader.hpp"
 
+#include "cli_checks.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -163,7 +165,7 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration_s,
                  "Replace every world's mission duration (s, > 0): short runs for tests")
       ->type_name("S")
-      ->check(CLI::PositiveNumber);
+      ->check(aloft::cli::finite_positive());
   app.add_option("--config", config_file,
                  "Configuration file (default: AloftConfig's defaults = config/default.yaml)")
       ->type_name("FILE");
@@ -187,7 +189,7 @@ int main(int argc, char** argv) {
                  "sd measured only: the search's CPU budget per plan (s); default none (the "
                  "requested depth)")
       ->type_name("S")
-      ->check(CLI::PositiveNumber);
+      ->check(aloft::cli::finite_positive());
   app.add_option("--jobs", jobs,
                  "Worker threads (default 1); the CSV is identical for any N under off/counted")
       ->type_name("N")
@@ -217,7 +219,7 @@ int main(int argc, char** argv) {
                  "With --fit-costs: multiply the fitted unit costs by K (how much slower the "
                  "modelled computer is than this one) in the printed config lines (default 1)")
       ->type_name("K")
-      ->check(CLI::PositiveNumber)
+      ->check(aloft::cli::finite_positive())
       ->needs(fit_opt);
   app.add_option("--csv", csv_path, "Write one row per episode (with --merge: the merged rows)")
       ->type_name("FILE");

@@ -16,7 +16,7 @@ target_include_directories(aloft-pathbench SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 # leaves out unless their -dev packages are installed; libompl.so already records them as its
 # own runtime dependencies, so linking libompl alone is enough.
 find_library(ALOFT_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} REQUIRED)
-target_link_libraries(aloft-pathbench PRIVATE aloft aloft_options CLI11::CLI11 Threads::Threads
+target_link_libraries(aloft-pathbench PRIVATE aloft aloft_options aloft_cli Threads::Threads
   ${ALOFT_OMPL_LIBRARY})
 set_target_properties(aloft-pathbench PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/pathbench)

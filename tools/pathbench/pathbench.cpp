@@ -16,6 +16,8 @@
 #include "aloft/planning/path_planner.hpp"
 #include "aloft/world/random_world.hpp"
 
+#include "cli_checks.hpp"
+
 #include <CLI/CLI.hpp>
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -360,15 +362,16 @@ int main(int argc, char** argv) {
   app.add_option("--worlds", options.worlds, "random worlds")->check(CLI::PositiveNumber);
   app.add_option("--pairs", options.pairs, "free query pairs per world")->check(CLI::PositiveNumber);
   app.add_option("--first-seed", options.first_seed, "seed of the first world");
-  app.add_option("--margin", options.margin_m, "safety margin, m")->check(CLI::NonNegativeNumber);
+  app.add_option("--margin", options.margin_m, "safety margin, m")
+      ->check(aloft::cli::finite_non_negative());
   app.add_option("--construct", options.construct_s, "PRM roadmap growth per world, s")
-      ->check(CLI::PositiveNumber);
+      ->check(aloft::cli::finite_positive());
   app.add_option("--solve-limit", options.solve_limit_s, "PRM time limit per query, s")
-      ->check(CLI::PositiveNumber);
+      ->check(aloft::cli::finite_positive());
   app.add_option("--motion", options.motion, "OMPL motion check: segment (FCL capsule) or discrete")
       ->check(CLI::IsMember({"segment", "discrete"}));
   app.add_option("--resolution", options.resolution_m, "discrete motion check step, m")
-      ->check(CLI::PositiveNumber);
+      ->check(aloft::cli::finite_positive());
   app.add_option("--repeats", options.repeats, "runs per timed aloft query")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   return aloft::run(options);

@@ -1,6 +1,6 @@
 # aloft-sim: the simulator process. main.cpp picks a mode; each mode is a source of its own.
 add_executable(aloft-sim main.cpp check_command.cpp live_command.cpp scripted_demo_command.cpp)
-target_link_libraries(aloft-sim PRIVATE aloft aloft_bridge aloft_options CLI11::CLI11 PkgConfig::SYSTEMD)
+target_link_libraries(aloft-sim PRIVATE aloft aloft_bridge aloft_options aloft_cli PkgConfig::SYSTEMD)
 install(TARGETS aloft-sim RUNTIME DESTINATION bin)
 set_target_properties(aloft-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/sim)
 
@@ -61,4 +61,10 @@ add_test(NAME aloft_sim_no_mode
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> "-DARGS=" -DEXPECTED_EXIT=2
           "-DEXPECTED_STDERR=give one of --check, --scripted-demo or --scenario"
           -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
-set_tests_properties(aloft_sim_live_bad_random_seed aloft_sim_no_mode PROPERTIES LABELS tool)
+add_test(NAME aloft_sim_nan_rate
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim>
+          "-DARGS=--scenario;${PROJECT_SOURCE_DIR}/config/scenarios/default.yaml;--rate;nan"
+          -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=--rate: 'nan' is not a finite number"
+          -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
+set_tests_properties(aloft_sim_live_bad_random_seed aloft_sim_no_mode aloft_sim_nan_rate
+                     PROPERTIES LABELS tool)

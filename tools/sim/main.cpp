@@ -4,6 +4,8 @@
 #include "live_command.hpp"
 #include "scripted_demo_command.hpp"
 
+#include "cli_checks.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdlib>
@@ -51,7 +53,7 @@ int main(int argc, char** argv) {
           ->excludes(demo);
   app.add_option("--rate", live.rate, "With --scenario: sim seconds per wall second (default 1)")
       ->type_name("R")
-      ->check(CLI::Range(0.01, 1000.0))
+      ->check(aloft::cli::finite_in(0.01, 1000.0))
       ->needs(scenario);
   live.lcm_url = default_lcm_url();
   app.add_option("--lcm-url", live.lcm_url,
@@ -63,7 +65,7 @@ int main(int argc, char** argv) {
                  "With --scenario: sim seconds without a valid command before the vehicle hovers "
                  "on its own (default 0.5, as PX4 on offboard loss)")
       ->type_name("S")
-      ->check(CLI::PositiveNumber)
+      ->check(aloft::cli::finite_positive())
       ->needs(scenario);
   app.footer(
       "Exit status: 0 success, 2 bad usage or an invalid scenario, 1 LCM could not start.\n"

@@ -1,0 +1,57 @@
+// CLI11 checks for the programs' numeric options that also refuse NaN and infinities: CLI11's own
+// Range, PositiveNumber and NonNegativeNumber compare with < and <=, which a NaN passes, so
+// "--rate nan" used to run. Header-only; the checks are stateless.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <string>
+
+namespace aloft::cli {
+
+namespace detail {
+
+// A check of a finite number: `why_not(value)` says what is wrong with it, or nothing.
+inline CLI::Validator finite_number(std::function<std::string(double)> why_not,
+                                    const std::string& description) {
+  return CLI::Validator(
+      [why_not = std::move(why_not)](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value)) return "'" + text + "' is not a number";
+        if (!std::isfinite(value)) return "'" + text + "' is not a finite number";
+        const std::string why = why_not(value);
+        return why.empty() ? "" : "'" + text + "' " + why;
+      },
+      description);
+}
+
+inline std::string format(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+}  // namespace detail
+
+// A finite number in [min, max].
+inline CLI::Validator finite_in(double min, double max) {
+  const std::string range = "[" + detail::format(min) + ", " + detail::format(max) + "]";
+  return detail::finite_number(
+      [min, max, range](double v) { return v >= min && v <= max ? "" : "is not in " + range; },
+      "in " + range);
+}
+
+// A finite number > 0.
+inline CLI::Validator finite_positive() {
+  return detail::finite_number([](double v) { return v > 0.0 ? "" : "is not > 0"; }, "> 0");
+}
+
+// A finite number ≥ 0.
+inline CLI::Validator finite_non_negative() {
+  return detail::finite_number([](double v) { return v >= 0.0 ? "" : "is < 0"; }, ">= 0");
+}
+
+}  // namespace aloft::cli
