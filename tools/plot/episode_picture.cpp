@@ -17,10 +17,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdio>
 #include <iterator>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 namespace aloft::plot {
@@ -136,12 +136,7 @@ EpisodeScene episode_scene(const Scenario& scenario, std::uint64_t seed) {
 
 namespace {
 
-template <typename Message>
-bool decode(Message& message, const lcm::LogEvent& event) {
-  return message.decode(event.data, 0, event.datalen) == event.datalen;
-}
-
-// What a log's reading skipped, per channel: "ALOFT_SCORE: 2 skipped, the last: value: not finite".
+// What a log's reading skipped, per channel: "ALOFT_SCORE: 2 event(s) skipped, the last: …".
 class SkipCounts {
  public:
   void add(const std::string& channel, const std::string& why) {
@@ -164,124 +159,157 @@ class SkipCounts {
   std::map<std::string, Count> counts_;
 };
 
+// Builds an EpisodeScene from a log's events, one at a time, each checked by daemon/bridge as
+// aloftd checks it; what fails is skipped and counted.
+class LogEpisodeReader {
+ public:
+  void read(const lcm::LogEvent& event) {
+    ++events_;
+    if (event.channel == channels_.mission) {
+      if (!have_mission_) on_mission(event);
+    } else if (!have_mission_) {
+      ++before_mission_;  // nothing before the mission can be checked; aloftd drops it too
+    } else if (event.channel == channels_.vehicle_state) {
+      on_vehicle(event);
+    } else if (event.channel == channels_.detections) {
+      on_detections(event);
+    } else if (event.channel == channels_.belief) {
+      on_belief(event);
+    } else if (event.channel == channels_.score) {
+      on_score(event);
+    }
+  }
+
+  long events() const { return events_; }
+
+  // The scene; throws std::invalid_argument, naming `log_file`, without a mission or a state.
+  EpisodeScene finish(const std::string& log_file) {
+    if (!have_mission_) {
+      throw std::invalid_argument(log_file + ": no valid ALOFT_MISSION in the log (an "
+                                  "lcm-logger file of aloft's bus has one a second)");
+    }
+    if (!have_vehicle_)
+      throw std::invalid_argument(log_file + ": no valid ALOFT_VEHICLE_STATE after its mission");
+    if (before_mission_ > 0) {
+      scene_.notes.push_back(std::to_string(before_mission_) +
+                             " event(s) before the first valid ALOFT_MISSION, not drawn");
+    }
+    skipped_.report(scene_.notes);
+    scene_.trace.steps.push_back(current_);  // the last state, with the final score
+    return std::move(scene_);
+  }
+
+ private:
+  // The event as a Message; nothing, counted, when its bytes are not one.
+  template <typename Message>
+  std::optional<Message> decoded(const lcm::LogEvent& event) {
+    Message message{};
+    if (message.decode(event.data, 0, event.datalen) == event.datalen) return message;
+    skipped_.add(event.channel, "does not decode as its type");
+    return std::nullopt;
+  }
+
+  // The checked value; nothing, counted with the check's reason, when the check refused it.
+  template <typename T>
+  std::optional<T> checked(bridge::Decoded<T> result, const lcm::LogEvent& event) {
+    if (!result.value) skipped_.add(event.channel, result.error);
+    return std::move(result.value);
+  }
+
+  const Mission& mission() const { return scene_.scenario.mission; }
+
+  void on_mission(const lcm::LogEvent& event) {
+    const auto message = decoded<mission_t>(event);
+    if (!message) return;
+    bridge::MissionDecodeResult result = bridge::from_message(*message);
+    if (!result.mission) {
+      skipped_.add(event.channel, result.errors.empty() ? "invalid" : result.errors.front());
+      return;
+    }
+    scene_.scenario.mission = std::move(*result.mission);
+    current_.belief_mean.assign(mission().agents.size(), Vec2(NAN, NAN));
+    have_mission_ = true;
+  }
+
+  void on_vehicle(const lcm::LogEvent& event) {
+    const auto message = decoded<vehicle_state_t>(event);
+    if (!message) return;
+    const auto state = checked(bridge::from_message(*message, mission()), event);
+    if (!state) return;
+    current_.time_s = state->time_s;
+    current_.vehicle = state->position;
+    have_vehicle_ = true;
+    std::vector<EpisodeTraceStep>& steps = scene_.trace.steps;
+    if (steps.empty() || current_.time_s >= steps.back().time_s + scene_.trace.every_s - 1e-9)
+      steps.push_back(current_);
+  }
+
+  void on_detections(const lcm::LogEvent& event) {
+    const auto message = decoded<detections_t>(event);
+    if (!message) return;
+    const auto frame = checked(bridge::from_message(*message, mission()), event);
+    if (frame) current_.camera = frame->camera;
+  }
+
+  void on_belief(const lcm::LogEvent& event) {
+    const auto message = decoded<belief_t>(event);
+    if (!message) return;
+    for (const agent_belief_t& agent : message->agents) {
+      const Vec2 mean(agent.mean_x_m, agent.mean_y_m);
+      if (!bridge::finite(mean) || !bridge::inside_world(mean, mission())) {
+        skipped_.add(event.channel, agent.agent_id + ": mean outside the world or not finite");
+        continue;
+      }
+      for (std::size_t i = 0; i < mission().agents.size(); ++i) {
+        if (mission().agents[i].id == agent.agent_id) current_.belief_mean[i] = mean;
+      }
+    }
+  }
+
+  void on_score(const lcm::LogEvent& event) {
+    const auto message = decoded<score_t>(event);
+    if (!message) return;
+    const auto report = checked(bridge::from_message(*message), event);
+    if (!report) return;
+    current_.score = report->score;
+    EpisodeResult& result = scene_.result;
+    result.score = report->score;
+    result.value = report->score.value();
+    result.classified = report->classified_targets;
+    result.finished = report->finished;
+    result.sim_time_s = report->time_s;
+  }
+
+  const ChannelNames channels_;
+  EpisodeScene scene_;
+  EpisodeTraceStep current_;
+  bool have_mission_ = false, have_vehicle_ = false;
+  long events_ = 0, before_mission_ = 0;
+  SkipCounts skipped_;
+};
+
 }  // namespace
 
 EpisodeScene episode_scene_from_log(const std::string& log_file) {
   lcm::LogFile log(log_file, "r");
   if (!log.good()) throw std::invalid_argument(log_file + ": cannot open as an LCM log");
   FILE* file = log.getFilePtr();
-  EpisodeScene scene;
-  bool have_mission = false;
-  EpisodeTraceStep current;
-  bool have_vehicle = false;
-  const ChannelNames channels;
-  SkipCounts skipped;
-  const auto undecodable = [&](const lcm::LogEvent& event) {
-    skipped.add(event.channel, "does not decode as its type");
-  };
-  long events = 0, before_mission = 0;
+  LogEpisodeReader reader;
   off_t event_start = ftello(file);
   for (const lcm::LogEvent* event = log.readNextEvent(); event != nullptr;
        event_start = ftello(file), event = log.readNextEvent()) {
-    ++events;
-    const Mission& mission = scene.scenario.mission;
-    if (event->channel == channels.mission && !have_mission) {
-      mission_t message{};
-      if (!decode(message, *event)) {
-        undecodable(*event);
-        continue;
-      }
-      bridge::MissionDecodeResult decoded = bridge::from_message(message);
-      if (!decoded.mission) {
-        skipped.add(event->channel, decoded.errors.empty() ? "invalid" : decoded.errors.front());
-        continue;
-      }
-      scene.scenario.mission = std::move(*decoded.mission);
-      current.belief_mean.assign(scene.scenario.mission.agents.size(), Vec2(NAN, NAN));
-      have_mission = true;
-    } else if (!have_mission) {
-      ++before_mission;  // nothing before the mission can be checked; a daemon drops it too
-    } else if (event->channel == channels.vehicle_state) {
-      vehicle_state_t message{};
-      if (!decode(message, *event)) {
-        undecodable(*event);
-        continue;
-      }
-      const bridge::Decoded<bridge::VehicleState> state = bridge::from_message(message, mission);
-      if (!state.value) {
-        skipped.add(event->channel, state.error);
-        continue;
-      }
-      current.time_s = state.value->time_s;
-      current.vehicle = state.value->position;
-      have_vehicle = true;
-      auto& steps = scene.trace.steps;
-      if (steps.empty() || current.time_s >= steps.back().time_s + scene.trace.every_s - 1e-9)
-        steps.push_back(current);
-    } else if (event->channel == channels.detections) {
-      detections_t message{};
-      if (!decode(message, *event)) {
-        undecodable(*event);
-        continue;
-      }
-      const bridge::Decoded<SensorFrame> frame = bridge::from_message(message, mission);
-      if (!frame.value) {
-        skipped.add(event->channel, frame.error);
-        continue;
-      }
-      current.camera = frame.value->camera;
-    } else if (event->channel == channels.belief) {
-      belief_t message{};
-      if (!decode(message, *event)) {
-        undecodable(*event);
-        continue;
-      }
-      for (const agent_belief_t& agent : message.agents) {
-        const Vec2 mean(agent.mean_x_m, agent.mean_y_m);
-        if (!bridge::finite(mean) || !bridge::inside_world(mean, mission)) {
-          skipped.add(event->channel, agent.agent_id + ": mean outside the world or not finite");
-          continue;
-        }
-        for (std::size_t i = 0; i < mission.agents.size(); ++i) {
-          if (mission.agents[i].id == agent.agent_id) current.belief_mean[i] = mean;
-        }
-      }
-    } else if (event->channel == channels.score) {
-      score_t message{};
-      if (!decode(message, *event)) {
-        undecodable(*event);
-        continue;
-      }
-      const bridge::Decoded<bridge::ScoreReport> report = bridge::from_message(message);
-      if (!report.value) {
-        skipped.add(event->channel, report.error);
-        continue;
-      }
-      current.score = report.value->score;
-      scene.result.score = current.score;
-      scene.result.value = current.score.value();
-      scene.result.classified = report.value->classified_targets;
-      scene.result.finished = report.value->finished;
-      scene.result.sim_time_s = report.value->time_s;
-    }
+    reader.read(*event);
   }
-  if (before_mission > 0) {
-    scene.notes.push_back(std::to_string(before_mission) +
-                          " event(s) before the first valid ALOFT_MISSION, not drawn");
-  }
-  skipped.report(scene.notes);
+  EpisodeScene scene = reader.finish(log_file);
   // The reader stops at the first event it cannot frame; anything after it is not drawn.
   fseeko(file, 0, SEEK_END);
   const off_t size = ftello(file);
   if (event_start >= 0 && event_start < size) {
     scene.notes.push_back("the log cannot be read on from byte " + std::to_string(event_start) +
                           " of " + std::to_string(size) +
-                          " (a truncated or corrupt event); drawn: the " + std::to_string(events) +
-                          " event(s) before it");
+                          " (a truncated or corrupt event); drawn: the " +
+                          std::to_string(reader.events()) + " event(s) before it");
   }
-  if (!have_mission) throw std::invalid_argument(log_file + ": no valid ALOFT_MISSION in the log (an lcm-logger file of aloft's bus has one a second)");
-  if (!have_vehicle) throw std::invalid_argument(log_file + ": no valid ALOFT_VEHICLE_STATE after its mission");
-  scene.trace.steps.push_back(current);  // the last state, with the final score
   return scene;
 }
 
