@@ -1,6 +1,10 @@
 #include "bridge/monitor_messages.hpp"
 
+#include "bridge/world_checks.hpp"
+
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 namespace aloft::bridge {
 namespace {
@@ -107,6 +111,152 @@ plan_t to_message(const Plan& plan, const Mission& mission, const PlanMessageCon
   out.deadline_ms = context.deadline_ms;
   out.expected_value = plan.figures.expected_value;
   return out;
+}
+
+namespace {
+
+int agent_index(const Mission& mission, const std::string& id) {
+  for (std::size_t i = 0; i < mission.agents.size(); ++i)
+    if (mission.agents[i].id == id) return static_cast<int>(i);
+  return -1;
+}
+
+// The agent's sample as free-motion particles, weights renormalised; or why not.
+std::string particles_of(const agent_belief_t& agent, const Mission& mission, ParticleSet& set) {
+  const auto n = static_cast<std::size_t>(agent.num_samples);
+  if (agent.num_samples <= 0 || agent.x_m.size() != n || agent.y_m.size() != n ||
+      agent.weight.size() != n)
+    return "num_samples: " + std::to_string(agent.num_samples) + ", none or not the arrays' size";
+  set.motion = MotionKind::free;
+  set.resize(n);
+  double total = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const Vec2 p(agent.x_m[j], agent.y_m[j]);
+    if (!finite(p) || !inside_world(p, mission))
+      return "x_m/y_m[" + std::to_string(j) + "]: outside the world or not finite";
+    if (!(agent.weight[j] >= 0.0) || !std::isfinite(agent.weight[j]))
+      return "weight[" + std::to_string(j) + "]: negative or not finite";
+    set.x[j] = p.x();
+    set.y[j] = p.y();
+    set.vx[j] = set.vy[j] = 0.0;
+    set.weight[j] = agent.weight[j];
+    total += agent.weight[j];
+  }
+  if (!(total > 0.0)) return "weight: the sample weighs nothing";
+  for (double& w : set.weight) w /= total;
+  return "";
+}
+
+}  // namespace
+
+Decoded<DecodedBelief> from_message(const belief_t& message, const Mission& mission) {
+  if (!std::isfinite(message.sim_time_s) || message.sim_time_s < 0.0)
+    return Decoded<DecodedBelief>::fail("sim_time_s: negative or not finite");
+  if (message.num_agents != static_cast<std::int32_t>(message.agents.size()))
+    return Decoded<DecodedBelief>::fail("num_agents: not the array's size");
+  DecodedBelief out;
+  out.belief.time_s = message.sim_time_s;
+  out.belief.agents.resize(mission.agents.size());
+  out.progress.classified.assign(mission.agents.size(), false);
+  std::vector<bool> seen(mission.agents.size(), false);
+  for (std::size_t k = 0; k < message.agents.size(); ++k) {
+    const agent_belief_t& agent = message.agents[k];
+    const std::string field = "agents[" + std::to_string(k) + "]";
+    const int i = agent_index(mission, agent.agent_id);
+    if (i < 0 || seen[i])
+      return Decoded<DecodedBelief>::fail(field + ".agent_id: '" + agent.agent_id +
+                                          "' unknown or twice");
+    seen[i] = true;
+    AgentBelief& belief = out.belief.agents[i];
+    belief.id = agent.agent_id;
+    belief.kind = mission.agents[i].kind;
+    const std::string why = particles_of(agent, mission, belief.particles);
+    if (!why.empty()) return Decoded<DecodedBelief>::fail(field + "." + why);
+    belief.effective_sample_size = agent.effective_sample_size;
+    belief.moments.mean = Vec2(agent.mean_x_m, agent.mean_y_m);
+    out.progress.classified[i] = agent.classified;
+  }
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    if (!seen[i]) return Decoded<DecodedBelief>::fail("agents: no '" + mission.agents[i].id + "'");
+  }
+  return Decoded<DecodedBelief>::ok(std::move(out));
+}
+
+Decoded<DecodedPlan> from_message(const plan_t& message, const Mission& mission) {
+  using Result = Decoded<DecodedPlan>;
+  if (!std::isfinite(message.sim_time_s) || message.sim_time_s < 0.0)
+    return Result::fail("sim_time_s: negative or not finite");
+  const auto nodes = static_cast<std::size_t>(std::max(0, message.num_nodes));
+  if (message.num_nodes <= 0 || message.node_x_m.size() != nodes || message.node_y_m.size() != nodes)
+    return Result::fail("num_nodes: none or not the arrays' size");
+  if (message.num_edges != static_cast<std::int32_t>(message.edges.size()))
+    return Result::fail("num_edges: not the array's size");
+  DecodedPlan out;
+  out.time_s = message.sim_time_s;
+  Problem& problem = out.plan.problem;
+  for (std::size_t n = 0; n < nodes; ++n) {
+    const Vec2 p(message.node_x_m[n], message.node_y_m[n]);
+    if (!finite(p) || !inside_world(p, mission))
+      return Result::fail("node_x_m/node_y_m[" + std::to_string(n) + "]: outside the world or not finite");
+    problem.nodes.push_back(p);
+  }
+  problem.edges_from.resize(nodes);
+  for (std::size_t k = 0; k < message.edges.size(); ++k) {
+    const plan_edge_t& e = message.edges[k];
+    const std::string field = "edges[" + std::to_string(k) + "]";
+    if (e.from_node < 0 || e.to_node < 0 || e.from_node >= message.num_nodes ||
+        e.to_node >= message.num_nodes)
+      return Result::fail(field + ": from_node/to_node not a node");
+    const auto vertices = static_cast<std::size_t>(std::max(0, e.num_vertices));
+    if (e.num_vertices < 2 || e.x_m.size() != vertices || e.y_m.size() != vertices)
+      return Result::fail(field + ".num_vertices: under 2 or not the arrays' size");
+    ProblemEdge edge;
+    edge.from = e.from_node;
+    edge.to = e.to_node;
+    edge.path.length_m = e.length_m;
+    for (std::size_t v = 0; v < vertices; ++v) {
+      const Vec2 p(e.x_m[v], e.y_m[v]);
+      if (!finite(p) || !inside_world(p, mission))
+        return Result::fail(field + ".x_m/y_m[" + std::to_string(v) + "]: outside the world or not finite");
+      edge.path.waypoints.push_back(p);
+    }
+    problem.edges_from[static_cast<std::size_t>(edge.from)].push_back(static_cast<int>(k));
+    problem.edges.push_back(std::move(edge));
+  }
+  const plan_action_t& action = message.chosen_action;
+  switch (action.kind) {
+    case plan_action_t::KIND_NONE:
+      break;
+    case plan_action_t::KIND_FLY: {
+      for (const int k : problem.edges_from[0]) {
+        if (problem.edges[static_cast<std::size_t>(k)].to == action.target_node) {
+          out.plan.action = {ActionKind::fly, k, -1};
+          out.plan.has_action = true;
+        }
+      }
+      if (!out.plan.has_action)
+        return Result::fail("chosen_action.target_node: no edge from node 0 to " +
+                            std::to_string(action.target_node));
+      break;
+    }
+    case plan_action_t::KIND_CLASSIFY: {
+      const int target = agent_index(mission, action.target_id);
+      if (target < 0 || mission.agents[target].kind != AgentKind::target)
+        return Result::fail("chosen_action.target_id: '" + action.target_id +
+                            "' is not an observation target");
+      out.plan.action = {ActionKind::classify, -1, target};
+      out.plan.has_action = true;
+      break;
+    }
+    case plan_action_t::KIND_FINISH:
+      out.plan.action = {ActionKind::finish, -1, -1};
+      out.plan.has_action = true;
+      break;
+    default:
+      return Result::fail("chosen_action.kind: " + std::to_string(action.kind) + " unknown");
+  }
+  if (out.plan.has_action) out.plan.sequence.push_back(out.plan.action);
+  return Result::ok(std::move(out));
 }
 
 }  // namespace aloft::bridge

@@ -1,6 +1,7 @@
 // What aloftd publishes for monitors (lcm-spy, aloft-plot): ALOFT_BELIEF from a belief snapshot
-// and ALOFT_PLAN from a plan. Encoding only: nothing of aloft reads them back. Pure functions of
-// their arguments (the Mission and progress are borrowed for the call); any thread.
+// and ALOFT_PLAN from a plan, and both read back (aloft-plot draws a daemon's replans from a log),
+// checked as every arriving message is. Pure functions of their arguments (the Mission and
+// progress are borrowed for the call); any thread.
 #pragma once
 
 #include "aloft/belief/estimator.hpp"
@@ -9,6 +10,7 @@
 #include "aloft/planning/mission_progress.hpp"
 #include "aloft/planning/plan.hpp"
 #include "aloft/world/scenario.hpp"
+#include "bridge/decoded.hpp"
 
 #include <cstdint>
 
@@ -34,5 +36,26 @@ struct PlanMessageContext {
 // Actions name problem nodes and OT ids; no action (has_action false): KIND_NONE.
 plan_t to_message(const Plan& plan, const Mission& mission, const PlanMessageContext& context,
                   std::int64_t utime);
+
+// An ALOFT_BELIEF read back: its samples as each agent's particles (positions and weights, free
+// motion, velocities zero: enough for point utilities and pictures, not for prediction),
+// renormalised; its time; and the classified flags as progress. Refuses, naming the field, an
+// unknown or missing agent, a non-finite or out-of-world sample, a negative weight, or an agent
+// whose sample weighs nothing.
+struct DecodedBelief {
+  BeliefSnapshot belief;
+  MissionProgress progress;
+};
+Decoded<DecodedBelief> from_message(const belief_t& message, const Mission& mission);
+
+// An ALOFT_PLAN read back: the problem's nodes and paths and the chosen action (a fly is the edge
+// from node 0 to its target node); the figures are not carried. Refuses, naming the field, a
+// node or vertex outside the world or not finite, an edge between unknown nodes or with fewer
+// than two vertices, or an action naming a node without an edge from node 0 or an unknown target.
+struct DecodedPlan {
+  Plan plan;
+  double time_s = 0.0;  // episode time the problem was generated for
+};
+Decoded<DecodedPlan> from_message(const plan_t& message, const Mission& mission);
 
 }  // namespace aloft::bridge

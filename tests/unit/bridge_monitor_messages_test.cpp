@@ -1,6 +1,7 @@
 // What aloftd publishes for monitors (daemon/bridge/monitor_messages.*): ALOFT_BELIEF carries at
 // most 100 particles per agent with the whole filter's moments, and ALOFT_PLAN the problem, the
-// chosen action by node and id, and the search figures, all surviving the wire.
+// chosen action by node and id, and the search figures, all surviving the wire; both read back as
+// the sample and the problem they carry, and a corrupt one is refused naming the field.
 #include "bridge/monitor_messages.hpp"
 
 #include "aloft/planning/planner.hpp"
@@ -10,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -29,12 +31,18 @@ std::shared_ptr<const BeliefSnapshot> belief_after_a_second(const Mission& missi
   return estimator.snapshot();
 }
 
-TEST(BridgeMonitorMessages, BeliefCarriesAnEvenSampleAndTheWholeFiltersMoments) {
-  const Mission mission = make_random_world(8).mission;
-  const auto belief = belief_after_a_second(mission);
+// The last agent classified, the others not.
+MissionProgress last_classified(const Mission& mission) {
   MissionProgress progress;
   progress.classified.assign(mission.agents.size(), false);
   progress.classified.back() = true;
+  return progress;
+}
+
+TEST(BridgeMonitorMessages, BeliefCarriesAnEvenSampleAndTheWholeFiltersMoments) {
+  const Mission mission = make_random_world(8).mission;
+  const auto belief = belief_after_a_second(mission);
+  const MissionProgress progress = last_classified(mission);
   const belief_t message = over_the_wire(to_message(*belief, progress, 77));
   EXPECT_EQ(message.utime, 77);
   EXPECT_EQ(message.sim_time_s, belief->time_s);
@@ -117,6 +125,97 @@ TEST(BridgeMonitorMessages, PlanCarriesTheProblemTheActionsAndTheFigures) {
   const plan_t none = to_message(empty, mission, {}, 1);
   EXPECT_EQ(none.chosen_action.kind, plan_action_t::KIND_NONE);
   EXPECT_EQ(none.chosen_action.target_node, -1);
+}
+
+Plan a_plan(const Mission& mission, const BeliefSnapshot& belief) {
+  const PlannerParameters parameters;
+  const PlanningContext context(mission, parameters);
+  MissionProgress progress;
+  progress.classified.assign(mission.agents.size(), false);
+  Rng rng(3);
+  return replan(context, parameters, belief, mission.vehicle.start, belief.time_s, progress,
+                Deadline::never(), rng);
+}
+
+TEST(BridgeMonitorMessages, ABeliefReadsBackAsItsSampleRenormalised) {
+  const Mission mission = make_random_world(8).mission;
+  const auto belief = belief_after_a_second(mission);
+  const MissionProgress progress = last_classified(mission);
+  const belief_t message = over_the_wire(to_message(*belief, progress, 77));
+  const Decoded<DecodedBelief> back = from_message(message, mission);
+  ASSERT_TRUE(back.value) << back.error;
+  EXPECT_EQ(back.value->belief.time_s, belief->time_s);
+  EXPECT_EQ(back.value->progress.classified, progress.classified);
+  for (std::size_t i = 0; i < mission.agents.size(); ++i) {
+    const ParticleSet& set = back.value->belief.agents[i].particles;
+    ASSERT_EQ(set.size(), 100u);
+    EXPECT_EQ(set.x[1], belief->agents[i].particles.x[5]);  // every 5th of 500
+    double total = 0.0;
+    for (const double w : set.weight) total += w;
+    EXPECT_NEAR(total, 1.0, 1e-12);
+    EXPECT_EQ(back.value->belief.agents[i].kind, mission.agents[i].kind);
+  }
+}
+
+TEST(BridgeMonitorMessages, APlanReadsBackAsItsProblemAndChosenAction) {
+  const Mission mission = make_random_world(8).mission;
+  const auto belief = belief_after_a_second(mission);
+  const Plan plan = a_plan(mission, *belief);
+  ASSERT_TRUE(plan.has_action);
+  const plan_t message = over_the_wire(to_message(plan, mission, {1, 2.5, 1.0, 500.0}, 1));
+  const Decoded<DecodedPlan> back = from_message(message, mission);
+  ASSERT_TRUE(back.value) << back.error;
+  EXPECT_EQ(back.value->time_s, 2.5);
+  const Problem& problem = back.value->plan.problem;
+  EXPECT_EQ(problem.nodes, plan.problem.nodes);
+  ASSERT_EQ(problem.edges.size(), plan.problem.edges.size());
+  for (std::size_t e = 0; e < problem.edges.size(); ++e) {
+    EXPECT_EQ(problem.edges[e].path.waypoints, plan.problem.edges[e].path.waypoints);
+    EXPECT_EQ(problem.edges[e].path.length_m, plan.problem.edges[e].path.length_m);
+  }
+  ASSERT_TRUE(back.value->plan.has_action);
+  EXPECT_EQ(back.value->plan.action.kind, plan.action.kind);
+  EXPECT_EQ(back.value->plan.action.edge, plan.action.edge);
+  EXPECT_EQ(back.value->plan.action.target, plan.action.target);
+}
+
+TEST(BridgeMonitorMessages, CorruptBeliefsAndPlansAreRefusedNamingTheField) {
+  const Mission mission = make_random_world(8).mission;
+  const auto belief = belief_after_a_second(mission);
+  MissionProgress progress;
+  progress.classified.assign(mission.agents.size(), false);
+  const belief_t good_belief = to_message(*belief, progress, 1);
+  belief_t b = good_belief;
+  b.agents[0].x_m[3] = std::nan("");
+  EXPECT_EQ(from_message(b, mission).error,
+            "agents[0].x_m/y_m[3]: outside the world or not finite");
+  b = good_belief;
+  b.agents[1].agent_id = "nobody";
+  EXPECT_EQ(from_message(b, mission).error, "agents[1].agent_id: 'nobody' unknown or twice");
+  b = good_belief;
+  b.agents.pop_back();
+  b.num_agents -= 1;
+  EXPECT_EQ(from_message(b, mission).error.rfind("agents: no '", 0), 0u);
+  b = good_belief;
+  for (double& w : b.agents[0].weight) w = 0.0;
+  EXPECT_EQ(from_message(b, mission).error, "agents[0].weight: the sample weighs nothing");
+
+  const plan_t good_plan = to_message(a_plan(mission, *belief), mission, {}, 1);
+  plan_t p = good_plan;
+  p.node_y_m[1] = 1e9;
+  EXPECT_EQ(from_message(p, mission).error,
+            "node_x_m/node_y_m[1]: outside the world or not finite");
+  p = good_plan;
+  p.edges[0].to_node = p.num_nodes;
+  EXPECT_EQ(from_message(p, mission).error, "edges[0]: from_node/to_node not a node");
+  p = good_plan;
+  p.chosen_action.kind = plan_action_t::KIND_FLY;
+  p.chosen_action.target_node = 0;  // no edge from node 0 to itself
+  EXPECT_EQ(from_message(p, mission).error,
+            "chosen_action.target_node: no edge from node 0 to 0");
+  p = good_plan;
+  p.chosen_action.kind = 9;
+  EXPECT_EQ(from_message(p, mission).error, "chosen_action.kind: 9 unknown");
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 # aloft-plot: pictures with Cairo (PNG, SVG, PDF). aloft_plot_core holds the drawing code, which
 # aloft-plot and its tests share.
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_library(aloft_plot_core STATIC canvas.cpp episode_picture.cpp problem_picture.cpp sweep_picture.cpp
-                                   world_picture.cpp)
+add_library(aloft_plot_core STATIC canvas.cpp episode_picture.cpp log_reading.cpp problem_picture.cpp
+                                   sweep_picture.cpp world_picture.cpp)
 target_include_directories(aloft_plot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aloft_plot_core PUBLIC aloft aloft_bench_core aloft_bridge PkgConfig::CAIRO
                                       PRIVATE aloft_options)

@@ -1,14 +1,13 @@
 #include "episode_picture.hpp"
 
+#include "log_reading.hpp"
 #include "world_picture.hpp"
 
 #include "aloft/belief_t.hpp"
 #include "aloft/config/config.hpp"
 #include "aloft/detections_t.hpp"
-#include "aloft/mission_t.hpp"
 #include "aloft/score_t.hpp"
 #include "aloft/vehicle_state_t.hpp"
-#include "bridge/mission_message.hpp"
 #include "bridge/sim_messages.hpp"
 #include "bridge/world_checks.hpp"
 
@@ -18,7 +17,6 @@
 #include <cmath>
 #include <cstdio>
 #include <iterator>
-#include <map>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -136,35 +134,11 @@ EpisodeScene episode_scene(const Scenario& scenario, std::uint64_t seed) {
 
 namespace {
 
-// What a log's reading skipped, per channel: "ALOFT_SCORE: 2 event(s) skipped, the last: …".
-class SkipCounts {
- public:
-  void add(const std::string& channel, const std::string& why) {
-    Count& count = counts_[channel];
-    ++count.n;
-    count.last = why;
-  }
-  void report(std::vector<std::string>& notes) const {
-    for (const auto& [channel, count] : counts_) {
-      notes.push_back(channel + ": " + std::to_string(count.n) +
-                      " event(s) skipped, the last: " + count.last);
-    }
-  }
-
- private:
-  struct Count {
-    long n = 0;
-    std::string last;
-  };
-  std::map<std::string, Count> counts_;
-};
-
 // Builds an EpisodeScene from a log's events, one at a time, each checked by daemon/bridge as
 // aloftd checks it; what fails is skipped and counted.
 class LogEpisodeReader {
  public:
   void read(const lcm::LogEvent& event) {
-    ++events_;
     if (event.channel == channels_.mission) {
       if (!have_mission_) on_mission(event);
     } else if (!have_mission_) {
@@ -179,8 +153,6 @@ class LogEpisodeReader {
       on_score(event);
     }
   }
-
-  long events() const { return events_; }
 
   // The scene; throws std::invalid_argument, naming `log_file`, without a mission or a state.
   EpisodeScene finish(const std::string& log_file) {
@@ -200,41 +172,20 @@ class LogEpisodeReader {
   }
 
  private:
-  // The event as a Message; nothing, counted, when its bytes are not one.
-  template <typename Message>
-  std::optional<Message> decoded(const lcm::LogEvent& event) {
-    Message message{};
-    if (message.decode(event.data, 0, event.datalen) == event.datalen) return message;
-    skipped_.add(event.channel, "does not decode as its type");
-    return std::nullopt;
-  }
-
-  // The checked value; nothing, counted with the check's reason, when the check refused it.
-  template <typename T>
-  std::optional<T> checked(bridge::Decoded<T> result, const lcm::LogEvent& event) {
-    if (!result.value) skipped_.add(event.channel, result.error);
-    return std::move(result.value);
-  }
-
   const Mission& mission() const { return scene_.scenario.mission; }
 
   void on_mission(const lcm::LogEvent& event) {
-    const auto message = decoded<mission_t>(event);
-    if (!message) return;
-    bridge::MissionDecodeResult result = bridge::from_message(*message);
-    if (!result.mission) {
-      skipped_.add(event.channel, result.errors.empty() ? "invalid" : result.errors.front());
-      return;
-    }
-    scene_.scenario.mission = std::move(*result.mission);
+    std::optional<Mission> loaded = mission_of(event, skipped_);
+    if (!loaded) return;
+    scene_.scenario.mission = std::move(*loaded);
     current_.belief_mean.assign(mission().agents.size(), Vec2(NAN, NAN));
     have_mission_ = true;
   }
 
   void on_vehicle(const lcm::LogEvent& event) {
-    const auto message = decoded<vehicle_state_t>(event);
+    const auto message = skipped_.decoded<vehicle_state_t>(event);
     if (!message) return;
-    const auto state = checked(bridge::from_message(*message, mission()), event);
+    const auto state = skipped_.checked(bridge::from_message(*message, mission()), event);
     if (!state) return;
     current_.time_s = state->time_s;
     current_.vehicle = state->position;
@@ -245,14 +196,14 @@ class LogEpisodeReader {
   }
 
   void on_detections(const lcm::LogEvent& event) {
-    const auto message = decoded<detections_t>(event);
+    const auto message = skipped_.decoded<detections_t>(event);
     if (!message) return;
-    const auto frame = checked(bridge::from_message(*message, mission()), event);
+    const auto frame = skipped_.checked(bridge::from_message(*message, mission()), event);
     if (frame) current_.camera = frame->camera;
   }
 
   void on_belief(const lcm::LogEvent& event) {
-    const auto message = decoded<belief_t>(event);
+    const auto message = skipped_.decoded<belief_t>(event);
     if (!message) return;
     for (const agent_belief_t& agent : message->agents) {
       const Vec2 mean(agent.mean_x_m, agent.mean_y_m);
@@ -267,9 +218,9 @@ class LogEpisodeReader {
   }
 
   void on_score(const lcm::LogEvent& event) {
-    const auto message = decoded<score_t>(event);
+    const auto message = skipped_.decoded<score_t>(event);
     if (!message) return;
-    const auto report = checked(bridge::from_message(*message), event);
+    const auto report = skipped_.checked(bridge::from_message(*message), event);
     if (!report) return;
     current_.score = report->score;
     EpisodeResult& result = scene_.result;
@@ -284,32 +235,18 @@ class LogEpisodeReader {
   EpisodeScene scene_;
   EpisodeTraceStep current_;
   bool have_mission_ = false, have_vehicle_ = false;
-  long events_ = 0, before_mission_ = 0;
+  long before_mission_ = 0;
   SkipCounts skipped_;
 };
 
 }  // namespace
 
 EpisodeScene episode_scene_from_log(const std::string& log_file) {
-  lcm::LogFile log(log_file, "r");
-  if (!log.good()) throw std::invalid_argument(log_file + ": cannot open as an LCM log");
-  FILE* file = log.getFilePtr();
   LogEpisodeReader reader;
-  off_t event_start = ftello(file);
-  for (const lcm::LogEvent* event = log.readNextEvent(); event != nullptr;
-       event_start = ftello(file), event = log.readNextEvent()) {
-    reader.read(*event);
-  }
+  std::vector<std::string> tail;
+  read_log(log_file, [&](const lcm::LogEvent& event) { reader.read(event); }, tail);
   EpisodeScene scene = reader.finish(log_file);
-  // The reader stops at the first event it cannot frame; anything after it is not drawn.
-  fseeko(file, 0, SEEK_END);
-  const off_t size = ftello(file);
-  if (event_start >= 0 && event_start < size) {
-    scene.notes.push_back("the log cannot be read on from byte " + std::to_string(event_start) +
-                          " of " + std::to_string(size) +
-                          " (a truncated or corrupt event); drawn: the " +
-                          std::to_string(reader.events()) + " event(s) before it");
-  }
+  scene.notes.insert(scene.notes.end(), tail.begin(), tail.end());
   return scene;
 }
 

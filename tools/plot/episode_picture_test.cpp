@@ -65,19 +65,6 @@ TEST(PlotEpisode, TheTracedEpisodeIsTheBenchsAndIsDrawn) {
   testing::expect_svg(kWork + "/episode.svg", 700, 500);
 }
 
-template <typename Message>
-void write(lcm::LogFile& log, const std::string& channel, const Message& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  lcm::LogEvent event;
-  event.eventnum = 0;
-  event.timestamp = 0;
-  event.channel = channel;
-  event.datalen = static_cast<std::int32_t>(bytes.size());
-  event.data = bytes.data();
-  ASSERT_EQ(log.writeEvent(&event), 0);
-}
-
 TEST(PlotEpisode, ADaemonRunIsReadBackFromItsLcmLog) {
   const ScenarioLoadResult loaded =
       load_scenario_file(kScenarios + "default.yaml");
@@ -86,25 +73,25 @@ TEST(PlotEpisode, ADaemonRunIsReadBackFromItsLcmLog) {
   {
     lcm::LogFile log(file, "w");
     ASSERT_TRUE(log.good());
-    write(log, "ALOFT_VEHICLE_STATE", bridge::to_message(bridge::VehicleState{}, 1));  // too early
-    write(log, "ALOFT_MISSION", bridge::to_message(loaded.scenario->mission, 1));
+    testing::write_event(log, "ALOFT_VEHICLE_STATE", bridge::to_message(bridge::VehicleState{}, 1));  // too early
+    testing::write_event(log, "ALOFT_MISSION", bridge::to_message(loaded.scenario->mission, 1));
     for (int k = 1; k <= 40; ++k) {  // 2 s of states at 20 Hz along x
       bridge::VehicleState state;
       state.time_s = 0.05 * k;
       state.position = {10.0 + k, 10.0};
-      write(log, "ALOFT_VEHICLE_STATE", bridge::to_message(state, 1));
+      testing::write_event(log, "ALOFT_VEHICLE_STATE", bridge::to_message(state, 1));
     }
     bridge::ScoreReport report;
     report.time_s = 2.0;
     report.score = {0.4, 0.0, 50.0, 0.0};
     report.classified_targets = 1;
-    write(log, "ALOFT_SCORE", bridge::to_message(report, 1));
+    testing::write_event(log, "ALOFT_SCORE", bridge::to_message(report, 1));
     // Bad events, each skipped and counted: a state outside the world, a score that does not
     // decode.
     bridge::VehicleState far;
     far.time_s = 2.05;
     far.position = {1e6, 10.0};
-    write(log, "ALOFT_VEHICLE_STATE", bridge::to_message(far, 1));
+    testing::write_event(log, "ALOFT_VEHICLE_STATE", bridge::to_message(far, 1));
     lcm::LogEvent garbage;
     garbage.eventnum = 0;
     garbage.timestamp = 0;

@@ -17,6 +17,7 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -24,6 +25,11 @@ std::optional<aloft::Scenario> load(const std::string& source) {
   const aloft::ScenarioLoadResult loaded = aloft::load_scenario_source(source);
   for (const aloft::ScenarioError& error : loaded.errors) std::cerr << error.to_string() << '\n';
   return loaded.scenario;
+}
+
+// What reading a log left out, a line each on stderr.
+void print_notes(const std::string& log_file, const std::vector<std::string>& notes) {
+  for (const std::string& note : notes) std::cerr << "aloft-plot: " << log_file << ": " << note << '\n';
 }
 
 // Draws one picture into `out` and reports it: exit 0; 2 for bad input (std::invalid_argument,
@@ -74,8 +80,16 @@ int main(int argc, char** argv) {
   CLI::App* problem = app.add_subcommand(
       "problem", "One replan (Fig. 2): the belief's particles, the point-utility field, the "
                  "selected points, the pruned problem graph and the chosen action");
-  problem->add_option("SCENARIO", scenario, "Scenario file, or random:SEED")->required();
+  auto* problem_scenario =
+      problem->add_option("SCENARIO", scenario, "Scenario file, or random:SEED");
   problem->add_option("--seed", seed, "The estimator's and planner's seed (default 0)");
+  std::string problem_log;
+  problem->add_option("--log", problem_log,
+                      "Draw one of a daemon run's replans instead, from an lcm-logger file of its "
+                      "bus: the last ALOFT_PLAN at or before --at (default: the first), with the "
+                      "ALOFT_BELIEF sample it was made from")
+      ->type_name("FILE")
+      ->excludes(problem_scenario);
   problem->add_option("--at", at_s,
                       "Sim time of the replan (s, default 0: the prior alone): the belief after hovering at the "
                       "start until then; before the mission's end)");
@@ -84,7 +98,7 @@ int main(int argc, char** argv) {
       "episode", "One lock-step episode (Table 1, SD counted): the flown track with camera "
                  "footprints, true and believed agent tracks, the score's terms over time");
   std::string log_file;
-  auto* scenario_arg =
+  auto* episode_scenario =
       episode->add_option("SCENARIO", scenario,
                           "Scenario file, or random:SEED (flown in lock-step)");
   episode->add_option("--seed", seed, "The episode's seed (default 0)");
@@ -92,7 +106,7 @@ int main(int argc, char** argv) {
                       "Draw a daemon run instead, from an lcm-logger file of its bus "
                       "(tools/aloft demo --record)")
       ->type_name("FILE")
-      ->excludes(scenario_arg);
+      ->excludes(episode_scenario);
   common(episode);
   std::string csv;
   CLI::App* sweep = app.add_subcommand(
@@ -110,6 +124,7 @@ int main(int argc, char** argv) {
              "Examples: aloft-plot world config/scenarios/harbour.yaml -o harbour.svg"
              "\n          aloft-plot problem config/scenarios/default.yaml --seed 3 --at 2"
              "\n          aloft-plot episode --log build/demo/last.lcmlog -o last.pdf"
+             "\n          aloft-plot problem --log build/demo/last.lcmlog --at 20 -o plan20.png"
              "\n          aloft-plot world random:7 --width 1200 --height 800 -o w7.png"
              "\n          aloft-plot sweep results/fig3.csv -o fig3.png"
              "\n          aloft-plot sweep results/table2.csv --lines-over n_obs -o table2.svg");
@@ -139,11 +154,18 @@ int main(int argc, char** argv) {
     });
   }
 
+  if (problem->parsed() && !problem_log.empty()) {
+    return draw_and_report(out, width, height, "", [&](aloft::plot::Canvas& canvas) {
+      const aloft::plot::ProblemScene scene =
+          aloft::plot::problem_scene_from_log(problem_log, at_s);
+      print_notes(problem_log, scene.notes);
+      aloft::plot::problem_picture(canvas, scene);
+    });
+  }
   if (episode->parsed() && !log_file.empty()) {
     return draw_and_report(out, width, height, "", [&](aloft::plot::Canvas& canvas) {
       const aloft::plot::EpisodeScene scene = aloft::plot::episode_scene_from_log(log_file);
-      for (const std::string& note : scene.notes)
-        std::cerr << "aloft-plot: " << log_file << ": " << note << '\n';
+      print_notes(log_file, scene.notes);
       aloft::plot::episode_picture(canvas, scene);
     });
   }

@@ -1,19 +1,23 @@
-// What aloft-plot's tests read back from a written picture: a PNG's size and pixels, an SVG's
-// declared size, and whether an area of the picture holds a colour. Test-only; one thread.
+// What aloft-plot's tests read back from a written picture (a PNG's size and pixels, an SVG's
+// declared size, whether an area of the picture holds a colour), and how they write an LCM log.
+// Test-only; one thread.
 #pragma once
 
 #include "canvas.hpp"
 
 #include "aloft/geometry/polygon.hpp"
+#include "aloft/world/scenario.hpp"
 
 #include <cairo.h>
 #include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
 
 #include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace aloft::plot::testing {
 
@@ -89,6 +93,27 @@ class Png {
  private:
   cairo_surface_t* image_;
 };
+
+// The index of the mission's first target agent; -1 when it has none.
+inline int first_target(const Mission& mission) {
+  for (std::size_t i = 0; i < mission.agents.size(); ++i)
+    if (mission.agents[i].kind == AgentKind::target) return static_cast<int>(i);
+  return -1;
+}
+
+// Appends `message` to an lcm-logger file as an event on `channel`.
+template <typename Message>
+void write_event(lcm::LogFile& log, const std::string& channel, const Message& message) {
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
+  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  lcm::LogEvent event;
+  event.eventnum = 0;
+  event.timestamp = 0;
+  event.channel = channel;
+  event.datalen = static_cast<std::int32_t>(bytes.size());
+  event.data = bytes.data();
+  ASSERT_EQ(log.writeEvent(&event), 0);
+}
 
 // An SVG file of the asked size in points, with something drawn in it.
 inline void expect_svg(const std::string& file, int width, int height) {

@@ -1,6 +1,12 @@
 #include "problem_picture.hpp"
 
+#include "log_reading.hpp"
 #include "world_picture.hpp"
+
+#include "aloft/belief_t.hpp"
+#include "aloft/config/config.hpp"
+#include "aloft/plan_t.hpp"
+#include "bridge/monitor_messages.hpp"
 
 #include "aloft/planning/planner.hpp"
 #include "aloft/planning/planning_context.hpp"
@@ -11,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 namespace aloft::plot {
@@ -30,8 +37,7 @@ void draw_field(Canvas& canvas, const ProblemScene& scene, const PlanningContext
   std::vector<ParticleSet> particles;
   for (const AgentBelief& agent : scene.belief->agents)
     particles.push_back(subsample(agent.particles, kUtilityParticles, rng));
-  MissionProgress progress;
-  progress.classified.assign(mission.agents.size(), false);
+  const MissionProgress& progress = scene.progress;
   const Box& b = mission.bounds;
   const double dx = (b.max.x() - b.min.x()) / kFieldCells, dy = (b.max.y() - b.min.y()) / kFieldCells;
   std::vector<double> values;
@@ -158,11 +164,85 @@ ProblemScene problem_scene(const Scenario& scenario, std::uint64_t seed, double 
   scene.time_s = sim.time_s();
   const PlannerParameters parameters;
   scene.context = std::make_shared<const PlanningContext>(mission, parameters);
-  MissionProgress progress;
-  progress.classified.assign(mission.agents.size(), false);
+  scene.progress.classified.assign(mission.agents.size(), false);
   Rng planner = Rng(seed).split(2);
   scene.plan = replan(*scene.context, parameters, *scene.belief, sim.vehicle_position(),
-                      scene.time_s, progress, Deadline::never(), planner);
+                      scene.time_s, scene.progress, Deadline::never(), planner);
+  return scene;
+}
+
+namespace {
+
+// The mission, and the plan and belief to draw, from a log's events one at a time.
+class LogProblemReader {
+ public:
+  explicit LogProblemReader(double at_s) : at_s_(at_s) {}
+
+  void read(const lcm::LogEvent& event) {
+    if (event.channel == channels_.mission) {
+      if (!mission_) mission_ = mission_of(event, skipped_);
+    } else if (!mission_) {
+      return;  // nothing before the mission can be checked
+    } else if (event.channel == channels_.belief) {
+      on_belief(event);
+    } else if (event.channel == channels_.plan) {
+      on_plan(event);
+    }
+  }
+
+  ProblemScene finish(const std::string& log_file) {
+    if (!mission_) throw std::invalid_argument(log_file + ": no valid ALOFT_MISSION in the log");
+    if (!plan_) throw std::invalid_argument(log_file + ": no valid ALOFT_PLAN after its mission");
+    const std::optional<bridge::DecodedBelief>& belief = plan_belief_ ? plan_belief_ : first_belief_;
+    if (!belief) throw std::invalid_argument(log_file + ": no valid ALOFT_BELIEF after its mission");
+    ProblemScene scene;
+    scene.scenario.mission = *mission_;
+    scene.context = std::make_shared<const PlanningContext>(*mission_, PlannerParameters{});
+    scene.belief = std::make_shared<const BeliefSnapshot>(belief->belief);
+    scene.progress = belief->progress;
+    scene.plan = plan_->plan;
+    scene.time_s = plan_->time_s;
+    scene.from_log = true;
+    skipped_.report(scene.notes);
+    return scene;
+  }
+
+ private:
+  void on_belief(const lcm::LogEvent& event) {
+    const auto message = skipped_.decoded<belief_t>(event);
+    if (!message) return;
+    auto belief = skipped_.checked(bridge::from_message(*message, *mission_), event);
+    if (!belief) return;
+    if (!first_belief_) first_belief_ = *belief;
+    latest_belief_ = std::move(belief);
+  }
+
+  void on_plan(const lcm::LogEvent& event) {
+    const auto message = skipped_.decoded<plan_t>(event);
+    if (!message) return;
+    auto plan = skipped_.checked(bridge::from_message(*message, *mission_), event);
+    // The last plan at or before at_s, or the first of all when there is none.
+    if (!plan || (plan_ && plan->time_s > at_s_)) return;
+    plan_ = std::move(plan);
+    plan_belief_ = latest_belief_;
+  }
+
+  const double at_s_;
+  const ChannelNames channels_;
+  std::optional<Mission> mission_;
+  std::optional<bridge::DecodedPlan> plan_;
+  std::optional<bridge::DecodedBelief> latest_belief_, first_belief_, plan_belief_;
+  SkipCounts skipped_;
+};
+
+}  // namespace
+
+ProblemScene problem_scene_from_log(const std::string& log_file, double at_s) {
+  LogProblemReader reader(at_s);
+  std::vector<std::string> tail;
+  read_log(log_file, [&](const lcm::LogEvent& event) { reader.read(event); }, tail);
+  ProblemScene scene = reader.finish(log_file);
+  scene.notes.insert(scene.notes.end(), tail.begin(), tail.end());
   return scene;
 }
 
@@ -175,8 +255,8 @@ void problem_picture(Canvas& canvas, const ProblemScene& scene) {
   draw_particles(canvas, scene);
   draw_problem(canvas, scene);
   char title[160];
-  std::snprintf(title, sizeof title, "%s at %.1f s: %zu points, %zu paths; chosen: %s",
-                mission.name.c_str(), scene.time_s, scene.plan.problem.nodes.size() - 1,
+  std::snprintf(title, sizeof title, "%s%s at %.1f s: %zu points, %zu paths; chosen: %s",
+                mission.name.c_str(), scene.from_log ? ", aloftd's replan" : "", scene.time_s, scene.plan.problem.nodes.size() - 1,
                 scene.plan.problem.edges.size(), action_words(scene).c_str());
   canvas.title(title);
   canvas.scale_bar();

@@ -1,0 +1,60 @@
+// Reading an lcm-logger file of aloft's bus for a picture: every event handed over in order, each
+// decoded and checked by daemon/bridge as aloftd checks what arrives, and what could not be used
+// counted, so a picture drawn from a log says what it left out. One thread.
+#pragma once
+
+#include "aloft/world/scenario.hpp"
+#include "bridge/decoded.hpp"
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace aloft::plot {
+
+// What a reading skipped, per channel, with the last reason.
+class SkipCounts {
+ public:
+  void add(const std::string& channel, const std::string& why);
+  // One line per channel: "ALOFT_SCORE: 2 event(s) skipped, the last: …".
+  void report(std::vector<std::string>& notes) const;
+
+  // The event as a Message; nothing, counted, when its bytes are not one.
+  template <typename Message>
+  std::optional<Message> decoded(const lcm::LogEvent& event) {
+    Message message{};
+    if (message.decode(event.data, 0, event.datalen) == event.datalen) return message;
+    add(event.channel, "does not decode as its type");
+    return std::nullopt;
+  }
+
+  // The checked value; nothing, counted with the check's reason, when the check refused it.
+  template <typename T>
+  std::optional<T> checked(bridge::Decoded<T> result, const lcm::LogEvent& event) {
+    if (!result.value) add(event.channel, result.error);
+    return std::move(result.value);
+  }
+
+ private:
+  struct Count {
+    long n = 0;
+    std::string last;
+  };
+  std::map<std::string, Count> counts_;
+};
+
+// The event as a checked ALOFT_MISSION; nothing, counted in `skipped`, when it is not one.
+std::optional<Mission> mission_of(const lcm::LogEvent& event, SkipCounts& skipped);
+
+// Hands every event of `log_file` to `on_event`, in order, and returns how many there were. The
+// LCM reader stops at the first event it cannot frame (a log cut off mid-event, or corrupt): a
+// line in `notes` then says from which byte on nothing was read. Throws std::invalid_argument,
+// naming the file, when it does not open.
+long read_log(const std::string& log_file, const std::function<void(const lcm::LogEvent&)>& on_event,
+              std::vector<std::string>& notes);
+
+}  // namespace aloft::plot
