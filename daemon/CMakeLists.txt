@@ -32,11 +32,13 @@ if(ALOFT_BUILD_TOOLS)
   aloftd_refuses(unknown_option "The following argument was not expected: --frob" --frob)
   aloftd_refuses(bad_time_scale "--time-scale: '0' is not in \\[0.01, 1000\\]" --time-scale 0)
   aloftd_refuses(nan_time_scale "--time-scale: 'nan' is not a finite number" --time-scale nan)
-  aloftd_refuses(missing_config "none.yaml: cannot open: no such file" --config ${CMAKE_CURRENT_BINARY_DIR}/none.yaml)
+  aloftd_refuses(missing_config "none.yaml: cannot open: no such file"
+                 --config ${CMAKE_CURRENT_BINARY_DIR}/none.yaml)
   aloftd_refuses(unknown_key "--set bogus=1: unknown key 'bogus'" --set bogus=1)
   aloftd_refuses(bad_mission "bad_misspelt_key.yaml:9: agents\\[0\\].cost_radus: unknown key"
                  --mission ${PROJECT_SOURCE_DIR}/tests/data/scenarios/bad_misspelt_key.yaml)
-  set_tests_properties(aloftd_help aloftd_refuses_unknown_option aloftd_refuses_bad_time_scale aloftd_refuses_nan_time_scale
-                       aloftd_refuses_missing_config aloftd_refuses_unknown_key
-                       aloftd_refuses_bad_mission PROPERTIES LABELS tool)
+  set_tests_properties(aloftd_help aloftd_refuses_unknown_option aloftd_refuses_bad_time_scale
+                       aloftd_refuses_nan_time_scale aloftd_refuses_missing_config
+                       aloftd_refuses_unknown_key aloftd_refuses_bad_mission
+                       PROPERTIES LABELS tool)
 endif()

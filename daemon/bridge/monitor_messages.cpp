@@ -187,7 +187,8 @@ Decoded<DecodedPlan> from_message(const plan_t& message, const Mission& mission)
   if (!std::isfinite(message.sim_time_s) || message.sim_time_s < 0.0)
     return Result::fail("sim_time_s: negative or not finite");
   const auto nodes = static_cast<std::size_t>(std::max(0, message.num_nodes));
-  if (message.num_nodes <= 0 || message.node_x_m.size() != nodes || message.node_y_m.size() != nodes)
+  if (message.num_nodes <= 0 || message.node_x_m.size() != nodes ||
+      message.node_y_m.size() != nodes)
     return Result::fail("num_nodes: none or not the arrays' size");
   if (message.num_edges != static_cast<std::int32_t>(message.edges.size()))
     return Result::fail("num_edges: not the array's size");
@@ -197,7 +198,8 @@ Decoded<DecodedPlan> from_message(const plan_t& message, const Mission& mission)
   for (std::size_t n = 0; n < nodes; ++n) {
     const Vec2 p(message.node_x_m[n], message.node_y_m[n]);
     if (!finite(p) || !inside_world(p, mission))
-      return Result::fail("node_x_m/node_y_m[" + std::to_string(n) + "]: outside the world or not finite");
+      return Result::fail("node_x_m/node_y_m[" + std::to_string(n) +
+                          "]: outside the world or not finite");
     problem.nodes.push_back(p);
   }
   problem.edges_from.resize(nodes);
@@ -217,7 +219,8 @@ Decoded<DecodedPlan> from_message(const plan_t& message, const Mission& mission)
     for (std::size_t v = 0; v < vertices; ++v) {
       const Vec2 p(e.x_m[v], e.y_m[v]);
       if (!finite(p) || !inside_world(p, mission))
-        return Result::fail(field + ".x_m/y_m[" + std::to_string(v) + "]: outside the world or not finite");
+        return Result::fail(field + ".x_m/y_m[" + std::to_string(v) +
+                            "]: outside the world or not finite");
       edge.path.waypoints.push_back(p);
     }
     problem.edges_from[static_cast<std::size_t>(edge.from)].push_back(static_cast<int>(k));

@@ -6,12 +6,14 @@
 //
 // The mission: ALOFT_MISSION repeats at 1 Hz; the same content again changes nothing, different
 // content is a new mission (its generation increases, progress and frames start afresh). A
-// mission given up front (aloftd --mission FILE) is fixed: ALOFT_MISSION is then ignored. A
-// vehicle whose clock goes back by more than kVehicleRestart_s has restarted (a new aloft-sim, a
-// rebooted autopilot): its run is a new episode of the same mission, so the mission is installed
-// again as a new generation, as if new. Until a
-// mission is known, vehicle states, detections and classifications cannot be checked against its
-// world and ids, and are dropped (counted apart from the invalid ones).
+// mission given up front (aloftd --mission FILE) is fixed: ALOFT_MISSION is then ignored.
+//
+// A vehicle whose clock goes back by more than kVehicleRestart_s has restarted (a new aloft-sim,
+// a rebooted autopilot): its run is a new episode of the same mission, which is installed again
+// as a new generation. A state older than the newest by less than that was overtaken on the way
+// and is dropped (counted). Until a mission is known, vehicle states, detections and
+// classifications cannot be checked against its world and ids, and are dropped (counted apart
+// from the invalid ones).
 #pragma once
 
 #include "aloft/config/config.hpp"
@@ -44,13 +46,13 @@ struct TimedVehicleState {
 inline constexpr double kVehicleRestart_s = 1.0;
 
 struct InputCounters {
-  std::int64_t invalid = 0;         // failed to decode, or to pass the checks
-  std::int64_t vehicle_restarts = 0;  // the vehicle's clock went back: the mission began again
-  std::string last_restart;           // the latest one's times, for the log
+  std::int64_t invalid = 0;              // failed to decode, or to pass the checks
+  std::int64_t before_mission = 0;       // arrived before any mission was known
+  std::int64_t frame_drops = 0;          // sensor frames pushed out of a full inbox
   std::int64_t late_vehicle_states = 0;  // older than the newest (reordered): dropped
-  std::int64_t before_mission = 0;  // arrived before any mission was known
-  std::int64_t frame_drops = 0;     // sensor frames pushed out of a full inbox
-  std::string last_invalid;         // channel and reason of the latest invalid message
+  std::int64_t vehicle_restarts = 0;     // the vehicle's clock went back: the mission began again
+  std::string last_invalid;              // channel and reason of the latest invalid message
+  std::string last_restart;              // the latest restart's times, for the log
 };
 
 class DaemonInputs {

@@ -307,7 +307,8 @@ TEST(Hil, GarbageCommandsAreRefusedAndCountedByTheSim) {
   for (int k = 0; k < 300; ++k) {
     std::vector<std::uint8_t> bytes;
     if (k % 3 == 0) bytes = random_bytes(engine);
-    else if (k % 3 == 1) bytes.assign(well_formed.begin(), well_formed.begin() + well_formed.size() / 2);
+    else if (k % 3 == 1)
+      bytes.assign(well_formed.begin(), well_formed.begin() + well_formed.size() / 2);
     else bytes = well_formed;
     probe.publish_raw("ALOFT_COMMAND", bytes);
     std::this_thread::sleep_for(std::chrono::microseconds(500));
@@ -367,7 +368,8 @@ TEST(Hil, EstimatorJitterWhileThePlannerIsBusyIsReportedAndWithinTwoMilliseconds
     ASSERT_TRUE(r) << "no status with 15 s of uptime and a plan";
     ASSERT_GE(r->p99_ms, 0.0) << "no estimator in the status";
     std::cout << "estimator jitter over " << r->uptime_s << " s: p99 " << r->p99_ms << " ms, max "
-              << r->max_ms << " ms; the machine's worst wake " << r->machine_late_ms << " ms late\n";
+              << r->max_ms << " ms; the machine's worst wake " << r->machine_late_ms
+              << " ms late\n";
     if (r->p99_ms <= kBound_ms) {
       RecordProperty("estimator_jitter_p99_ms", std::to_string(r->p99_ms));
       return;

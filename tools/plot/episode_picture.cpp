@@ -300,8 +300,9 @@ void episode_picture(Canvas& canvas, const EpisodeScene& scene) {
   canvas.title(title);
   canvas.scale_bar();
   // A daemon run's log has no truth (it is not on the bus): its legend says so.
-  const bool has_truth = std::any_of(scene.trace.steps.begin(), scene.trace.steps.end(),
-                                     [](const EpisodeTraceStep& step) { return !step.truth.empty(); });
+  const bool has_truth =
+      std::any_of(scene.trace.steps.begin(), scene.trace.steps.end(),
+                  [](const EpisodeTraceStep& step) { return !step.truth.empty(); });
   const std::string tracks = has_truth ? ": true / believed (dashed)" : ": believed (dashed)";
   const double legend_end =
       canvas.legend({{"flown track", kTrack, Swatch::line},

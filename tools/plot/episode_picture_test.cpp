@@ -73,7 +73,8 @@ TEST(PlotEpisode, ADaemonRunIsReadBackFromItsLcmLog) {
   {
     lcm::LogFile log(file, "w");
     ASSERT_TRUE(log.good());
-    testing::write_event(log, "ALOFT_VEHICLE_STATE", bridge::to_message(bridge::VehicleState{}, 1));  // too early
+    testing::write_event(log, "ALOFT_VEHICLE_STATE",
+                         bridge::to_message(bridge::VehicleState{}, 1));  // too early
     testing::write_event(log, "ALOFT_MISSION", bridge::to_message(loaded.scenario->mission, 1));
     for (int k = 1; k <= 40; ++k) {  // 2 s of states at 20 Hz along x
       bridge::VehicleState state;
@@ -113,12 +114,14 @@ TEST(PlotEpisode, ADaemonRunIsReadBackFromItsLcmLog) {
   ASSERT_EQ(scene.notes.size(), 4u);
   EXPECT_EQ(scene.notes[0], "1 event(s) before the first valid ALOFT_MISSION, not drawn");
   scene.notes.erase(scene.notes.begin());
-  EXPECT_EQ(scene.notes[0], "ALOFT_SCORE: 1 event(s) skipped, the last: does not decode as its type");
+  EXPECT_EQ(scene.notes[0],
+            "ALOFT_SCORE: 1 event(s) skipped, the last: does not decode as its type");
   EXPECT_EQ(scene.notes[1].rfind("ALOFT_VEHICLE_STATE: 1 event(s) skipped, the last: ", 0), 0u)
       << scene.notes[1];
-  EXPECT_EQ(scene.notes[2], "the log cannot be read on from byte " + std::to_string(whole) +
-                                " of " + std::to_string(whole + 10) +
-                                " (a truncated or corrupt event); drawn: the 45 event(s) before it");
+  EXPECT_EQ(scene.notes[2],
+            "the log cannot be read on from byte " + std::to_string(whole) + " of " +
+                std::to_string(whole + 10) +
+                " (a truncated or corrupt event); drawn: the 45 event(s) before it");
   EXPECT_EQ(scene.scenario.mission.name, loaded.scenario->mission.name);
   // Sampled every 0.5 s from the first state after the mission (0.05 s), and the last one.
   ASSERT_EQ(scene.trace.steps.size(), 5u);

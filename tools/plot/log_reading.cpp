@@ -30,7 +30,8 @@ std::optional<Mission> mission_of(const lcm::LogEvent& event, SkipCounts& skippe
   return std::move(result.mission);
 }
 
-long read_log(const std::string& log_file, const std::function<void(const lcm::LogEvent&)>& on_event,
+long read_log(const std::string& log_file,
+              const std::function<void(const lcm::LogEvent&)>& on_event,
               std::vector<std::string>& notes) {
   lcm::LogFile log(log_file, "r");
   if (!log.good()) throw std::invalid_argument(log_file + ": cannot open as an LCM log");

@@ -54,7 +54,8 @@ std::optional<Mission> mission_of(const lcm::LogEvent& event, SkipCounts& skippe
 // LCM reader stops at the first event it cannot frame (a log cut off mid-event, or corrupt): a
 // line in `notes` then says from which byte on nothing was read. Throws std::invalid_argument,
 // naming the file, when it does not open.
-long read_log(const std::string& log_file, const std::function<void(const lcm::LogEvent&)>& on_event,
+long read_log(const std::string& log_file,
+              const std::function<void(const lcm::LogEvent&)>& on_event,
               std::vector<std::string>& notes);
 
 }  // namespace aloft::plot

@@ -29,7 +29,8 @@ std::optional<aloft::Scenario> load(const std::string& source) {
 
 // What reading a log left out, a line each on stderr.
 void print_notes(const std::string& log_file, const std::vector<std::string>& notes) {
-  for (const std::string& note : notes) std::cerr << "aloft-plot: " << log_file << ": " << note << '\n';
+  for (const std::string& note : notes)
+    std::cerr << "aloft-plot: " << log_file << ": " << note << '\n';
 }
 
 // Draws one picture into `out` and reports it: exit 0; 2 for bad input (std::invalid_argument,
@@ -90,9 +91,10 @@ int main(int argc, char** argv) {
                       "ALOFT_BELIEF sample it was made from")
       ->type_name("FILE")
       ->excludes(problem_scenario);
-  problem->add_option("--at", at_s,
-                      "Sim time of the replan (s, default 0: the prior alone): the belief after hovering at the "
-                      "start until then; before the mission's end)");
+  problem->add_option(
+      "--at", at_s,
+      "Sim time of the replan (s, default 0: the prior alone): the belief after hovering at the "
+      "start until then; before the mission's end)");
   common(problem);
   CLI::App* episode = app.add_subcommand(
       "episode", "One lock-step episode (Table 1, SD counted): the flown track with camera "

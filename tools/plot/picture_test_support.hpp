@@ -34,7 +34,8 @@ inline std::string read_all(const std::string& file) {
 // A PNG read back with Cairo; invalid() when the file is no PNG Cairo can read.
 class Png {
  public:
-  explicit Png(const std::string& file) : image_(cairo_image_surface_create_from_png(file.c_str())) {}
+  explicit Png(const std::string& file)
+      : image_(cairo_image_surface_create_from_png(file.c_str())) {}
   ~Png() { cairo_surface_destroy(image_); }
   Png(const Png&) = delete;
   Png& operator=(const Png&) = delete;
@@ -45,13 +46,15 @@ class Png {
 
   // The pixel's colour, 0..1 per channel (the pictures are opaque: no premultiplying to undo).
   Rgb at(int x, int y) const {
-    const unsigned char* row = cairo_image_surface_get_data(image_) +
-                               static_cast<std::ptrdiff_t>(y) * cairo_image_surface_get_stride(image_);
+    const unsigned char* row =
+        cairo_image_surface_get_data(image_) +
+        static_cast<std::ptrdiff_t>(y) * cairo_image_surface_get_stride(image_);
     const std::uint32_t p = reinterpret_cast<const std::uint32_t*>(row)[x];
     return {((p >> 16) & 0xFF) / 255.0, ((p >> 8) & 0xFF) / 255.0, (p & 0xFF) / 255.0};
   }
   Rgb at(const Vec2& picture) const {
-    return at(static_cast<int>(std::lround(picture.x())), static_cast<int>(std::lround(picture.y())));
+    return at(static_cast<int>(std::lround(picture.x())),
+              static_cast<int>(std::lround(picture.y())));
   }
 
   // Whether some pixel is `colour`, within one 8-bit step per channel (a flat fill's rounding).

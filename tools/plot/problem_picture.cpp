@@ -193,8 +193,10 @@ class LogProblemReader {
   ProblemScene finish(const std::string& log_file) {
     if (!mission_) throw std::invalid_argument(log_file + ": no valid ALOFT_MISSION in the log");
     if (!plan_) throw std::invalid_argument(log_file + ": no valid ALOFT_PLAN after its mission");
-    const std::optional<bridge::DecodedBelief>& belief = plan_belief_ ? plan_belief_ : first_belief_;
-    if (!belief) throw std::invalid_argument(log_file + ": no valid ALOFT_BELIEF after its mission");
+    const std::optional<bridge::DecodedBelief>& belief =
+        plan_belief_ ? plan_belief_ : first_belief_;
+    if (!belief)
+      throw std::invalid_argument(log_file + ": no valid ALOFT_BELIEF after its mission");
     ProblemScene scene;
     scene.scenario.mission = *mission_;
     scene.context = std::make_shared<const PlanningContext>(*mission_, PlannerParameters{});
@@ -256,8 +258,9 @@ void problem_picture(Canvas& canvas, const ProblemScene& scene) {
   draw_problem(canvas, scene);
   char title[160];
   std::snprintf(title, sizeof title, "%s%s at %.1f s: %zu points, %zu paths; chosen: %s",
-                mission.name.c_str(), scene.from_log ? ", aloftd's replan" : "", scene.time_s, scene.plan.problem.nodes.size() - 1,
-                scene.plan.problem.edges.size(), action_words(scene).c_str());
+                mission.name.c_str(), scene.from_log ? ", aloftd's replan" : "", scene.time_s,
+                scene.plan.problem.nodes.size() - 1, scene.plan.problem.edges.size(),
+                action_words(scene).c_str());
   canvas.title(title);
   canvas.scale_bar();
   std::vector<LegendEntry> legend = world_legend();

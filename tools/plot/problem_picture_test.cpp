@@ -97,18 +97,21 @@ TEST(PlotProblem, ADaemonsReplanIsReadBackFromItsLcmLog) {
     ASSERT_TRUE(log.good());
     testing::write_event(log, "ALOFT_MISSION", bridge::to_message(mission, 1));
     testing::write_event(log, "ALOFT_BELIEF", bridge::to_message(*made.belief, progress, 1));
-    testing::write_event(log, "ALOFT_PLAN", bridge::to_message(made.plan, mission, {1, 2.0, 1, 500}, 1));
+    testing::write_event(log, "ALOFT_PLAN",
+                         bridge::to_message(made.plan, mission, {1, 2.0, 1, 500}, 1));
     plan_t corrupt = bridge::to_message(made.plan, mission, {2, 3.0, 1, 500}, 1);
     corrupt.node_x_m[0] = std::nan("");
     testing::write_event(log, "ALOFT_PLAN", corrupt);
     BeliefSnapshot later = *made.belief;
     later.time_s = 3.5;
     testing::write_event(log, "ALOFT_BELIEF", bridge::to_message(later, progress, 1));
-    testing::write_event(log, "ALOFT_PLAN", bridge::to_message(made.plan, mission, {3, 4.0, 1, 500}, 1));
+    testing::write_event(log, "ALOFT_PLAN",
+                         bridge::to_message(made.plan, mission, {3, 4.0, 1, 500}, 1));
   }
   // The last plan at or before --at, with the belief before it; before the first plan, the first.
-  for (const auto& [at_s, plan_s, belief_s] :
-       {std::tuple{3.0, 2.0, made.belief->time_s}, {10.0, 4.0, 3.5}, {0.0, 2.0, made.belief->time_s}}) {
+  for (const auto& [at_s, plan_s, belief_s] : {std::tuple{3.0, 2.0, made.belief->time_s},
+                                               {10.0, 4.0, 3.5},
+                                               {0.0, 2.0, made.belief->time_s}}) {
     const ProblemScene scene = problem_scene_from_log(file, at_s);
     EXPECT_TRUE(scene.from_log);
     EXPECT_EQ(scene.time_s, plan_s) << at_s;

@@ -158,14 +158,16 @@ void line_chart(Canvas& canvas, const Sweep& sweep, std::size_t over) {
       if (sweep.keys.size() == 2 && p.values[other] != series[s]) continue;
       line.emplace_back(std::find(xs.begin(), xs.end(), p.values[over]) - xs.begin(), &p);
     }
-    std::sort(line.begin(), line.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::sort(line.begin(), line.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
     canvas.set_colour(colour);
     cairo_set_line_width(cr, 2.0);
     cairo_new_path(cr);
     for (const auto& [i, p] : line) cairo_line_to(cr, x_of(i, s), y_of(p->mean));
     cairo_stroke(cr);
     for (const auto& [i, p] : line) {
-      const double x = x_of(i, s), y_low = y_of(p->mean - p->ci95), y_high = y_of(p->mean + p->ci95);
+      const double x = x_of(i, s), y_low = y_of(p->mean - p->ci95),
+                   y_high = y_of(p->mean + p->ci95);
       cairo_set_line_width(cr, 1.5);
       cairo_move_to(cr, x, y_low);
       cairo_line_to(cr, x, y_high);

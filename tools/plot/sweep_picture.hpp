@@ -1,8 +1,8 @@
 // The sweep picture (the paper's Fig. 3 and Table 2): aloft-bench results over one swept
 // parameter as a line with 95 % confidence bars, or over two as a heat map with each cell's mean
-// and CI written in it, or as lines over one of the two. The swept keys and their values come from the configurations' labels
-// ("n_pfs=1 n_pps=2"); the figures from the bench's own summaries of the CSV. Any thread, one
-// canvas each.
+// and CI written in it, or as lines over one of the two. The swept keys and their values come from
+// the configurations' labels ("n_pfs=1 n_pps=2"); the figures from the bench's own summaries of
+// the CSV. Any thread, one canvas each.
 #pragma once
 
 #include "canvas.hpp"
