@@ -7,6 +7,7 @@
 #include "aloft/config/config.hpp"
 #include "aloft/detections_t.hpp"
 #include "aloft/score_t.hpp"
+#include "aloft/status_t.hpp"
 #include "aloft/vehicle_state_t.hpp"
 #include "bridge/sim_messages.hpp"
 #include "bridge/world_checks.hpp"
@@ -26,6 +27,7 @@ namespace {
 
 const Rgb kTrack{0.05, 0.05, 0.05};
 const Rgb kFootprint{0.95, 0.75, 0.10};
+const Rgb kFailsafe{0.95, 0.45, 0.10};
 constexpr double kFootprintEvery_s = 5.0;
 
 void polyline(Canvas& canvas, const std::vector<Vec2>& points) {
@@ -90,6 +92,13 @@ void timeline(Canvas& canvas, const EpisodeScene& scene, double top, double bott
   const double t_end = std::max(1e-9, steps.back().time_s);
   const auto x_of = [&](double t) { return left + (right - left) * t / t_end; };
   const auto y_of = [&](double v) { return bottom - (bottom - chart_top) * (v - lo) / (hi - lo); };
+  // The daemon's hovering failsafes, as bands behind the terms.
+  for (const FailsafeInterval& failsafe : scene.failsafes) {
+    const double x0 = x_of(failsafe.begin_s);
+    cairo_rectangle(cr, x0, chart_top, std::max(1.0, x_of(failsafe.end_s) - x0), bottom - chart_top);
+    canvas.set_colour(kFailsafe, 0.35);
+    cairo_fill(cr);
+  }
   canvas.set_colour({0.4, 0.4, 0.4});
   cairo_set_line_width(cr, 0.8);
   cairo_move_to(cr, left, chart_top);
@@ -110,8 +119,10 @@ void timeline(Canvas& canvas, const EpisodeScene& scene, double top, double bott
   std::snprintf(text, sizeof text, "%.0f", hi);
   canvas.text(Vec2(label_x, chart_top + 8), text, 8.0, kTrack);
   canvas.text(Vec2(label_x + 10, y_of(0.0) + 3), "0", 8.0, kTrack);
-  std::snprintf(text, sizeof text, "%.0f", lo);
-  canvas.text(Vec2(label_x, bottom), text, 8.0, kTrack);
+  if (lo < -0.5) {  // else the zero label is there already
+    std::snprintf(text, sizeof text, "%.0f", lo);
+    canvas.text(Vec2(label_x, bottom), text, 8.0, kTrack);
+  }
   canvas.text(Vec2(left - 3, bottom + 12), "0", 8.0, kTrack);
   std::snprintf(text, sizeof text, "%.0f s", t_end);
   canvas.text(Vec2(right - 16, bottom + 12), text, 8.0, kTrack);
@@ -151,6 +162,8 @@ class LogEpisodeReader {
       on_belief(event);
     } else if (event.channel == channels_.score) {
       on_score(event);
+    } else if (event.channel == channels_.status) {
+      on_status(event);
     }
   }
 
@@ -168,6 +181,7 @@ class LogEpisodeReader {
     }
     skipped_.report(scene_.notes);
     scene_.trace.steps.push_back(current_);  // the last state, with the final score
+    if (in_failsafe_) scene_.failsafes.back().end_s = current_.time_s;  // still on at the end
     return std::move(scene_);
   }
 
@@ -231,10 +245,30 @@ class LogEpisodeReader {
     result.sim_time_s = report->time_s;
   }
 
+  // A failsafe that makes the vehicle hover (a stale vehicle state or plan) opens an interval at
+  // the sim time of the latest vehicle state; the next status without one closes it.
+  void on_status(const lcm::LogEvent& event) {
+    const auto message = skipped_.decoded<status_t>(event);
+    if (!message || !have_vehicle_) return;
+    const std::int32_t code = message->failsafe_code;
+    if (code < status_t::FAILSAFE_NONE || code > status_t::FAILSAFE_FINISHED) {
+      skipped_.add(event.channel, "failsafe_code: " + std::to_string(code) + " unknown");
+      return;
+    }
+    const bool hovering =
+        code == status_t::FAILSAFE_VEHICLE_STALE || code == status_t::FAILSAFE_PLAN_STALE;
+    if (hovering && !in_failsafe_) {
+      scene_.failsafes.push_back({current_.time_s, current_.time_s, message->failsafe_state});
+    } else if (!hovering && in_failsafe_) {
+      scene_.failsafes.back().end_s = current_.time_s;
+    }
+    in_failsafe_ = hovering;
+  }
+
   const ChannelNames channels_;
   EpisodeScene scene_;
   EpisodeTraceStep current_;
-  bool have_mission_ = false, have_vehicle_ = false;
+  bool have_mission_ = false, have_vehicle_ = false, in_failsafe_ = false;
   long before_mission_ = 0;
   SkipCounts skipped_;
 };
@@ -293,10 +327,13 @@ void episode_picture(Canvas& canvas, const EpisodeScene& scene) {
   canvas.set_colour(kTrack);
   cairo_set_line_width(cr, 2.5);
   polyline(canvas, flown);
-  char title[160];
-  std::snprintf(title, sizeof title, "%s: value %.2f in %.1f s (%s, %d classified)",
+  char title[200];
+  std::snprintf(title, sizeof title, "%s: value %.2f in %.1f s (%s, %d classified%s)",
                 mission.name.c_str(), scene.result.value, scene.result.sim_time_s,
-                scene.result.finished ? "finished" : "not finished", scene.result.classified);
+                scene.result.finished ? "finished" : "not finished", scene.result.classified,
+                scene.failsafes.empty()
+                    ? ""
+                    : ("; " + std::to_string(scene.failsafes.size()) + " failsafe(s)").c_str());
   canvas.title(title);
   canvas.scale_bar();
   // A daemon run's log has no truth (it is not on the bus): its legend says so.
@@ -304,17 +341,19 @@ void episode_picture(Canvas& canvas, const EpisodeScene& scene) {
       std::any_of(scene.trace.steps.begin(), scene.trace.steps.end(),
                   [](const EpisodeTraceStep& step) { return !step.truth.empty(); });
   const std::string tracks = has_truth ? ": true / believed (dashed)" : ": believed (dashed)";
-  const double legend_end =
-      canvas.legend({{"flown track", kTrack, Swatch::line},
-                     {"camera footprint (every 5 s)", kFootprint, Swatch::fill},
-                     {"danger" + tracks, kDanger, Swatch::line},
-                     {"target" + tracks, kTarget, Swatch::line},
-                     {"finish area", kFinishArea, Swatch::fill},
-                     {"building (no fly, no sight)", kBuilding, Swatch::fill},
-                     {"no-fly zone (seen into)", kNoFlyZone, Swatch::outline},
-                     {"sight blocker (overflown)", kSightBlocker, Swatch::fill},
-                     {"road", kRoad, Swatch::line},
-                     {"start", kStart, Swatch::triangle}});
+  std::vector<LegendEntry> legend = {{"flown track", kTrack, Swatch::line},
+                                     {"camera footprint (every 5 s)", kFootprint, Swatch::fill},
+                                     {"danger" + tracks, kDanger, Swatch::line},
+                                     {"target" + tracks, kTarget, Swatch::line},
+                                     {"finish area", kFinishArea, Swatch::fill},
+                                     {"building (no fly, no sight)", kBuilding, Swatch::fill},
+                                     {"no-fly zone (seen into)", kNoFlyZone, Swatch::outline},
+                                     {"sight blocker (overflown)", kSightBlocker, Swatch::fill},
+                                     {"road", kRoad, Swatch::line},
+                                     {"start", kStart, Swatch::triangle}};
+  if (!scene.failsafes.empty())
+    legend.push_back({"failsafe: hovering (timeline)", kFailsafe, Swatch::fill});
+  const double legend_end = canvas.legend(legend);
   timeline(canvas, scene, legend_end + 16, canvas.panel_bottom() - 10);
   canvas.finish();
 }

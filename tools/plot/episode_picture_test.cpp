@@ -7,6 +7,7 @@
 #include "world_picture.hpp"
 
 #include "aloft/config/config.hpp"
+#include "aloft/status_t.hpp"
 #include "aloft/world/scenario_loader.hpp"
 #include "bridge/mission_message.hpp"
 #include "bridge/sim_messages.hpp"
@@ -81,6 +82,14 @@ TEST(PlotEpisode, ADaemonRunIsReadBackFromItsLcmLog) {
       state.time_s = 0.05 * k;
       state.position = {10.0 + k, 10.0};
       testing::write_event(log, "ALOFT_VEHICLE_STATE", bridge::to_message(state, 1));
+      // The daemon's status after 0.5, 1.0 and 1.5 s: nominal, hovering, nominal again.
+      if (k % 10 == 0 && k < 40) {
+        status_t status{};
+        status.failsafe_code =
+            k == 20 ? status_t::FAILSAFE_VEHICLE_STALE : status_t::FAILSAFE_NONE;
+        status.failsafe_state = k == 20 ? "vehicle_stale: vehicle state 0.6 s old" : "nominal";
+        testing::write_event(log, "ALOFT_STATUS", status);
+      }
     }
     bridge::ScoreReport report;
     report.time_s = 2.0;
@@ -121,8 +130,12 @@ TEST(PlotEpisode, ADaemonRunIsReadBackFromItsLcmLog) {
   EXPECT_EQ(scene.notes[2],
             "the log cannot be read on from byte " + std::to_string(whole) + " of " +
                 std::to_string(whole + 10) +
-                " (a truncated or corrupt event); drawn: the 45 event(s) before it");
+                " (a truncated or corrupt event); drawn: the 48 event(s) before it");
   EXPECT_EQ(scene.scenario.mission.name, loaded.scenario->mission.name);
+  ASSERT_EQ(scene.failsafes.size(), 1u);
+  EXPECT_DOUBLE_EQ(scene.failsafes[0].begin_s, 1.0);
+  EXPECT_DOUBLE_EQ(scene.failsafes[0].end_s, 1.5);
+  EXPECT_EQ(scene.failsafes[0].state, "vehicle_stale: vehicle state 0.6 s old");
   // Sampled every 0.5 s from the first state after the mission (0.05 s), and the last one.
   ASSERT_EQ(scene.trace.steps.size(), 5u);
   EXPECT_DOUBLE_EQ(scene.trace.steps.front().time_s, 0.05);
