@@ -341,16 +341,13 @@ void episode_picture(Canvas& canvas, const EpisodeScene& scene) {
       std::any_of(scene.trace.steps.begin(), scene.trace.steps.end(),
                   [](const EpisodeTraceStep& step) { return !step.truth.empty(); });
   const std::string tracks = has_truth ? ": true / believed (dashed)" : ": believed (dashed)";
+  // The episode's own layers, then the world's under them.
   std::vector<LegendEntry> legend = {{"flown track", kTrack, Swatch::line},
                                      {"camera footprint (every 5 s)", kFootprint, Swatch::fill},
                                      {"danger" + tracks, kDanger, Swatch::line},
-                                     {"target" + tracks, kTarget, Swatch::line},
-                                     {"finish area", kFinishArea, Swatch::fill},
-                                     {"building (no fly, no sight)", kBuilding, Swatch::fill},
-                                     {"no-fly zone (seen into)", kNoFlyZone, Swatch::outline},
-                                     {"sight blocker (overflown)", kSightBlocker, Swatch::fill},
-                                     {"road", kRoad, Swatch::line},
-                                     {"start", kStart, Swatch::triangle}};
+                                     {"target" + tracks, kTarget, Swatch::line}};
+  const std::vector<LegendEntry> world = world_legend();
+  legend.insert(legend.end(), world.begin(), world.end());
   if (!scene.failsafes.empty())
     legend.push_back({"failsafe: hovering (timeline)", kFailsafe, Swatch::fill});
   const double legend_end = canvas.legend(legend);
