@@ -16,6 +16,7 @@ foreach(test_name IN ITEMS
     AMissionFliesToItsEndAndTheDaemonAgreesWithTheBench
     SimKilledMidFlightTheDaemonReportsWithinASecondAndResumesWithANewSim
     DaemonKilledTheVehicleHoversWithinHalfASecondOfSimTime
+    DaemonRestartedMidFlightLearnsTheTargetsAlreadyClassified
     GarbageOnEveryInputChannelIsCountedAndTheDaemonKeepsFlying
     GarbageCommandsAreRefusedAndCountedByTheSim
     EstimatorJitterWhileThePlannerIsBusyIsReportedAndWithinTwoMilliseconds)

@@ -19,6 +19,22 @@ double wall_now_s() {
       .count();
 }
 
+std::int64_t udp_receive_buffer_drops() {
+  std::ifstream snmp("/proc/net/snmp");
+  std::string header, values;
+  for (std::string line; std::getline(snmp, line);) {
+    if (line.rfind("Udp: ", 0) != 0) continue;
+    if (header.empty()) header = line;
+    else values = line;
+  }
+  std::istringstream names(header), numbers(values);
+  std::string name, number;
+  while (names >> name && numbers >> number) {
+    if (name == "RcvbufErrors") return std::stoll(number);
+  }
+  return -1;
+}
+
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& output_prefix)
     : out_file_(output_prefix + ".out"), err_file_(output_prefix + ".err") {
   pid_ = fork();
@@ -79,6 +95,7 @@ BusProbe::BusProbe(const std::string& url) : bus_(url) {
   bus_.subscribe("ALOFT_VEHICLE_STATE", &BusProbe::on_vehicle, this);
   bus_.subscribe("ALOFT_STATUS", &BusProbe::on_status, this);
   bus_.subscribe("ALOFT_SCORE", &BusProbe::on_score, this);
+  bus_.subscribe("ALOFT_BELIEF", &BusProbe::on_belief, this);
   bus_.subscribe("ALOFT_COMMAND", &BusProbe::on_command, this);
   thread_ = std::thread([this] {
     while (!stop_.load()) bus_.handleTimeout(20);
@@ -103,6 +120,10 @@ void BusProbe::on_score(const lcm::ReceiveBuffer*, const std::string&, const sco
   const std::lock_guard lock(mutex_);
   score_ = *message;
 }
+void BusProbe::on_belief(const lcm::ReceiveBuffer*, const std::string&, const belief_t* message) {
+  const std::lock_guard lock(mutex_);
+  belief_ = TimedBelief{{wall_now_s()}, *message};
+}
 void BusProbe::on_command(const lcm::ReceiveBuffer*, const std::string&, const command_t*) {
   const std::lock_guard lock(mutex_);
   last_command_s_ = wall_now_s();
@@ -119,6 +140,10 @@ std::vector<TimedStatus> BusProbe::statuses() const {
 std::optional<score_t> BusProbe::last_score() const {
   const std::lock_guard lock(mutex_);
   return score_;
+}
+std::optional<TimedBelief> BusProbe::last_belief() const {
+  const std::lock_guard lock(mutex_);
+  return belief_;
 }
 std::optional<double> BusProbe::last_command_wall_s() const {
   const std::lock_guard lock(mutex_);

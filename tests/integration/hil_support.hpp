@@ -3,6 +3,7 @@
 // watch on the machine's own scheduling stalls.
 #pragma once
 
+#include "aloft/belief_t.hpp"
 #include "aloft/command_t.hpp"
 #include "aloft/score_t.hpp"
 #include "aloft/status_t.hpp"
@@ -12,6 +13,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <mutex>
 #include <optional>
@@ -50,6 +52,9 @@ struct TimedVehicle : Timed {
 struct TimedStatus : Timed {
   status_t status;
 };
+struct TimedBelief : Timed {
+  belief_t belief;
+};
 
 // Listens on `url` in its own thread from construction to destruction.
 class BusProbe {
@@ -60,6 +65,7 @@ class BusProbe {
   std::vector<TimedVehicle> vehicles() const;
   std::vector<TimedStatus> statuses() const;
   std::optional<score_t> last_score() const;
+  std::optional<TimedBelief> last_belief() const;
   std::optional<double> last_command_wall_s() const;
   void publish_raw(const std::string& channel, const std::vector<std::uint8_t>& bytes);
 
@@ -70,6 +76,7 @@ class BusProbe {
   void on_vehicle(const lcm::ReceiveBuffer*, const std::string&, const vehicle_state_t* message);
   void on_status(const lcm::ReceiveBuffer*, const std::string&, const status_t* message);
   void on_score(const lcm::ReceiveBuffer*, const std::string&, const score_t* message);
+  void on_belief(const lcm::ReceiveBuffer*, const std::string&, const belief_t* message);
   void on_command(const lcm::ReceiveBuffer*, const std::string&, const command_t* message);
 
   lcm::LCM bus_;
@@ -78,12 +85,18 @@ class BusProbe {
   std::vector<TimedVehicle> vehicles_;
   std::vector<TimedStatus> statuses_;
   std::optional<score_t> score_;
+  std::optional<TimedBelief> belief_;
   std::optional<double> last_command_s_;
   std::mutex publish_mutex_;
   std::thread thread_;
 };
 
 double wall_now_s();
+
+// The kernel's count, since boot and over every socket, of UDP datagrams dropped because a
+// receive buffer was full (/proc/net/snmp, Udp RcvbufErrors); -1 when it cannot be read. Its rise
+// over a test bounds what the test's processes lost on the bus.
+std::int64_t udp_receive_buffer_drops();
 
 // The machine's own wake-up latency, as cyclictest measures it: one thread pinned to each CPU,
 // SCHED_FIFO 30 where allowed (above aloftd's estimator, 10), waking at 100 Hz on an absolute

@@ -226,6 +226,37 @@ TEST(Hil, DaemonKilledTheVehicleHoversWithinHalfASecondOfSimTime) {
   EXPECT_LE(hovering_s - commanded_s, 0.5 + 2 * 0.05);
 }
 
+TEST(Hil, DaemonRestartedMidFlightLearnsTheTargetsAlreadyClassified) {
+  // systemd restarts a crashed aloftd (Restart=on-failure): the new daemon must not chase a
+  // target the vehicle has classified already. aloft-sim sends every classification so far
+  // again each second, after the mission, so the new daemon's belief marks it within a period.
+  const int port = 7737;
+  const double scale = 5.0;
+  BusProbe probe(url_of(port));
+  auto daemon = start_daemon(port, scale, 5, "restart");
+  auto sim = start_sim(port, scale, scenario("default"), "restart");
+  ASSERT_TRUE(BusProbe::wait_for(
+      [&] {
+        const auto score = probe.last_score();
+        return score && score->classified_targets >= 1;
+      },
+      60.0))
+      << "no target classified; daemon:\n" << daemon->stderr_text();
+  daemon->send(SIGKILL);
+  ASSERT_TRUE(daemon->wait(5.0));
+  const double restarted = wall_now_s();
+  auto again = start_daemon(port, scale, 6, "restart-again");
+  const auto classified_in_new_belief = [&] {
+    const auto b = probe.last_belief();
+    if (!b || b->wall_s <= restarted) return false;
+    for (const agent_belief_t& agent : b->belief.agents)
+      if (agent.agent_id == "t1" && agent.classified) return true;
+    return false;
+  };
+  // One mission period (1 s of sim time, 0.2 s here) and a belief publication after it.
+  EXPECT_TRUE(BusProbe::wait_for(classified_in_new_belief, 3.0)) << again->stderr_text();
+}
+
 std::vector<std::uint8_t> random_bytes(std::mt19937& engine) {
   std::uniform_int_distribution<int> size(1, 300), byte(0, 255);
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size(engine)));
@@ -263,6 +294,7 @@ TEST(Hil, GarbageOnEveryInputChannelIsCountedAndTheDaemonKeepsFlying) {
       {"ALOFT_DETECTIONS", bytes_of(nan_frame)},
       {"ALOFT_CLASSIFICATION", bytes_of(nobody)}};
   // Per channel 1000: random bytes, truncated encodings, and well-formed out-of-range content.
+  const std::int64_t drops_before = udp_receive_buffer_drops();
   for (int k = 0; k < 1000; ++k) {
     for (const auto& [channel, good_shape] : valid_looking) {
       std::vector<std::uint8_t> bytes;
@@ -274,13 +306,19 @@ TEST(Hil, GarbageOnEveryInputChannelIsCountedAndTheDaemonKeepsFlying) {
     }
     std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
-  EXPECT_TRUE(BusProbe::wait_for(
+  BusProbe::wait_for(
       [&] {
         const auto s = last_status(probe);
         return s && s->status.invalid_messages == 4000;
       },
-      10.0))
-      << "last status counted " << last_status(probe)->status.invalid_messages;
+      10.0);
+  // Every one that reached the daemon is counted. UDP may drop some when a receive buffer is full
+  // (this VM stalls for tens of ms); the kernel counts those drops, over every socket, so their
+  // rise bounds the daemon's losses and is the only allowance.
+  const std::int64_t counted = last_status(probe)->status.invalid_messages;
+  const std::int64_t dropped = udp_receive_buffer_drops() - drops_before;
+  EXPECT_LE(counted, 4000);
+  EXPECT_GE(counted, 4000 - dropped) << "the kernel dropped " << dropped << " datagram(s)";
   // Still flying: the episode goes on to its end and the sim reports it.
   ASSERT_EQ(sim->wait(120.0), 0) << sim->stderr_text();
   EXPECT_TRUE(final_value(sim->stdout_text()));
@@ -290,7 +328,7 @@ TEST(Hil, GarbageOnEveryInputChannelIsCountedAndTheDaemonKeepsFlying) {
 TEST(Hil, GarbageCommandsAreRefusedAndCountedByTheSim) {
   // No daemon: every command on the bus is one of ours. 300 of them, a third random bytes, a
   // third truncated, a third well-formed with a non-finite waypoint; the sim refuses each, keeps
-  // flying, and counts all 300 in its summary's refused_commands.
+  // flying, and counts each that reached it in its summary's refused_commands.
   const int port = 7736;
   BusProbe probe(url_of(port));
   auto sim = start_sim(port, 5.0, scenario("default"), "badcommands");
@@ -304,6 +342,7 @@ TEST(Hil, GarbageCommandsAreRefusedAndCountedByTheSim) {
   nan_waypoint.waypoints.resize(1);
   nan_waypoint.waypoints[0].x_m = std::nan("");
   const std::vector<std::uint8_t> well_formed = bytes_of(nan_waypoint);
+  const std::int64_t drops_before = udp_receive_buffer_drops();
   for (int k = 0; k < 300; ++k) {
     std::vector<std::uint8_t> bytes;
     if (k % 3 == 0) bytes = random_bytes(engine);
@@ -316,8 +355,14 @@ TEST(Hil, GarbageCommandsAreRefusedAndCountedByTheSim) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // delivered and handled
   sim->send(SIGINT);
   ASSERT_EQ(sim->wait(10.0), 0) << sim->stderr_text();
-  EXPECT_NE(sim->stdout_text().find("\"refused_commands\": 300,"), std::string::npos)
-      << sim->stdout_text();
+  // As for the daemon's garbage test: all 300, less what the kernel reports dropping.
+  std::smatch refused;
+  const std::string summary = sim->stdout_text();
+  ASSERT_TRUE(std::regex_search(summary, refused, std::regex("\"refused_commands\": ([0-9]+),")))
+      << summary;
+  const std::int64_t dropped = udp_receive_buffer_drops() - drops_before;
+  EXPECT_LE(std::stoll(refused[1]), 300);
+  EXPECT_GE(std::stoll(refused[1]), 300 - dropped) << "the kernel dropped " << dropped;
   EXPECT_NE(sim->stderr_text().find("invalid command(s), last:"), std::string::npos)
       << sim->stderr_text();
 }

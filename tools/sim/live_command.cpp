@@ -17,6 +17,7 @@
 #include <exception>
 #include <limits>
 #include <optional>
+#include <vector>
 
 namespace aloft::sim_tool {
 namespace {
@@ -142,6 +143,7 @@ int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
   own_hover.sequence = kOwnHoverSequence;
   own_hover.action = Action::hover;
   long last_invalid_reported = 0;
+  std::vector<ClassificationEvent> classified;  // every classification so far, in order
 
   while (!sim->ended() && !g_stop.load()) {
     // Serve the bus until this step is due.
@@ -188,9 +190,16 @@ int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
     for (const ClassificationEvent& event : step.classifications) {
       const classification_t classification = bridge::to_message(event, mission, utime);
       bus.publish(channels.classification, &classification);
+      classified.push_back(event);
     }
     if (sim->time_s() >= next_mission_s) {
+      // The mission, then every classification so far again: a daemon that starts (or restarts)
+      // mid-flight learns the mission's progress within a period, not only what happens next.
       publish_mission();
+      for (const ClassificationEvent& event : classified) {
+        const classification_t again = bridge::to_message(event, mission, utime);
+        bus.publish(channels.classification, &again);
+      }
       publish_score();
       next_mission_s += kMissionPeriod_s;
     }

@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
       app.add_option("--scenario", live.scenario,
                      "Fly the scenario live on LCM for aloftd: publish ALOFT_MISSION (at start "
                      "and 1 Hz), ALOFT_VEHICLE_STATE (20 Hz), ALOFT_DETECTIONS, "
-                     "ALOFT_CLASSIFICATION and ALOFT_SCORE (1 Hz), obey ALOFT_COMMAND, and at the "
+                     "ALOFT_CLASSIFICATION (each, and all so far again at 1 Hz) and ALOFT_SCORE "
+                     "(1 Hz), obey ALOFT_COMMAND, and at the "
                      "episode's end print the score as one JSON line on stdout. FILE or random:SEED")
           ->type_name("FILE|random:SEED")
           ->excludes(check)
