@@ -5,7 +5,7 @@
 #include "aloft/config/config.hpp"
 #include "aloft/world/scenario_loader.hpp"
 
-#include "cli_checks.hpp"
+#include "command_line.hpp"
 
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -79,11 +79,7 @@ int main(int argc, char** argv) {
       "Examples: aloftd --config /etc/aloft/aloftd.yaml\n"
       "          aloftd --mission config/scenarios/harbour.yaml --time-scale 10 \\\n"
       "                 --lcm-url 'udpm://239.255.76.67:7701?ttl=0'");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    return app.exit(error) == 0 ? 0 : 2;  // --help is 0; a usage error is bad input
-  }
+  if (const std::optional<int> status = aloft::cli::parse(app, argc, argv)) return *status;
 
   auto log = spdlog::stderr_color_mt("aloftd");
   log->set_level(spdlog::level::from_str(log_level));

@@ -154,10 +154,6 @@ struct PendingPlan {
   std::size_t record = 0;  // index into EpisodeResult::plans
 };
 
-}  // namespace
-
-namespace {
-
 void record(EpisodeTrace& trace, const Simulator& sim, const BeliefSnapshot& belief) {
   EpisodeTraceStep step;
   step.time_s = sim.time_s();
@@ -276,9 +272,7 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
       }
       belief = estimator.snapshot();
     }
-    if (trace != nullptr &&
-        (trace->steps.empty() || sim.ended() ||
-         sim.time_s() >= trace->steps.back().time_s + trace->every_s - 1e-9)) {
+    if (trace != nullptr && (sim.ended() || trace->due(sim.time_s()))) {
       record(*trace, sim, *belief);
     }
   }

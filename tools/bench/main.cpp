@@ -10,7 +10,7 @@
 #include "aloft/config/config.hpp"
 #include "aloft/world/scenario_loader.hpp"
 
-#include "cli_checks.hpp"
+#include "command_line.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -26,7 +26,7 @@ namespace {
 using namespace aloft;
 using namespace aloft::bench;
 
-constexpr int kExitBadInput = 2;
+using aloft::cli::kExitBadInput;
 
 int fail(const std::string& message) {
   std::cerr << "aloft-bench: " << message << '\n';
@@ -245,12 +245,7 @@ int main(int argc, char** argv) {
       "  aloft-bench --worlds 20 --sd measured --sweep n_pfs=1,5,20 --sweep depth=1,2 --csv m.csv\n"
       "  aloft-bench --fit-costs m.csv --slowdown 100   # unit costs for the counted model");
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int status = app.exit(e);
-    return status == 0 ? 0 : kExitBadInput;
-  }
+  if (const std::optional<int> status = aloft::cli::parse(app, argc, argv)) return *status;
 
   if (!fit_files.empty()) {
     if (!merge_files.empty()) return fail("--fit-costs and --merge exclude each other");

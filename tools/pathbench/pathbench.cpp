@@ -16,7 +16,7 @@
 #include "aloft/planning/path_planner.hpp"
 #include "aloft/world/random_world.hpp"
 
-#include "cli_checks.hpp"
+#include "command_line.hpp"
 
 #include <CLI/CLI.hpp>
 #include <ompl/base/DiscreteMotionValidator.h>

@@ -101,6 +101,15 @@ void Canvas::polygon_path(const Polygon& polygon) {
   cairo_close_path(cr_);
 }
 
+void Canvas::stroke_polyline(const std::vector<Vec2>& points) {
+  cairo_new_path(cr_);
+  for (const Vec2& p : points) {
+    const Vec2 q = to_picture(p);
+    cairo_line_to(cr_, q.x(), q.y());
+  }
+  cairo_stroke(cr_);
+}
+
 void Canvas::circle_path(const Vec2& centre, double radius_m) {
   const Vec2 q = to_picture(centre);
   cairo_new_path(cr_);

@@ -56,6 +56,8 @@ class Canvas {
   double panel_bottom() const { return height_ - kMargin; }
   double legend_left() const { return width_ - kLegendWidth + 10; }
   void polygon_path(const Polygon& polygon);
+  // Strokes the polyline through `points` (world metres) in the current colour and line width.
+  void stroke_polyline(const std::vector<Vec2>& points);
   void circle_path(const Vec2& centre, double radius_m);
   void set_colour(const Rgb& c, double alpha = 1.0);
   void text(const Vec2& at_picture, const std::string& text, double size_pt, const Rgb& colour);

@@ -30,16 +30,6 @@ const Rgb kFootprint{0.95, 0.75, 0.10};
 const Rgb kFailsafe{0.95, 0.45, 0.10};
 constexpr double kFootprintEvery_s = 5.0;
 
-void polyline(Canvas& canvas, const std::vector<Vec2>& points) {
-  cairo_t* cr = canvas.cr();
-  cairo_new_path(cr);
-  for (const Vec2& p : points) {
-    const Vec2 q = canvas.to_picture(p);
-    cairo_line_to(cr, q.x(), q.y());
-  }
-  cairo_stroke(cr);
-}
-
 void footprint(Canvas& canvas, const Camera& camera) {
   cairo_t* cr = canvas.cr();
   const Vec2 c = canvas.to_picture(camera.position());
@@ -204,9 +194,7 @@ class LogEpisodeReader {
     current_.time_s = state->time_s;
     current_.vehicle = state->position;
     have_vehicle_ = true;
-    std::vector<EpisodeTraceStep>& steps = scene_.trace.steps;
-    if (steps.empty() || current_.time_s >= steps.back().time_s + scene_.trace.every_s - 1e-9)
-      steps.push_back(current_);
+    if (scene_.trace.due(current_.time_s)) scene_.trace.steps.push_back(current_);
   }
 
   void on_detections(const lcm::LogEvent& event) {
@@ -314,19 +302,19 @@ void episode_picture(Canvas& canvas, const EpisodeScene& scene) {
     const Rgb colour = mission.agents[i].kind == AgentKind::danger ? kDanger : kTarget;
     canvas.set_colour(colour);
     cairo_set_line_width(cr, 2.0);
-    polyline(canvas, truth);
+    canvas.stroke_polyline(truth);
     const double dashes[] = {3.0, 3.0};
     cairo_set_dash(cr, dashes, 2, 0.0);
     canvas.set_colour(colour, 0.7);
     cairo_set_line_width(cr, 1.2);
-    polyline(canvas, believed);
+    canvas.stroke_polyline(believed);
     cairo_set_dash(cr, nullptr, 0, 0.0);
   }
   std::vector<Vec2> flown;
   for (const EpisodeTraceStep& step : scene.trace.steps) flown.push_back(step.vehicle);
   canvas.set_colour(kTrack);
   cairo_set_line_width(cr, 2.5);
-  polyline(canvas, flown);
+  canvas.stroke_polyline(flown);
   char title[200];
   std::snprintf(title, sizeof title, "%s: value %.2f in %.1f s (%s, %d classified%s)",
                 mission.name.c_str(), scene.result.value, scene.result.sim_time_s,

@@ -47,18 +47,9 @@ TEST(PlotEpisode, TheTracedEpisodeIsTheBenchsAndIsDrawn) {
   episode_picture(canvas, scene);
 
   const Png image(file);
-  ASSERT_TRUE(image.valid());
-  EXPECT_EQ(image.width(), 900);
-  EXPECT_EQ(image.height(), 640);
-  // Over the footprints, only agents' tracks (lines: at most a row or column of the 9 × 9 samples
-  // each) can cross a building.
-  int buildings = 0;
-  for (const Obstacle& obstacle : scene.scenario.mission.obstacles) {
-    if (!(obstacle.no_fly && obstacle.blocks_sight)) continue;
-    EXPECT_GT(image.share_of(canvas, obstacle.polygon, kBuilding), 0.75);
-    ++buildings;
-  }
-  EXPECT_EQ(buildings, 4);
+  ASSERT_NO_FATAL_FAILURE(testing::expect_png(image, 900, 640));
+  // Buildings are drawn over the footprints; only agents' tracks can cross them.
+  EXPECT_EQ(testing::expect_buildings_drawn(image, canvas, scene.scenario.mission), 4);
   {
     Canvas svg(kWork + "/episode.svg", 700, 500);
     episode_picture(svg, scene);
@@ -85,8 +76,8 @@ TEST(PlotEpisode, ADaemonRunIsReadBackFromItsLcmLog) {
       // The daemon's status after 0.5, 1.0 and 1.5 s: nominal, hovering, nominal again.
       if (k % 10 == 0 && k < 40) {
         status_t status{};
-        status.failsafe_code =
-            k == 20 ? status_t::FAILSAFE_VEHICLE_STALE : status_t::FAILSAFE_NONE;
+        status.failsafe_code = status_t::FAILSAFE_NONE;
+        if (k == 20) status.failsafe_code = status_t::FAILSAFE_VEHICLE_STALE;
         status.failsafe_state = k == 20 ? "vehicle_stale: vehicle state 0.6 s old" : "nominal";
         testing::write_event(log, "ALOFT_STATUS", status);
       }

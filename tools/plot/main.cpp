@@ -2,9 +2,10 @@
 // flight and of aloft-bench's sweeps, in PNG, SVG or PDF from one drawing code (Cairo). Parses
 // the command line and hands over to one picture.
 #include "canvas.hpp"
+#include "command_line.hpp"
+#include "csv_table.hpp"
 #include "episode_picture.hpp"
 #include "problem_picture.hpp"
-#include "csv_table.hpp"
 #include "summary.hpp"
 #include "sweep_picture.hpp"
 #include "world_picture.hpp"
@@ -130,11 +131,7 @@ int main(int argc, char** argv) {
              "\n          aloft-plot world random:7 --width 1200 --height 800 -o w7.png"
              "\n          aloft-plot sweep results/fig3.csv -o fig3.png"
              "\n          aloft-plot sweep results/table2.csv --lines-over n_obs -o table2.svg");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    return app.exit(error) == 0 ? 0 : 2;  // --help is 0; any usage error is bad input
-  }
+  if (const std::optional<int> status = aloft::cli::parse(app, argc, argv)) return *status;
   if (out.empty()) out = app.get_subcommands().front()->get_name() + ".png";
 
   if (sweep->parsed()) {

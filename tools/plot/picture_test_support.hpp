@@ -4,6 +4,7 @@
 #pragma once
 
 #include "canvas.hpp"
+#include "world_picture.hpp"
 
 #include "aloft/geometry/polygon.hpp"
 #include "aloft/world/scenario.hpp"
@@ -116,6 +117,28 @@ void write_event(lcm::LogFile& log, const std::string& channel, const Message& m
   event.datalen = static_cast<std::int32_t>(bytes.size());
   event.data = bytes.data();
   ASSERT_EQ(log.writeEvent(&event), 0);
+}
+
+// A PNG Cairo reads, of the asked size (wrap in ASSERT_NO_FATAL_FAILURE: a picture that is not
+// one has no pixels to look at).
+inline void expect_png(const Png& image, int width, int height) {
+  ASSERT_TRUE(image.valid());
+  EXPECT_EQ(image.width(), width);
+  EXPECT_EQ(image.height(), height);
+}
+
+// Each building of `mission` (no fly, no sight) in the building colour where it is: more than 3/4
+// of its samples (Png::share_of). A path, track or ring drawn over one crosses at most one row or
+// column of the 9 × 9 samples, so a building crossed twice still passes. Returns how many it
+// checked.
+inline int expect_buildings_drawn(const Png& image, const Canvas& canvas, const Mission& mission) {
+  int buildings = 0;
+  for (const Obstacle& obstacle : mission.obstacles) {
+    if (!(obstacle.no_fly && obstacle.blocks_sight)) continue;
+    EXPECT_GT(image.share_of(canvas, obstacle.polygon, kBuilding), 0.75) << "building " << buildings;
+    ++buildings;
+  }
+  return buildings;
 }
 
 // An SVG file of the asked size in points, with something drawn in it.

@@ -80,26 +80,16 @@ void draw_particles(Canvas& canvas, const ProblemScene& scene) {
   }
 }
 
-void path_line(Canvas& canvas, const std::vector<Vec2>& waypoints) {
-  cairo_t* cr = canvas.cr();
-  cairo_new_path(cr);
-  for (const Vec2& w : waypoints) {
-    const Vec2 q = canvas.to_picture(w);
-    cairo_line_to(cr, q.x(), q.y());
-  }
-  cairo_stroke(cr);
-}
-
 void draw_problem(Canvas& canvas, const ProblemScene& scene) {
   cairo_t* cr = canvas.cr();
   const Problem& problem = scene.plan.problem;
   canvas.set_colour(kGraph, 0.55);
   cairo_set_line_width(cr, 1.0);
-  for (const ProblemEdge& edge : problem.edges) path_line(canvas, edge.path.waypoints);
+  for (const ProblemEdge& edge : problem.edges) canvas.stroke_polyline(edge.path.waypoints);
   if (scene.plan.has_action && scene.plan.action.kind == ActionKind::fly) {
     canvas.set_colour(kChosen);
     cairo_set_line_width(cr, 3.5);
-    path_line(canvas, problem.edges[scene.plan.action.edge].path.waypoints);
+    canvas.stroke_polyline(problem.edges[scene.plan.action.edge].path.waypoints);
   }
   for (std::size_t n = 0; n < problem.nodes.size(); ++n) {
     const Vec2 q = canvas.to_picture(problem.nodes[n]);
@@ -193,7 +183,7 @@ class LogProblemReader {
   ProblemScene finish(const std::string& log_file) {
     if (!mission_) throw std::invalid_argument(log_file + ": no valid ALOFT_MISSION in the log");
     if (!plan_) throw std::invalid_argument(log_file + ": no valid ALOFT_PLAN after its mission");
-    const std::optional<bridge::DecodedBelief>& belief =
+    const std::shared_ptr<const bridge::DecodedBelief>& belief =
         plan_belief_ ? plan_belief_ : first_belief_;
     if (!belief)
       throw std::invalid_argument(log_file + ": no valid ALOFT_BELIEF after its mission");
@@ -215,8 +205,8 @@ class LogProblemReader {
     if (!message) return;
     auto belief = skipped_.checked(bridge::from_message(*message, *mission_), event);
     if (!belief) return;
-    if (!first_belief_) first_belief_ = *belief;
-    latest_belief_ = std::move(belief);
+    latest_belief_ = std::make_shared<const bridge::DecodedBelief>(std::move(*belief));
+    if (!first_belief_) first_belief_ = latest_belief_;
   }
 
   void on_plan(const lcm::LogEvent& event) {
@@ -233,7 +223,8 @@ class LogProblemReader {
   const ChannelNames channels_;
   std::optional<Mission> mission_;
   std::optional<bridge::DecodedPlan> plan_;
-  std::optional<bridge::DecodedBelief> latest_belief_, first_belief_, plan_belief_;
+  // Shared, not copied: a plan keeps the belief that was latest when it came.
+  std::shared_ptr<const bridge::DecodedBelief> latest_belief_, first_belief_, plan_belief_;
   SkipCounts skipped_;
 };
 

@@ -42,19 +42,10 @@ TEST(PlotProblem, ASceneAtTwoSecondsIsDrawnWithItsBuildingsAndChosenAction) {
   problem_picture(canvas, scene);
 
   const Png image(file);
-  ASSERT_TRUE(image.valid());
-  EXPECT_EQ(image.width(), 900);
-  EXPECT_EQ(image.height(), 640);
+  ASSERT_NO_FATAL_FAILURE(testing::expect_png(image, 900, 640));
   // Buildings are drawn over the utility field; the problem's paths, the particles and the labels
-  // go over them. A path crosses at most one row or column of the 9 × 9 samples, so a building
-  // crossed by two still keeps more than 3/4 of them.
-  int buildings = 0;
-  for (const Obstacle& obstacle : scene.scenario.mission.obstacles) {
-    if (!(obstacle.no_fly && obstacle.blocks_sight)) continue;
-    EXPECT_GT(image.share_of(canvas, obstacle.polygon, kBuilding), 0.75);
-    ++buildings;
-  }
-  EXPECT_EQ(buildings, 4);
+  // go over them.
+  EXPECT_EQ(testing::expect_buildings_drawn(image, canvas, scene.scenario.mission), 4);
   EXPECT_TRUE(image.has({0.95, 0.55, 0.0}));  // the chosen action's orange
 }
 

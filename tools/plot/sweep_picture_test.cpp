@@ -59,9 +59,7 @@ TEST(PlotSweep, AHeatMapHoldsItsBestAndWorstCellsInTheRampsEnds) {
     sweep_picture(canvas, sweep_of(grid), "test grid");
   }
   const Png image(file);
-  ASSERT_TRUE(image.valid());
-  EXPECT_EQ(image.width(), 800);
-  EXPECT_EQ(image.height(), 600);
+  ASSERT_NO_FATAL_FAILURE(testing::expect_png(image, 800, 600));
   EXPECT_TRUE(image.has({0.98, 0.90, 0.15}));  // the ramp's top: the best cell
   EXPECT_TRUE(image.has({0.18, 0.10, 0.45}));  // its bottom: the worst
 }
@@ -86,9 +84,7 @@ TEST(PlotSweep, OneKeyDrawsLinesWithConfidenceBars) {
                   "test line");
   }
   const Png image(file);
-  ASSERT_TRUE(image.valid());
-  EXPECT_EQ(image.width(), 640);
-  EXPECT_EQ(image.height(), 480);
+  ASSERT_NO_FATAL_FAILURE(testing::expect_png(image, 640, 480));
   EXPECT_TRUE(image.has({0.15, 0.40, 0.85}));  // the first series' colour
   EXPECT_FALSE(image.has({0.85, 0.35, 0.10}));  // and no second series
 }

@@ -32,26 +32,21 @@ TEST(PlotWorld, ThePngHasTheAskedSizeAndEachObstacleInItsColour) {
   world_picture(canvas, mission);
 
   const Png image(file);
-  ASSERT_TRUE(image.valid());
-  EXPECT_EQ(image.width(), 800);
-  EXPECT_EQ(image.height(), 600);
-  int buildings = 0, blockers = 0;
+  ASSERT_NO_FATAL_FAILURE(testing::expect_png(image, 800, 600));
+  // Buildings and sight blockers are filled flat; nothing else is drawn over them in this picture
+  // but an agent's ring or label.
+  EXPECT_GT(testing::expect_buildings_drawn(image, canvas, mission), 0);
+  // A sight blocker is 0.9 opaque over the world's background: the colour blended, not
+  // kSightBlocker itself; Cairo's 8-bit premultiplied blending rounds up to two steps more than a
+  // flat fill.
+  const Rgb blended{0.9 * kSightBlocker.r + 0.1 * 0.97, 0.9 * kSightBlocker.g + 0.1 * 0.97,
+                    0.9 * kSightBlocker.b + 0.1 * 0.95};
+  int blockers = 0;
   for (const Obstacle& obstacle : mission.obstacles) {
-    // Buildings and sight blockers are filled flat; nothing else is drawn over them in this
-    // picture but an agent's ring or label, which crosses few of the 81 sampled points.
-    if (obstacle.no_fly && obstacle.blocks_sight) {
-      EXPECT_GT(image.share_of(canvas, obstacle.polygon, kBuilding), 0.75);
-      ++buildings;
-    } else if (obstacle.blocks_sight) {
-      // 0.9 opaque over the world's background: the colour blended, not kSightBlocker itself;
-      // Cairo's 8-bit premultiplied blending rounds up to two steps more than a flat fill.
-      const Rgb blended{0.9 * kSightBlocker.r + 0.1 * 0.97, 0.9 * kSightBlocker.g + 0.1 * 0.97,
-                        0.9 * kSightBlocker.b + 0.1 * 0.95};
-      EXPECT_GT(image.share_of(canvas, obstacle.polygon, blended, 3.0 / 255), 0.75);
-      ++blockers;
-    }
+    if (obstacle.no_fly || !obstacle.blocks_sight) continue;
+    EXPECT_GT(image.share_of(canvas, obstacle.polygon, blended, 3.0 / 255), 0.75);
+    ++blockers;
   }
-  EXPECT_GT(buildings, 0);
   EXPECT_GT(blockers, 0);
   // Not blank: open ground is the world's background, not the page's white.
   const Rgb ground = image.at(canvas.to_picture(Vec2(100.0, 5.0)));

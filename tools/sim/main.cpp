@@ -4,7 +4,7 @@
 #include "live_command.hpp"
 #include "scripted_demo_command.hpp"
 
-#include "cli_checks.hpp"
+#include "command_line.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -75,11 +75,7 @@ int main(int argc, char** argv) {
       "          aloft-sim --scenario config/scenarios/harbour.yaml --rate 10 \\\n"
       "                    --lcm-url 'udpm://239.255.76.67:7701?ttl=0'");
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    return app.exit(error) == 0 ? 0 : 2;  // --help is 0; a usage error is bad input
-  }
+  if (const std::optional<int> status = aloft::cli::parse(app, argc, argv)) return *status;
   if (check_files.empty() && demo_file.empty() && live.scenario.empty()) {
     std::cerr << "aloft-sim: give one of --check, --scripted-demo or --scenario (see --help)\n";
     return 2;

@@ -144,6 +144,12 @@ struct EpisodeTraceStep {
 struct EpisodeTrace {
   double every_s = 0.5;
   std::vector<EpisodeTraceStep> steps;
+
+  // Whether a step at `time_s` is the next sample: the first, or every_s after the last (less a
+  // rounding allowance, so 0.05 s steps land on every tenth).
+  bool due(double time_s) const {
+    return steps.empty() || time_s >= steps.back().time_s + every_s - 1e-9;
+  }
 };
 
 // The executor's period in lock-step.

@@ -1,7 +1,7 @@
-// The programs' numeric option checks (tools/cli/cli_checks.hpp): finite numbers in range pass,
+// The programs' numeric option checks (tools/cli/command_line.hpp): finite numbers in range pass,
 // and NaN, infinities, non-numbers and out-of-range values are refused with the value named —
 // where CLI11's own Range and PositiveNumber let a NaN through.
-#include "cli_checks.hpp"
+#include "command_line.hpp"
 
 #include <CLI/CLI.hpp>
 #include <gtest/gtest.h>

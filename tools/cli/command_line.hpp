@@ -1,6 +1,7 @@
-// CLI11 checks for the programs' numeric options that also refuse NaN and infinities: CLI11's own
-// Range, PositiveNumber and NonNegativeNumber compare with < and <=, which a NaN passes, so
-// "--rate nan" used to run. Header-only; the checks are stateless.
+// What aloft's programs share on their command lines (CLI11): checks for numeric options that also
+// refuse NaN and infinities (CLI11's own Range, PositiveNumber and NonNegativeNumber compare with
+// < and <=, which a NaN passes, so "--rate nan" used to run), and the parse that turns a usage
+// error into exit status 2, as any other bad input. Header-only and stateless.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace aloft::cli {
@@ -52,6 +54,20 @@ inline CLI::Validator finite_positive() {
 // A finite number ≥ 0.
 inline CLI::Validator finite_non_negative() {
   return detail::finite_number([](double v) { return v >= 0.0 ? "" : "is < 0"; }, ">= 0");
+}
+
+// The exit status of bad input, a usage error included.
+inline constexpr int kExitBadInput = 2;
+
+// Parses the command line. On --help (printed) it returns 0, on a usage error (printed with a
+// hint) kExitBadInput: the status to exit with. Nothing when the program should go on.
+inline std::optional<int> parse(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error) == 0 ? 0 : kExitBadInput;
+  }
+  return std::nullopt;
 }
 
 }  // namespace aloft::cli
