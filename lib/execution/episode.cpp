@@ -169,6 +169,14 @@ void record(EpisodeTrace& trace, const Simulator& sim, const BeliefSnapshot& bel
 
 }  // namespace
 
+EpisodeOptions episode_options(const AloftConfig& config) {
+  EpisodeOptions options;
+  options.parameters = config.planner;
+  options.dynamics = config.simulated_dynamics;
+  options.executor = executor_options(config);
+  return options;
+}
+
 EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& options,
                           std::uint64_t seed, const Clock* cpu_clock, EpisodeTrace* trace) {
   check_options(options, cpu_clock);

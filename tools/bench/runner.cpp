@@ -153,11 +153,8 @@ std::optional<CsvTable> run_bench(const RunPlan& plan, std::ostream& progress,
         if (plan.worlds.empty()) scenario = make_random_world(world.first_seed);
         else scenario = world.scenario;
         if (plan.duration_s > 0.0) scenario.mission.duration_s = plan.duration_s;
-        EpisodeOptions options;
-        options.parameters = configuration.config.planner;
+        EpisodeOptions options = episode_options(configuration.config);
         options.planner = configuration.planner;
-        options.dynamics = configuration.config.simulated_dynamics;
-        options.executor = executor_options(configuration.config);
         const bool measured =
             options.dynamics.sd == SimulatedDynamicsMode::measured;
         if (measured && plan.planning_budget_s > 0.0) {

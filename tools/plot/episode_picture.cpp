@@ -124,12 +124,7 @@ void timeline(Canvas& canvas, const EpisodeScene& scene, double top, double bott
 EpisodeScene episode_scene(const Scenario& scenario, std::uint64_t seed) {
   EpisodeScene scene;
   scene.scenario = scenario;
-  const AloftConfig config;
-  EpisodeOptions options;
-  options.parameters = config.planner;
-  options.dynamics = config.simulated_dynamics;
-  options.executor = executor_options(config);
-  scene.result = run_episode(scenario, options, seed, nullptr, &scene.trace);
+  scene.result = run_episode(scenario, episode_options(AloftConfig{}), seed, nullptr, &scene.trace);
   return scene;
 }
 

@@ -32,13 +32,9 @@ TEST(PlotEpisode, TheTracedEpisodeIsTheBenchsAndIsDrawn) {
       load_scenario_file(kScenarios + "default.yaml");
   ASSERT_TRUE(loaded.scenario);
   const EpisodeScene scene = episode_scene(*loaded.scenario, 2);
-  const AloftConfig config;
-  EpisodeOptions options;
-  options.parameters = config.planner;
-  options.dynamics = config.simulated_dynamics;
-  options.executor = executor_options(config);
   // Tracing reads, never draws: the same episode bit for bit.
-  EXPECT_EQ(scene.result.value, run_episode(*loaded.scenario, options, 2).value);
+  EXPECT_EQ(scene.result.value,
+            run_episode(*loaded.scenario, episode_options(AloftConfig{}), 2).value);
   ASSERT_GT(scene.trace.steps.size(), 10u);
   EXPECT_EQ(scene.trace.steps.back().time_s, scene.result.sim_time_s);
   EXPECT_EQ(scene.trace.steps.back().score.value(), scene.result.value);

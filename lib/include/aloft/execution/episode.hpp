@@ -75,8 +75,7 @@ enum class PlannerKind {
   greedy,
 };
 
-// The bench fills it from an AloftConfig: parameters = config.planner, dynamics =
-// config.simulated_dynamics, executor = executor_options(config).
+// episode_options(config) fills it from an AloftConfig, as the bench and aloft-plot do.
 struct EpisodeOptions {
   PlannerParameters parameters;  // Table 1 by default
   PlannerKind planner = PlannerKind::aloft;
@@ -92,6 +91,10 @@ struct EpisodeOptions {
   // i.e. one search at the requested depth as under off and counted.
   double planning_budget_s = std::numeric_limits<double>::infinity();
 };
+
+// The options of `config`: parameters = config.planner, dynamics = config.simulated_dynamics,
+// executor = executor_options(config); the aloft planner and no budget.
+EpisodeOptions episode_options(const AloftConfig& config);
 
 // One replan, for tests and the bench's traces.
 struct EpisodePlanRecord {
