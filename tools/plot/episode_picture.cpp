@@ -260,11 +260,7 @@ class LogEpisodeReader {
 
 EpisodeScene episode_scene_from_log(const std::string& log_file) {
   LogEpisodeReader reader;
-  std::vector<std::string> tail;
-  read_log(log_file, [&](const lcm::LogEvent& event) { reader.read(event); }, tail);
-  EpisodeScene scene = reader.finish(log_file);
-  scene.notes.insert(scene.notes.end(), tail.begin(), tail.end());
-  return scene;
+  return scene_from_log(log_file, reader);
 }
 
 void episode_picture(Canvas& canvas, const EpisodeScene& scene) {

@@ -30,7 +30,7 @@ std::optional<Mission> mission_of(const lcm::LogEvent& event, SkipCounts& skippe
   return std::move(result.mission);
 }
 
-long read_log(const std::string& log_file,
+void read_log(const std::string& log_file,
               const std::function<void(const lcm::LogEvent&)>& on_event,
               std::vector<std::string>& notes) {
   lcm::LogFile log(log_file, "r");
@@ -50,7 +50,6 @@ long read_log(const std::string& log_file,
                     std::to_string(size) + " (a truncated or corrupt event); drawn: the " +
                     std::to_string(events) + " event(s) before it");
   }
-  return events;
 }
 
 }  // namespace aloft::plot

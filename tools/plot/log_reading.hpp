@@ -50,12 +50,22 @@ class SkipCounts {
 // The event as a checked ALOFT_MISSION; nothing, counted in `skipped`, when it is not one.
 std::optional<Mission> mission_of(const lcm::LogEvent& event, SkipCounts& skipped);
 
-// Hands every event of `log_file` to `on_event`, in order, and returns how many there were. The
-// LCM reader stops at the first event it cannot frame (a log cut off mid-event, or corrupt): a
+// Hands every event of `log_file` to `on_event`, in order. The LCM reader stops at the first event it cannot frame (a log cut off mid-event, or corrupt): a
 // line in `notes` then says from which byte on nothing was read. Throws std::invalid_argument,
 // naming the file, when it does not open.
-long read_log(const std::string& log_file,
+void read_log(const std::string& log_file,
               const std::function<void(const lcm::LogEvent&)>& on_event,
               std::vector<std::string>& notes);
+
+// The scene a Reader builds from the whole log: its read(event) for each event, then
+// finish(log_file), with read_log's notes after the reader's own.
+template <typename Reader>
+auto scene_from_log(const std::string& log_file, Reader& reader) {
+  std::vector<std::string> tail;
+  read_log(log_file, [&](const lcm::LogEvent& event) { reader.read(event); }, tail);
+  auto scene = reader.finish(log_file);
+  scene.notes.insert(scene.notes.end(), tail.begin(), tail.end());
+  return scene;
+}
 
 }  // namespace aloft::plot

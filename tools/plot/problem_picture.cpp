@@ -232,11 +232,7 @@ class LogProblemReader {
 
 ProblemScene problem_scene_from_log(const std::string& log_file, double at_s) {
   LogProblemReader reader(at_s);
-  std::vector<std::string> tail;
-  read_log(log_file, [&](const lcm::LogEvent& event) { reader.read(event); }, tail);
-  ProblemScene scene = reader.finish(log_file);
-  scene.notes.insert(scene.notes.end(), tail.begin(), tail.end());
-  return scene;
+  return scene_from_log(log_file, reader);
 }
 
 void problem_picture(Canvas& canvas, const ProblemScene& scene) {
