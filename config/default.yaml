@@ -21,6 +21,18 @@ planner:            # problem generation and forward search (MODEL.md §5-7, §1
   safety_margin_m: 2.0      # clearance of every planned path from no-fly obstacles; m, >= 0
   classify_duration_s: 1.0  # one classify(ot) action lasts this long (tau_plan); s, > 0 (§7)
   anticipate_deliberation: true  # aloft's: when the agent hovers through charged deliberation, the search expects it (docs/model.md); false: the paper's planner
+  # The compute-aware planner (docs/model.md, "Compute-aware planning"): aloft's, not the paper's.
+  compute_aware: false      # true: depth, n_obs, n_pfs are the floor the search grows from while it pays; n_pg the most points; plan reuse; T_r ticks may pass
+  max_depth: 4              # deepening stops here; integer 1-20 (below depth: no deepening)
+  max_n_obs: 8              # N_obs doubles up to this once the depth is at max_depth; integer 1-10000
+  max_n_pfs: 20             # N_pfs doubles with N_obs up to this; integer 1-1000000
+  min_n_pg: 3               # the fewest points a replan selects when compute is dear; integer 1-1000
+  deliberation_budget_s: 2.0  # the most one replan may think beyond its floor, in its time model (counted s, or the clock's); s, > 0
+  hover_price_per_s: 0.2    # points a second of hovering deliberation costs beyond c_t and the danger rate there; >= 0
+  flying_price_per_s: 0.02  # points a second of deliberation costs while the previous plan is flown; >= 0
+  value_change_prior: 3.0   # expected change of a root gap (points) before one is measured: the median of d1 -> d2; >= 0
+  replan_worth: 1.0         # the most one replan's thought is worth (points): selection spends <= half of it / price; > 0
+  max_skipped_replans: 3    # T_r ticks in a row that may pass without a replan when replans do not pay; integer 0-1000
 
 filter:             # the particle filter of each external agent (MODEL.md §4)
   particles: 500    # N, particles per agent; integer 1-1000000 (the paper's figure)
@@ -37,6 +49,7 @@ simulated_dynamics: # how deliberation time is charged in the bench (MODEL.md §
   utility_particle_cost_s: 3.452e-6     # per particle of a point-utility evaluation
   simulation_step_cost_s: 1.152e-3      # per forward-search simulation step
   simulation_particle_cost_s: 2.788e-4  # per particle of a simulation step
+  cost_scale: 1.0   # every unit cost above x this: the modelled computer's slowdown (0.01 = 100x faster); >= 0
   plan_while_flying: false  # false: hover while deliberating (the paper); true: keep flying the plan
 
 execution:          # the executor (MODEL.md §8)

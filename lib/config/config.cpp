@@ -256,6 +256,22 @@ std::vector<KeySpec> build_key_table() {
   keys.push_back(real_key("planner.classify_duration_s", ALOFT_FIELD(planner.classify_duration_s), above(0)));
   keys.push_back(bool_key("planner.anticipate_deliberation",
                           ALOFT_FIELD(planner.anticipate_deliberation)));
+  keys.push_back(bool_key("planner.compute_aware", ALOFT_FIELD(planner.compute_aware)));
+  keys.push_back(integer_key("planner.max_depth", ALOFT_FIELD(planner.max_depth), 1, 20));
+  keys.push_back(integer_key("planner.max_n_obs", ALOFT_FIELD(planner.max_n_obs), 1, 10000));
+  keys.push_back(integer_key("planner.max_n_pfs", ALOFT_FIELD(planner.max_n_pfs), 1, kMaxCount));
+  keys.push_back(integer_key("planner.min_n_pg", ALOFT_FIELD(planner.min_n_pg), 1, 1000));
+  keys.push_back(real_key("planner.deliberation_budget_s",
+                          ALOFT_FIELD(planner.deliberation_budget_s), above(0)));
+  keys.push_back(real_key("planner.hover_price_per_s", ALOFT_FIELD(planner.hover_price_per_s),
+                          at_least(0)));
+  keys.push_back(real_key("planner.flying_price_per_s", ALOFT_FIELD(planner.flying_price_per_s),
+                          at_least(0)));
+  keys.push_back(real_key("planner.value_change_prior", ALOFT_FIELD(planner.value_change_prior),
+                          at_least(0)));
+  keys.push_back(real_key("planner.replan_worth", ALOFT_FIELD(planner.replan_worth), above(0)));
+  keys.push_back(integer_key("planner.max_skipped_replans",
+                             ALOFT_FIELD(planner.max_skipped_replans), 0, 1000));
   // filter: FilterOptions (MODEL.md §4).
   keys.push_back(integer_key("filter.particles", ALOFT_FIELD(filter.particles), 1, kMaxCount));
   keys.push_back(real_key("filter.resample_fraction", ALOFT_FIELD(filter.resample_fraction),
@@ -276,6 +292,8 @@ std::vector<KeySpec> build_key_table() {
                           ALOFT_FIELD(simulated_dynamics.simulation_step_cost_s), at_least(0)));
   keys.push_back(real_key("simulated_dynamics.simulation_particle_cost_s",
                           ALOFT_FIELD(simulated_dynamics.simulation_particle_cost_s), at_least(0)));
+  keys.push_back(real_key("simulated_dynamics.cost_scale",
+                          ALOFT_FIELD(simulated_dynamics.cost_scale), at_least(0)));
   keys.push_back(bool_key("simulated_dynamics.plan_while_flying",
                           ALOFT_FIELD(simulated_dynamics.plan_while_flying)));
   // execution (MODEL.md §8).

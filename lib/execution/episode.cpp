@@ -1,10 +1,12 @@
 #include "aloft/execution/episode.hpp"
 
 #include "aloft/execution/deliberation.hpp"
+#include "aloft/execution/deliberation_policy.hpp"
 
 #include "aloft/belief/estimator.hpp"
 #include "aloft/core/random.hpp"
 #include "aloft/execution/executor.hpp"
+#include "aloft/planning/compute_aware.hpp"
 #include "aloft/planning/mission_progress.hpp"
 #include "aloft/planning/planner.hpp"
 #include "aloft/planning/planning_context.hpp"
@@ -205,6 +207,9 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
                            !options.dynamics.plan_while_flying &&
                            options.planner == PlannerKind::aloft;
   double expected_delay_s = 0.0;
+  const bool compute_aware =
+      options.parameters.compute_aware && options.planner != PlannerKind::greedy;
+  DeliberationPolicy policy(options.parameters);
   for (long step = 0; !sim.ended(); ++step) {
     const double time_s = sim.time_s();
     const Vec2 vehicle = sim.vehicle_position();
@@ -220,11 +225,29 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
     const std::shared_ptr<const BeliefSnapshot> seen = oracle ? truth_snapshot(sim) : belief;
     ExecutorOutput out = executor.tick(time_s, vehicle, *seen, progress);
 
-    if (!pending && out.status.needs_replan) {
+    if (!pending && out.status.needs_replan && !policy.answers(out.status)) {
+      executor.defer_replan(time_s);
+      policy.skipped();
+      ++result.plans_skipped;
+    } else if (!pending && out.status.needs_replan) {
       const double start_s = cpu_clock != nullptr ? cpu_clock->now_s() : 0.0;
       Plan plan;
       if (options.planner == PlannerKind::greedy) {
         plan = greedy_plan(context, vehicle, time_s, options.executor.arrival_tolerance_m);
+      } else if (compute_aware) {
+        const bool measured = options.dynamics.sd == SimulatedDynamicsMode::measured;
+        DeliberationTerms terms;
+        if (!measured) terms.counted = counted_costs(options.dynamics);
+        terms.hovering = options.dynamics.sd != SimulatedDynamicsMode::off &&
+                         (!options.dynamics.plan_while_flying ||
+                          out.status.mode != ExecutorMode::acting);
+        terms.continuation = continuation_of(executor, out.status);
+        terms.deliberation_delay_s = expected_delay_s;
+        terms.selection_s_per_point = policy.selection_s_per_point();
+        const Deadline deadline =
+            measured ? Deadline::after(*cpu_clock, options.planning_budget_s) : Deadline::never();
+        plan = plan_compute_aware(context, options.parameters, *seen, vehicle, time_s, progress,
+                                  terms, deadline, planner_rng);
       } else {
         const Deadline deadline = options.dynamics.sd == SimulatedDynamicsMode::measured &&
                                           std::isfinite(options.planning_budget_s)
@@ -255,6 +278,8 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
       const long steps = charged_steps(record.deliberation_s);
       record.charged_s = static_cast<double>(steps) * kEpisodeStep_s;
       if (anticipates) expected_delay_s = record.charged_s;
+      if (compute_aware) policy.planned(plan.figures, record.charged_s);
+      if (plan.figures.kept) ++result.plans_kept;
       record.effect_s = time_s + record.charged_s;
 
       auto shared = std::make_shared<const Plan>(std::move(plan));
@@ -294,12 +319,15 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
   result.refused_commands = sim.refused_commands();
   result.plans_made = static_cast<int>(result.plans.size());
   double charged_sum_s = 0.0;
-  double depth_sum = 0.0;
+  double depth_sum = 0.0, n_obs_sum = 0.0, n_pfs_sum = 0.0, n_pg_sum = 0.0;
   for (const EpisodePlanRecord& record : result.plans) {
     charged_sum_s += record.charged_s;
     result.total_deliberation_s += record.deliberation_s;
     result.max_deliberation_s = std::max(result.max_deliberation_s, record.charged_s);
     depth_sum += record.figures.depth_reached;
+    n_obs_sum += record.figures.n_obs_used;
+    n_pfs_sum += record.figures.n_pfs_used;
+    n_pg_sum += record.figures.n_pg_used;
     result.utility_evaluations += record.figures.utility_evaluations;
     result.simulation_steps += record.figures.simulation_steps;
     result.utility_particle_terms += record.figures.utility_particle_terms;
@@ -309,6 +337,9 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
     const auto n = static_cast<double>(result.plans.size());
     result.mean_deliberation_s = charged_sum_s / n;
     result.mean_depth_reached = depth_sum / n;
+    result.mean_n_obs = n_obs_sum / n;
+    result.mean_n_pfs = n_pfs_sum / n;
+    result.mean_n_pg = n_pg_sum / n;
   }
   return result;
 }

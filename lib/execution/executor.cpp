@@ -124,6 +124,11 @@ void Executor::set_plan(std::shared_ptr<const Plan> plan, double time_s) {
   if (!actions_.empty()) start_action(0, time_s);
 }
 
+void Executor::defer_replan(double time_s) {
+  require(std::isfinite(time_s), "defer_replan: time_s is not finite");
+  plan_time_s_ = time_s;
+}
+
 void Executor::start_action(std::size_t index, double time_s) {
   current_ = index;
   acting_ = true;

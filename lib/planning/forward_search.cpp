@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -207,15 +208,16 @@ class Search {
 
   // One iteration at `depth` from `root`. False when the deadline stopped it; then only the
   // root actions in `root_values` (those completed) are meaningful.
-  bool run(const State& root, int depth, Rng rng) {
+  bool run(const State& root, int depth, int n_obs, Rng rng) {
     aborted_ = false;
+    n_obs_ = n_obs;
     root_values_.clear();
     states_.resize(static_cast<std::size_t>(depth) + 1);
     pv_.assign(static_cast<std::size_t>(depth) + 1, {});
     continuation_.assign(static_cast<std::size_t>(depth) + 1, {});
     // Sized before the recursion: a level holds a reference to its list while deeper levels run.
     actions_.resize(static_cast<std::size_t>(depth) + 1);
-    if (scratch_.empty()) prepare_scratch(root);
+    if (!scratch_fits(root)) prepare_scratch(root);
     states_[0] = root;
     value_ = expand(0, depth, rng);
     return !aborted_;
@@ -226,6 +228,14 @@ class Search {
   const std::vector<RootActionValue>& root_values() const { return root_values_; }
 
  private:
+  bool scratch_fits(const State& root) const {
+    if (scratch_.size() != root.belief.size()) return false;
+    for (std::size_t i = 0; i < scratch_.size(); ++i) {
+      if (scratch_[i].size() != root.belief[i].size()) return false;
+    }
+    return true;
+  }
+
   void prepare_scratch(const State& root) {
     scratch_ = root.belief;
     std::size_t largest = 0;
@@ -290,7 +300,7 @@ class Search {
     for (const PlanAction& action : actions) {
       const double value = action_value(level, remaining, action, rng);
       if (aborted_) return 0.0;
-      if (level == 0) root_values_.push_back({action, value});
+      if (level == 0) root_values_.push_back({action, value, last_standard_error_});
       if (value > best) {
         best = value;
         pv_[level].assign(1, action);
@@ -305,9 +315,10 @@ class Search {
   // continuation_[level] gets what sequence 0 chose below.
   double action_value(std::size_t level, int remaining, const PlanAction& action, const Rng& rng) {
     continuation_[level].clear();
+    last_standard_error_ = 0.0;
     if (action.kind == ActionKind::finish) return *finish_reward(states_[level].node);
-    double sum = 0.0;
-    for (int k = 0; k < options_.n_obs; ++k) {
+    double sum = 0.0, sum_squares = 0.0;
+    for (int k = 0; k < n_obs_; ++k) {
       Rng node_stream = rng;
       Rng sequence = node_stream.split(static_cast<std::uint64_t>(k));
       State& child = states_[level + 1];
@@ -321,8 +332,16 @@ class Search {
         if (k == 0 && remaining > 1) continuation_[level] = pv_[level + 1];
       }
       sum += value;
+      sum_squares += value * value;
     }
-    return sum / options_.n_obs;
+    const double n = n_obs_;
+    const double mean = sum / n;
+    // The standard error of the mean over the sequences (deeper levels overwrite it, so it is
+    // read at the root only, right after this returns).
+    last_standard_error_ =
+        n_obs_ > 1 ? std::sqrt(std::max(0.0, (sum_squares - n * mean * mean) / (n - 1.0)) / n)
+                   : 0.0;
+    return mean;
   }
 
   double simulate(State& state, const PlanAction& action, Rng& rng) {
@@ -604,6 +623,8 @@ class Search {
   std::vector<RootActionValue> root_values_;
   bool aborted_ = false;
   double value_ = 0.0;
+  int n_obs_ = 1;
+  double last_standard_error_ = 0.0;
 };
 
 State root_state(const SearchRoot& root, const Mission& mission) {
@@ -633,6 +654,18 @@ bool deepens(const SearchOptions& options, const Deadline& deadline) {
   return deadline.clock != nullptr;
 }
 
+// The counts of `after` less those of `before`.
+PlanFigures difference(const PlanFigures& after, const PlanFigures& before) {
+  PlanFigures work;
+  work.nodes_expanded = after.nodes_expanded - before.nodes_expanded;
+  work.utility_evaluations = after.utility_evaluations - before.utility_evaluations;
+  work.simulation_steps = after.simulation_steps - before.simulation_steps;
+  work.utility_particle_terms = after.utility_particle_terms - before.utility_particle_terms;
+  work.simulation_particle_steps =
+      after.simulation_particle_steps - before.simulation_particle_steps;
+  return work;
+}
+
 // The best completed root action of an abandoned first iteration.
 void answer_from_partial(const std::vector<RootActionValue>& values, SearchResult& result) {
   if (values.empty()) return;
@@ -657,6 +690,58 @@ SearchOptions SearchOptions::from(const PlannerParameters& parameters) {
   return options;
 }
 
+struct SearchSession::Impl {
+  Impl(const SearchModel& model, const Problem& problem, const SearchOptions& options,
+       const Deadline& deadline, PlanFigures& figures)
+      : options(options), search(model, problem, this->options, deadline, figures) {}
+  SearchOptions options;
+  Search search;
+};
+
+SearchSession::SearchSession(const SearchModel& model, const Problem& problem,
+                             const SearchOptions& options, const Deadline& deadline,
+                             PlanFigures& figures)
+    : model_(model), deadline_(deadline), figures_(figures) {
+  check_model(model);
+  check_problem(problem);
+  check_options(options);
+  impl_ = std::make_unique<Impl>(model, problem, options, deadline, figures);
+}
+
+SearchSession::~SearchSession() = default;
+
+SearchIteration SearchSession::run(const SearchRoot& root, int depth, int n_obs, const Rng& rng) {
+  check_root(model_, root);
+  if (depth < 1) reject("depth = " + std::to_string(depth) + " must be >= 1");
+  if (n_obs < 1) reject("n_obs = " + std::to_string(n_obs) + " must be >= 1");
+  SearchIteration iteration;
+  iteration.depth = depth;
+  iteration.n_obs = n_obs;
+  const PlanFigures before = figures_;
+  const double start_s = deadline_.now_s();
+  State state = root_state(root, *model_.mission);
+  const Rng base = Rng(rng).split(kSearchStream);
+  if (!state.over) {
+    Rng delay_stream = base;
+    impl_->search.advance_to_effect(state, delay_stream.split(kDelayStream));
+  }
+  if (state.over) {
+    iteration.completed = true;
+  } else {
+    Rng stream = base;
+    iteration.completed =
+        impl_->search.run(state, depth, n_obs, stream.split(static_cast<std::uint64_t>(depth)));
+    iteration.root_values = impl_->search.root_values();
+    if (iteration.completed) {
+      iteration.sequence = impl_->search.principal_variation();
+      iteration.value = impl_->search.value();
+    }
+  }
+  iteration.work = difference(figures_, before);
+  iteration.time_s = deadline_.now_s() - start_s;
+  return iteration;
+}
+
 SearchResult forward_search(const SearchModel& model, const Problem& problem,
                             const SearchRoot& root, const SearchOptions& options,
                             const Deadline& deadline, Rng& rng) {
@@ -678,7 +763,8 @@ SearchResult forward_search(const SearchModel& model, const Problem& problem,
   const int first = deepens(options, deadline) ? 1 : options.depth;
   for (int depth = first; depth <= options.depth; ++depth) {
     Rng stream = base;
-    if (!search.run(state, depth, stream.split(static_cast<std::uint64_t>(depth)))) {
+    if (!search.run(state, depth, options.n_obs,
+                    stream.split(static_cast<std::uint64_t>(depth)))) {
       result.figures.deadline_hit = true;
       if (depth == first) answer_from_partial(search.root_values(), result);
       break;

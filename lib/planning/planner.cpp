@@ -1,5 +1,7 @@
 #include "aloft/planning/planner.hpp"
 
+#include "replan_steps.hpp"
+
 #include "aloft/belief/particle_set.hpp"
 #include "aloft/planning/point_selection.hpp"
 #include "aloft/planning/problem.hpp"
@@ -11,16 +13,14 @@
 #include <utility>
 #include <vector>
 
-namespace aloft {
+namespace aloft::replan_steps {
 namespace {
-
-// Stream ids for Rng::split: one engine for point selection, one for the search.
-constexpr std::uint64_t kSelectionStream = 0x5E1EC7;
-constexpr std::uint64_t kSearchStream = 0x5EA6C4;
 
 [[noreturn]] void reject(const std::string& what) {
   throw std::invalid_argument("replan: " + what);
 }
+
+}  // namespace
 
 void check_input(const Mission& mission, const PlannerParameters& parameters,
                  const BeliefSnapshot& belief, const Vec2& agent_position, double time_s,
@@ -61,7 +61,12 @@ Problem lone_node(const Vec2& agent_position) {
   return problem;
 }
 
-}  // namespace
+}  // namespace aloft::replan_steps
+
+namespace aloft {
+
+using replan_steps::kSearchStream;
+using replan_steps::kSelectionStream;
 
 SearchModel search_model(const PlanningContext& context) {
   SearchModel model;
@@ -83,19 +88,19 @@ Plan replan(const PlanningContext& context, const PlannerParameters& parameters,
             const MissionProgress& progress, const Deadline& deadline, Rng& rng,
             Deepening deepening, double deliberation_delay_s) {
   const Mission& mission = context.mission();
-  check_input(mission, parameters, belief, agent_position, time_s, progress);
+  replan_steps::check_input(mission, parameters, belief, agent_position, time_s, progress);
   const double start_s = deadline.now_s();
   Plan plan;
   plan.figures.depth_requested = parameters.depth;
   if (progress.finished || time_s >= mission.duration_s) {
-    plan.problem = lone_node(agent_position);
+    plan.problem = replan_steps::lone_node(agent_position);
     return plan;
   }
 
   Rng selection_rng = rng.split(kSelectionStream);
   Rng search_rng = rng.split(kSearchStream);
   const std::vector<ParticleSet> selection_particles =
-      subsample_all(belief, parameters.n_pps, selection_rng);
+      replan_steps::subsample_all(belief, parameters.n_pps, selection_rng);
   PointSelectionResult selection = select_points(context, parameters, selection_particles, progress,
                                                  agent_position, selection_rng);
   std::vector<Vec2> nodes{agent_position};
@@ -104,7 +109,7 @@ Plan replan(const PlanningContext& context, const PlannerParameters& parameters,
       generate_problem(nodes, context.path_planner(), parameters.prune_alpha, parameters.prune_rule);
 
   SearchRoot root;
-  root.belief = subsample_all(belief, parameters.n_pfs, search_rng);
+  root.belief = replan_steps::subsample_all(belief, parameters.n_pfs, search_rng);
   root.time_s = time_s;
   root.progress = progress;
   SearchOptions options = SearchOptions::from(parameters);
@@ -120,6 +125,11 @@ Plan replan(const PlanningContext& context, const PlannerParameters& parameters,
   plan.figures.utility_evaluations += selection.utility_evaluations;
   plan.figures.utility_particle_terms += selection.utility_particle_terms;
   plan.figures.time_used_s = deadline.now_s() - start_s;
+  plan.figures.deliberation_s = plan.figures.time_used_s;
+  plan.figures.n_pg_used = parameters.n_pg;
+  plan.figures.n_pps_used = parameters.n_pps;
+  plan.figures.n_obs_used = parameters.n_obs;
+  plan.figures.n_pfs_used = parameters.n_pfs;
   return plan;
 }
 

@@ -93,9 +93,9 @@ TEST(ConfigDefaults, TableOneValues) {
 TEST(ConfigDefaults, StructsHaveNoFieldsTheTableMisses) {
   // A tripwire: a field added to one of these structs changes its size, and needs a key in
   // lib/config/config.cpp's table, a line in config/default.yaml and a row in config/README.md.
-  EXPECT_EQ(sizeof(PlannerParameters), 104u) << "PlannerParameters changed: give the new field a key";
+  EXPECT_EQ(sizeof(PlannerParameters), 168u) << "PlannerParameters changed: give the new field a key";
   EXPECT_EQ(sizeof(FilterOptions), 24u) << "FilterOptions changed: give the new field a key";
-  EXPECT_EQ(config_keys().size(), 44u);
+  EXPECT_EQ(config_keys().size(), 56u);
 }
 
 TEST(ConfigParse, EmptyAndCommentOnlyFilesGiveTheDefaults) {
@@ -155,7 +155,9 @@ TEST(ConfigErrors, WrongTypes) {
             "t.yaml:1: planner: expected a map of keys (n_pg, depth, n_obs, replan_period_s, "
             "n_pfs, n_pps, tau_plan_s, hill_climb_restarts, diversity_penalty, diversity_radius_m, "
             "prune_alpha, prune_rule, safety_margin_m, classify_duration_s, "
-            "anticipate_deliberation), got '3'");
+            "anticipate_deliberation, compute_aware, max_depth, max_n_obs, max_n_pfs, min_n_pg, "
+            "deliberation_budget_s, hover_price_per_s, flying_price_per_s, value_change_prior, "
+            "replan_worth, max_skipped_replans), got '3'");
   EXPECT_EQ(only_error("- 1\n").reason, "the top level must be a map of groups (planner:, filter:, ...)");
 }
 

@@ -36,7 +36,8 @@ std::vector<std::string> header_for(const AloftConfig& config) {
         "classification_reward", "finish_reward", "end", "finished", "classified", "sim_time_s",
         "plans", "plans_applied", "mean_plan_ms", "max_plan_ms", "deliberation_s", "mean_depth",
         "utility_evaluations", "simulation_steps", "utility_particle_terms",
-        "simulation_particle_steps", "refused_commands"}) {
+        "simulation_particle_steps", "refused_commands", "plans_skipped", "plans_kept",
+        "mean_n_obs", "mean_n_pfs", "mean_n_pg"}) {
     header.emplace_back(name);
   }
   return header;
@@ -66,7 +67,12 @@ std::vector<std::string> result_cells(const std::string& world, const Scenario& 
           std::to_string(r.simulation_steps),
           std::to_string(r.utility_particle_terms),
           std::to_string(r.simulation_particle_steps),
-          std::to_string(r.refused_commands)};
+          std::to_string(r.refused_commands),
+          std::to_string(r.plans_skipped),
+          std::to_string(r.plans_kept),
+          format_number(r.mean_n_obs),
+          format_number(r.mean_n_pfs),
+          format_number(r.mean_n_pg)};
 }
 
 std::string progress_line(long long done, long long total, double elapsed_s) {

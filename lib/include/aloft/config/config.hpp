@@ -37,6 +37,9 @@ struct SimulatedDynamics {
   double utility_particle_cost_s = 3.452e-6;     // per particle of a point-utility evaluation
   double simulation_step_cost_s = 1.152e-3;      // per forward-search simulation step
   double simulation_particle_cost_s = 2.788e-4;  // per particle of a simulation step
+  // Every unit cost above × this: how much slower than the calibrated computer the modelled one
+  // is (0.01: a hundred times faster; 10: ten times slower). One key to sweep slowdowns with.
+  double cost_scale = 1.0;
   // false: the agent hovers while it deliberates (the paper); true: it keeps flying its plan.
   bool plan_while_flying = false;
 };

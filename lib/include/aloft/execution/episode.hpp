@@ -126,6 +126,13 @@ struct EpisodeResult {
   // what `aloft-bench --fit-costs` regresses on the counts below.
   double total_deliberation_s = 0.0;
   double mean_depth_reached = 0.0;
+  // Over plans_made: the samples, search particles and points each replan used (the fixed
+  // parameters for the paper's planner; the compute-aware planner's choices otherwise).
+  double mean_n_obs = 0.0;
+  double mean_n_pfs = 0.0;
+  double mean_n_pg = 0.0;
+  int plans_skipped = 0;  // T_r ticks the compute-aware planner let pass (DeliberationPolicy)
+  int plans_kept = 0;     // replans whose answer continued the plan being flown
   std::uint64_t utility_evaluations = 0;  // summed over plans_made
   std::uint64_t simulation_steps = 0;
   std::uint64_t utility_particle_terms = 0;

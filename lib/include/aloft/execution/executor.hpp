@@ -95,6 +95,12 @@ class Executor {
   // observation target of the mission, or when time_s is not finite.
   void set_plan(std::shared_ptr<const Plan> plan, double time_s);
 
+  // Lets a period request pass (the compute-aware planner's "continue without replanning"): the
+  // T_r clock restarts at time_s, the plan and the progress through it are kept. A request for
+  // any other reason (no plan, an action complete) stands. Throws std::invalid_argument for a
+  // non-finite time.
+  void defer_replan(double time_s);
+
   // One tick. Throws std::invalid_argument for a non-finite time or position, a time earlier than
   // the last tick's, progress.classified not parallel to the mission's agents (empty is allowed:
   // none classified), or a belief the camera cannot use (see camera_heading_relevance); the

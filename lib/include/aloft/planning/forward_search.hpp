@@ -102,6 +102,7 @@
 #include "aloft/world/scenario.hpp"
 
 #include <functional>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -153,6 +154,9 @@ struct SearchOptions {
 struct RootActionValue {
   PlanAction action;
   double value = 0.0;
+  // The standard error of `value` as the mean of its N_obs sequences (0 when N_obs = 1 and for
+  // finish, which is deterministic): what more observation samples could still move it by.
+  double standard_error = 0.0;
 };
 
 struct SearchResult {
@@ -175,5 +179,46 @@ struct SearchResult {
 SearchResult forward_search(const SearchModel& model, const Problem& problem,
                             const SearchRoot& root, const SearchOptions& options,
                             const Deadline& deadline, Rng& rng);
+
+// One iteration of a SearchSession: the search of the whole tree at one depth and N_obs.
+struct SearchIteration {
+  bool completed = false;  // false: the deadline stopped it; only root_values are meaningful
+  int depth = 0;
+  int n_obs = 0;
+  std::vector<RootActionValue> root_values;  // the root actions completed, in action order
+  std::vector<PlanAction> sequence;          // the principal variation (completed only)
+  double value = 0.0;                        // the best root action's (completed only)
+  PlanFigures work;   // this iteration's counted operations (nodes, evaluations, steps)
+  double time_s = 0.0;  // by the deadline's clock (0 without one)
+};
+
+// One problem searched again and again, as the compute-aware planner does (planner.hpp): each
+// run() is one full iteration at the depth and N_obs asked, from the root given (whose particle
+// sets may be larger or smaller than the last run's). Iteration (depth d) draws from
+// rng.split(…).split(d) exactly as forward_search's iteration d does, so the same root, depth and
+// N_obs give forward_search's values; N_obs grown at one depth keeps the first sequences' luck
+// (common random numbers across iterations). Borrows the model, problem, deadline and figures
+// for its lifetime; every run's work is added to `figures`. The thread that made it runs it.
+class SearchSession {
+ public:
+  // Throws std::invalid_argument as forward_search does for the model, problem and options
+  // (options.depth and options.n_obs are not used: run() takes them).
+  SearchSession(const SearchModel& model, const Problem& problem, const SearchOptions& options,
+                const Deadline& deadline, PlanFigures& figures);
+  ~SearchSession();
+  SearchSession(const SearchSession&) = delete;
+  SearchSession& operator=(const SearchSession&) = delete;
+
+  // Throws std::invalid_argument as forward_search does for the root, depth < 1 or n_obs < 1.
+  // A root that is over completes at once with no root values.
+  SearchIteration run(const SearchRoot& root, int depth, int n_obs, const Rng& rng);
+
+ private:
+  struct Impl;
+  const SearchModel& model_;
+  const Deadline& deadline_;
+  PlanFigures& figures_;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace aloft

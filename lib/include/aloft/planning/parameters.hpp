@@ -44,6 +44,34 @@ struct PlannerParameters {
   // then plans for the world as it will be when the plan acts (SearchOptions::deliberation_delay_s).
   // false: the paper's planner, which plans for the moment it began.
   bool anticipate_deliberation = true;
+
+  // The compute-aware planner (compute_aware.hpp; docs/model.md, "Compute-aware planning"):
+  // aloft's, not the paper's. false: the paper's fixed planner, every replan at exactly n_pg,
+  // depth, n_obs, n_pfs, and every T_r tick answered. true: depth, n_obs and n_pfs are the floor
+  // each replan's search starts from and grows from while the expected gain of the next step
+  // outweighs its price; n_pg is the most points, min_n_pg the fewest; the current plan's next
+  // node is a problem node (continuing is a candidate); and a T_r tick may be let pass.
+  bool compute_aware = false;
+  int max_depth = 4;     // deepening stops here
+  int max_n_obs = 8;     // N_obs doubles up to this
+  int max_n_pfs = 20;    // N_pfs doubles (with N_obs) up to this
+  int min_n_pg = 3;      // the fewest points a replan selects when compute is dear
+  // The most one replan may think, in the time model it runs under (counted seconds, or the
+  // deadline's clock, whichever ends first).
+  double deliberation_budget_s = 2.0;
+  // The price of deliberation, in points per second: hovering through it costs the time cost,
+  // the danger rate where the agent hovers and this much more (the world moving on without it);
+  // flying the previous plan through it costs this.
+  double hover_price_per_s = 0.2;
+  double flying_price_per_s = 0.02;
+  // The expected change of a root gap, in points, where nothing has been measured yet (the first
+  // deepening, more samples at N_obs = 1).
+  double value_change_prior = 3.0;
+  // What one replan's thought is worth at the most, in points: point selection is sized to spend
+  // at most half of replan_worth / price.
+  double replan_worth = 1.0;
+  // The most T_r ticks in a row the meta level may let pass without replanning (0: none).
+  int max_skipped_replans = 3;
 };
 
 }  // namespace aloft
