@@ -378,8 +378,7 @@ Plan plan_compute_aware(const PlanningContext& context, const PlannerParameters&
   const SearchModel model = search_model(context);
   // The floor is what every replan searches: only the caller's deadline may cut it. The budget
   // bounds the growth beyond it.
-  Deadline limit = deadline;
-  SearchSession session(model, plan.problem, options, limit, work);
+  SearchSession session(model, plan.problem, options, deadline, work);
   // Each N_pfs draws its root from a copy of one stream of its own, so a larger one is a fresh
   // draw that does not depend on which sizes came before, and the search's streams stay apart.
   const Rng root_stream = search_rng.split(kRootStream);
@@ -398,7 +397,7 @@ Plan plan_compute_aware(const PlanningContext& context, const PlannerParameters&
                                        search_rng);
   ++work.iterations;
   work.stop = GrowthStop::limits;
-  if (budget.clock != nullptr) limit = budget;
+  if (budget.clock != nullptr) session.set_deadline(budget);
   if (!answer.completed) {
     work.deadline_hit = true;
     work.stop = GrowthStop::deadline;

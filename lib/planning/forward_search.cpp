@@ -693,15 +693,18 @@ SearchOptions SearchOptions::from(const PlannerParameters& parameters) {
 struct SearchSession::Impl {
   Impl(const SearchModel& model, const Problem& problem, const SearchOptions& options,
        const Deadline& deadline, PlanFigures& figures)
-      : options(options), search(model, problem, this->options, deadline, figures) {}
+      : options(options),
+        deadline(deadline),
+        search(model, problem, this->options, this->deadline, figures) {}
   SearchOptions options;
+  Deadline deadline;  // the search reads it, so set_deadline takes effect at the next run
   Search search;
 };
 
 SearchSession::SearchSession(const SearchModel& model, const Problem& problem,
                              const SearchOptions& options, const Deadline& deadline,
                              PlanFigures& figures)
-    : model_(model), deadline_(deadline), figures_(figures) {
+    : model_(model), figures_(figures) {
   check_model(model);
   check_problem(problem);
   check_options(options);
@@ -709,6 +712,8 @@ SearchSession::SearchSession(const SearchModel& model, const Problem& problem,
 }
 
 SearchSession::~SearchSession() = default;
+
+void SearchSession::set_deadline(const Deadline& deadline) { impl_->deadline = deadline; }
 
 SearchIteration SearchSession::run(const SearchRoot& root, int depth, int n_obs, const Rng& rng) {
   check_root(model_, root);
@@ -718,7 +723,8 @@ SearchIteration SearchSession::run(const SearchRoot& root, int depth, int n_obs,
   iteration.depth = depth;
   iteration.n_obs = n_obs;
   const PlanFigures before = figures_;
-  const double start_s = deadline_.now_s();
+  const Deadline& deadline = impl_->deadline;
+  const double start_s = deadline.now_s();
   State state = root_state(root, *model_.mission);
   const Rng base = Rng(rng).split(kSearchStream);
   if (!state.over) {
@@ -738,7 +744,7 @@ SearchIteration SearchSession::run(const SearchRoot& root, int depth, int n_obs,
     }
   }
   iteration.work = difference(figures_, before);
-  iteration.time_s = deadline_.now_s() - start_s;
+  iteration.time_s = deadline.now_s() - start_s;
   return iteration;
 }
 

@@ -188,6 +188,32 @@ TEST(Executor, FinishIsSentAndEndsTheEpisode) {
   EXPECT_FALSE(out.status.new_command);
 }
 
+TEST(Executor, ADeferredPeriodRequestComesBackOnePeriodLaterWithThePlanKept) {
+  const Scenario s = scenario();
+  ExecutorOptions options;
+  options.classify_duration_s = 100.0;  // an action that outlasts several periods
+  Executor executor(s.mission, options);
+  const BeliefSnapshot b = belief({{190.0, 190.0}}, {{30.0, 10.0}});
+  executor.set_plan(plan_of({classify(1)}), 0.0);
+  double t = 0.0;
+  for (int k = 0; k < 40; ++k, t += kDt_s) executor.tick(t, {10.0, 10.0}, b, progress());
+  const ExecutorOutput due = executor.tick(t, {10.0, 10.0}, b, progress());
+  ASSERT_EQ(due.status.replan_reason, ReplanReason::period);
+  executor.defer_replan(t);
+  const ExecutorOutput after = executor.tick(t, {10.0, 10.0}, b, progress());
+  EXPECT_FALSE(after.status.needs_replan);
+  EXPECT_EQ(after.status.mode, ExecutorMode::acting);
+  EXPECT_EQ(after.command.sequence, due.command.sequence);  // the same action goes on
+  const double deferred_s = t;
+  for (; t < deferred_s + 1.9; t += kDt_s) {
+    EXPECT_FALSE(executor.tick(t, {10.0, 10.0}, b, progress()).status.needs_replan) << t;
+  }
+  t = deferred_s + 2.0;
+  EXPECT_EQ(executor.tick(t, {10.0, 10.0}, b, progress()).status.replan_reason,
+            ReplanReason::period);
+  EXPECT_THROW(executor.defer_replan(std::nan("")), std::invalid_argument);
+}
+
 TEST(Executor, ReplanPeriodRaisesNeedsReplanUntilTheNextPlan) {
   const Scenario s = scenario();
   ExecutorOptions options;

@@ -198,7 +198,8 @@ struct SearchIteration {
 // rng.split(…).split(d) exactly as forward_search's iteration d does, so the same root, depth and
 // N_obs give forward_search's values; N_obs grown at one depth keeps the first sequences' luck
 // (common random numbers across iterations). Borrows the model, problem, deadline and figures
-// for its lifetime; every run's work is added to `figures`. The thread that made it runs it.
+// for its lifetime and copies the deadline; every run's work is added to `figures`. The thread
+// that made it runs it.
 class SearchSession {
  public:
   // Throws std::invalid_argument as forward_search does for the model, problem and options
@@ -209,6 +210,9 @@ class SearchSession {
   SearchSession(const SearchSession&) = delete;
   SearchSession& operator=(const SearchSession&) = delete;
 
+  // The deadline of the runs from now on.
+  void set_deadline(const Deadline& deadline);
+
   // Throws std::invalid_argument as forward_search does for the root, depth < 1 or n_obs < 1.
   // A root that is over completes at once with no root values.
   SearchIteration run(const SearchRoot& root, int depth, int n_obs, const Rng& rng);
@@ -216,7 +220,6 @@ class SearchSession {
  private:
   struct Impl;
   const SearchModel& model_;
-  const Deadline& deadline_;
   PlanFigures& figures_;
   std::unique_ptr<Impl> impl_;
 };
