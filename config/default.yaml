@@ -33,6 +33,7 @@ planner:            # problem generation and forward search (MODEL.md §5-7, §1
   value_change_prior: 3.0   # expected change of a root gap (points) before one is measured: the median of d1 -> d2; >= 0
   replan_worth: 1.0         # the most one replan's thought is worth (points): selection spends <= half of it / price; > 0
   max_skipped_replans: 3    # T_r ticks in a row that may pass without a replan when replans do not pay; integer 0-1000
+  reuse_plan: true          # the plan being flown is a candidate of the next replan (its next node a problem node)
 
 filter:             # the particle filter of each external agent (MODEL.md §4)
   particles: 500    # N, particles per agent; integer 1-1000000 (the paper's figure)

@@ -272,6 +272,7 @@ std::vector<KeySpec> build_key_table() {
   keys.push_back(real_key("planner.replan_worth", ALOFT_FIELD(planner.replan_worth), above(0)));
   keys.push_back(integer_key("planner.max_skipped_replans",
                              ALOFT_FIELD(planner.max_skipped_replans), 0, 1000));
+  keys.push_back(bool_key("planner.reuse_plan", ALOFT_FIELD(planner.reuse_plan)));
   // filter: FilterOptions (MODEL.md §4).
   keys.push_back(integer_key("filter.particles", ALOFT_FIELD(filter.particles), 1, kMaxCount));
   keys.push_back(real_key("filter.resample_fraction", ALOFT_FIELD(filter.resample_fraction),

@@ -25,8 +25,12 @@ bool DeliberationPolicy::answers(const ExecutorStatus& status) const {
       status.action->kind != ActionKind::fly) {
     return true;
   }
-  if (skipped_in_a_row_ >= max_skipped_ || !gain_ || !charged_s_) return true;
-  return *gain_ >= price_per_s_ * *charged_s_;
+  if (skipped_in_a_row_ >= max_skipped_ || next_gain_ < recent_gains_.size() || !charged_s_) {
+    return true;
+  }
+  // The most any of the last replans gained: one that switched says the next may switch too.
+  const double recent = *std::max_element(recent_gains_.begin(), recent_gains_.end());
+  return recent >= price_per_s_ * *charged_s_;
 }
 
 void DeliberationPolicy::planned(const PlanFigures& figures, double charged_s) {
@@ -34,7 +38,10 @@ void DeliberationPolicy::planned(const PlanFigures& figures, double charged_s) {
   price_per_s_ = figures.price_per_s;
   blend(charged_s_, charged_s);
   if (figures.has_continuation) {
-    blend(gain_, std::max(0.0, figures.expected_value - figures.continue_value));
+    const double gain = std::max(0.0, figures.expected_value - figures.continue_value);
+    recent_gains_[next_gain_ % recent_gains_.size()] = gain;
+    ++next_gain_;
+    blend(gain_, gain);
   }
   if (figures.selection_s > 0.0 && figures.n_pg_used > 0) {
     selection_s_per_point_ = figures.selection_s / figures.n_pg_used;

@@ -368,7 +368,8 @@ Plan plan_compute_aware(const PlanningContext& context, const PlannerParameters&
   work.utility_particle_terms += selection.utility_particle_terms;
   work.selection_s = spending.spent_s();
   std::vector<Vec2> nodes{agent_position};
-  const int continuation_node = add_nodes(nodes, selection.points, terms.continuation);
+  const int continuation_node = add_nodes(
+      nodes, selection.points, parameters.reuse_plan ? terms.continuation : std::nullopt);
   plan.problem =
       generate_problem(nodes, context.path_planner(), parameters.prune_alpha, parameters.prune_rule);
   const std::optional<PlanAction> continuing = fly_to(plan.problem, continuation_node);

@@ -1,6 +1,6 @@
 # aloft-bench: lock-step episodes over random worlds or scenarios, a grid of configurations,
 # in parallel; CSV per episode, Markdown and JSON summaries (main.cpp --help).
-add_library(aloft_bench_core STATIC runner.cpp summary.cpp csv_table.cpp fit_costs.cpp)
+add_library(aloft_bench_core STATIC runner.cpp summary.cpp csv_table.cpp fit_costs.cpp paired.cpp)
 target_include_directories(aloft_bench_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${PROJECT_SOURCE_DIR}/tools/common)
 target_link_libraries(aloft_bench_core PUBLIC aloft Threads::Threads PRIVATE aloft_options)
@@ -70,6 +70,8 @@ aloft_bench_expect(csv_unwritable "--worlds;1;--csv;/nonexistent/dir/out.csv"
 aloft_bench_expect(nothing_to_run "-q" "nothing to run")
 aloft_bench_expect(fit_costs_missing "--fit-costs;/nonexistent/m.csv" "m.csv: cannot open")
 aloft_bench_expect(slowdown_without_fit "--worlds;1;--slowdown;5" "--slowdown requires --fit-costs")
+aloft_bench_expect(paired_missing "--paired;/nonexistent/a.csv;/nonexistent/b.csv" "a.csv: cannot open")
+aloft_bench_expect(paired_one_file "--paired;/nonexistent/a.csv" "--paired")
 aloft_bench_expect(nan_duration "--worlds;1;--duration;nan" "--duration: 'nan' is not a finite number")
 
 set_tests_properties(aloft_bench_help aloft_bench_outputs aloft_bench_scenario_repeats

@@ -4,6 +4,7 @@
 // the run; runner.cpp runs it, summary.cpp summarises, csv_table.cpp reads and writes the CSV.
 #include "csv_table.hpp"
 #include "fit_costs.hpp"
+#include "paired.hpp"
 #include "runner.hpp"
 #include "summary.hpp"
 
@@ -115,6 +116,18 @@ int run_fit_costs(const std::vector<std::string>& files, double slowdown) {
   return 0;
 }
 
+int run_paired(const std::vector<std::string>& files) {
+  std::string error;
+  const auto a = read_csv(files[0], error);
+  if (!a) return fail(error);
+  const auto b = read_csv(files[1], error);
+  if (!b) return fail(error);
+  const auto comparison = compare_paired(*a, files[0], *b, files[1], error);
+  if (!comparison) return fail("--paired: " + error);
+  std::cout << paired_report(*comparison) << std::flush;
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -138,6 +151,7 @@ int main(int argc, char** argv) {
   int jobs = 1;
   std::string shard_text;
   std::vector<std::string> merge_files;
+  std::vector<std::string> paired_files;
   std::string csv_path;
   bool json = false;
   bool quiet = false;
@@ -204,6 +218,14 @@ int main(int argc, char** argv) {
           ->expected(1, -1)
           ->excludes(worlds_opt)
           ->excludes(scenario_opt);
+  app.add_option("--paired", paired_files,
+                 "Compare two CSVs (from --csv) of one configuration each, flown on the same "
+                 "worlds and seeds: the mean per-episode difference A - B and its standard error; "
+                 "runs nothing")
+      ->type_name("A.csv B.csv")
+      ->expected(2)
+      ->excludes(worlds_opt)
+      ->excludes(scenario_opt);
   std::vector<std::string> fit_files;
   double slowdown = 1.0;
   auto* fit_opt =
@@ -242,11 +264,18 @@ int main(int argc, char** argv) {
       "  aloft-bench --scenario config/scenarios/harbour.yaml --repeats 20 --planner greedy\n"
       "  aloft-bench --worlds 500 --shard 0/2 --csv a.csv   (and --shard 1/2 --csv b.csv)\n"
       "  aloft-bench --merge a.csv b.csv\n"
+      "  aloft-bench --paired new.csv old.csv   # paired per world: mean difference and its se\n"
       "  aloft-bench --worlds 20 --sd measured --sweep n_pfs=1,5,20 --sweep depth=1,2 --csv m.csv\n"
       "  aloft-bench --fit-costs m.csv --slowdown 100   # unit costs for the counted model");
 
   if (const std::optional<int> status = aloft::cli::parse(app, argc, argv)) return *status;
 
+  if (!paired_files.empty()) {
+    if (!merge_files.empty() || !fit_files.empty()) {
+      return fail("--paired excludes --merge and --fit-costs");
+    }
+    return run_paired(paired_files);
+  }
   if (!fit_files.empty()) {
     if (!merge_files.empty()) return fail("--fit-costs and --merge exclude each other");
     return run_fit_costs(fit_files, slowdown);

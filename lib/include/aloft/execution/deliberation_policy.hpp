@@ -13,6 +13,8 @@
 #include "aloft/planning/parameters.hpp"
 #include "aloft/planning/plan.hpp"
 
+#include <array>
+#include <cstddef>
 #include <optional>
 
 namespace aloft {
@@ -45,6 +47,8 @@ class DeliberationPolicy {
   int max_skipped_;
   int skipped_in_a_row_ = 0;
   std::optional<double> gain_;
+  std::array<double, 3> recent_gains_{};  // the last replans' gains over continuing, a ring
+  std::size_t next_gain_ = 0;
   std::optional<double> charged_s_;
   double price_per_s_ = 0.0;
   std::optional<double> selection_s_per_point_;

@@ -72,6 +72,8 @@ struct PlannerParameters {
   double replan_worth = 1.0;
   // The most T_r ticks in a row the meta level may let pass without replanning (0: none).
   int max_skipped_replans = 3;
+  // The plan being flown is a candidate of the next replan (its next node a problem node).
+  bool reuse_plan = true;
 };
 
 }  // namespace aloft
