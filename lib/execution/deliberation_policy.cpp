@@ -25,12 +25,9 @@ bool DeliberationPolicy::answers(const ExecutorStatus& status) const {
       status.action->kind != ActionKind::fly) {
     return true;
   }
-  if (skipped_in_a_row_ >= max_skipped_ || next_gain_ < recent_gains_.size() || !charged_s_) {
-    return true;
-  }
-  // The most any of the last replans gained: one that switched says the next may switch too.
-  const double recent = *std::max_element(recent_gains_.begin(), recent_gains_.end());
-  return recent >= price_per_s_ * *charged_s_;
+  const std::optional<double> recent = recent_gain();
+  if (skipped_in_a_row_ >= max_skipped_ || !recent || !charged_s_) return true;
+  return *recent >= price_per_s_ * *charged_s_;
 }
 
 void DeliberationPolicy::planned(const PlanFigures& figures, double charged_s) {
@@ -39,13 +36,17 @@ void DeliberationPolicy::planned(const PlanFigures& figures, double charged_s) {
   blend(charged_s_, charged_s);
   if (figures.has_continuation) {
     const double gain = std::max(0.0, figures.expected_value - figures.continue_value);
-    recent_gains_[next_gain_ % recent_gains_.size()] = gain;
-    ++next_gain_;
-    blend(gain_, gain);
+    recent_gains_[gains_seen_ % kRecentReplans] = gain;
+    ++gains_seen_;
   }
   if (figures.selection_s > 0.0 && figures.n_pg_used > 0) {
     selection_s_per_point_ = figures.selection_s / figures.n_pg_used;
   }
+}
+
+std::optional<double> DeliberationPolicy::recent_gain() const {
+  if (gains_seen_ < kRecentReplans) return std::nullopt;
+  return *std::max_element(recent_gains_.begin(), recent_gains_.end());
 }
 
 std::optional<Vec2> continuation_of(const Executor& executor, const ExecutorStatus& status) {

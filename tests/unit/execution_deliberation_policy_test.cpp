@@ -1,6 +1,6 @@
-// The meta level's "continue without replanning": a T_r tick passes exactly when the replans that
-// had the flown plan as a candidate gained less over continuing than they cost, at most
-// max_skipped_replans in a row, and never for another reason or while no flight is under way;
+// The meta level's "continue without replanning": a T_r tick passes exactly when each of the last
+// three replans that had the flown plan as a candidate gained less over continuing than a replan
+// costs, at most max_skipped_replans in a row, and never for another reason or while no flight is under way;
 // and in a lock-step episode a price that no replan can pay lets ticks pass.
 #include "aloft/execution/deliberation_policy.hpp"
 
@@ -45,7 +45,11 @@ TEST(DeliberationPolicy, AnswersEveryRequestBeforeAnyReplanHasBeenSeen) {
 
 TEST(DeliberationPolicy, LetsTicksPassWhileReplansCostMoreThanTheyGain) {
   DeliberationPolicy policy(compute_aware(2));
-  policy.planned(replan_figures(0.1, 1.0), 2.0);  // gained 0.1, cost 2 s × 1 point/s
+  for (int k = 0; k < 2; ++k) {
+    policy.planned(replan_figures(0.1, 1.0), 2.0);  // gained 0.1, cost 2 s × 1 point/s
+    EXPECT_TRUE(policy.answers(flying_at_period())) << "fewer than three replans seen";
+  }
+  policy.planned(replan_figures(0.1, 1.0), 2.0);
   EXPECT_FALSE(policy.answers(flying_at_period()));
   policy.skipped();
   EXPECT_FALSE(policy.answers(flying_at_period()));
@@ -56,7 +60,7 @@ TEST(DeliberationPolicy, LetsTicksPassWhileReplansCostMoreThanTheyGain) {
   complete.replan_reason = ReplanReason::action_complete;
   EXPECT_TRUE(DeliberationPolicy(compute_aware(2)).answers(complete));
   DeliberationPolicy fresh(compute_aware(2));
-  fresh.planned(replan_figures(0.1, 1.0), 2.0);
+  for (int k = 0; k < 3; ++k) fresh.planned(replan_figures(0.1, 1.0), 2.0);
   EXPECT_TRUE(fresh.answers(complete));
   ExecutorStatus hovering = flying_at_period();
   hovering.mode = ExecutorMode::hovering;
@@ -66,15 +70,18 @@ TEST(DeliberationPolicy, LetsTicksPassWhileReplansCostMoreThanTheyGain) {
   EXPECT_TRUE(fresh.answers(classifying));
 }
 
-TEST(DeliberationPolicy, AnswersWhenReplansPay) {
+TEST(DeliberationPolicy, AnswersWhileAnyRecentReplanPaid) {
   DeliberationPolicy policy(compute_aware());
   policy.planned(replan_figures(5.0, 1.0), 2.0);  // gained 5 for a cost of 2
-  EXPECT_TRUE(policy.answers(flying_at_period()));
-  // The running mean: one cheap-gain replan after it (0.7 · 5 + 0.3 · 0 = 3.5 ≥ 2) still pays.
   policy.planned(replan_figures(0.0, 1.0), 2.0);
-  ASSERT_TRUE(policy.gain_over_continuing());
-  EXPECT_NEAR(*policy.gain_over_continuing(), 3.5, 1e-12);
+  policy.planned(replan_figures(0.0, 1.0), 2.0);
+  ASSERT_TRUE(policy.recent_gain());
+  EXPECT_EQ(*policy.recent_gain(), 5.0);
   EXPECT_TRUE(policy.answers(flying_at_period()));
+  // A fourth replan pushes the one that paid out of the last three.
+  policy.planned(replan_figures(0.0, 1.0), 2.0);
+  EXPECT_EQ(*policy.recent_gain(), 0.0);
+  EXPECT_FALSE(policy.answers(flying_at_period()));
 }
 
 TEST(DeliberationPolicy, ThePapersPlannerAnswersEveryTick) {
