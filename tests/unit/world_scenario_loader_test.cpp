@@ -8,11 +8,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <initializer_list>
 #include <limits>
 #include <numbers>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace aloft {
 namespace {
@@ -312,9 +314,21 @@ TEST(LoadScenarioFile, LocatesErrorsInABlockStyleFile) {
 }
 
 TEST(LoadScenarioFile, AcceptsEveryShippedScenario) {
-  for (const char* name : {"default", "harbour", "crossroads"}) {
-    const auto result =
-        load_scenario_file(std::string(ALOFT_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml");
+  // Every file in the folder, so a world is checked from the day it is added; the named ones
+  // must be among them (a glob that found nothing would pass vacuously).
+  const std::filesystem::path folder =
+      std::filesystem::path(ALOFT_SOURCE_DIR) / "config" / "scenarios";
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  for (const char* expected : {"crossroads", "default", "harbour", "large-industrial",
+                               "large-port", "large-town"}) {
+    EXPECT_TRUE(std::binary_search(names.begin(), names.end(), expected)) << expected;
+  }
+  for (const std::string& name : names) {
+    const auto result = load_scenario_file((folder / (name + ".yaml")).string());
     EXPECT_TRUE(result.scenario) << name << "\n" << all_messages(result.errors);
   }
 }
