@@ -1,8 +1,10 @@
 #include "daemon.hpp"
 
 #include "aloft/belief/estimator.hpp"
+#include "aloft/execution/deliberation_policy.hpp"
 #include "aloft/execution/executor.hpp"
 #include "aloft/execution/failsafe.hpp"
+#include "aloft/planning/compute_aware.hpp"
 #include "aloft/planning/planner.hpp"
 #include "aloft/planning/planning_context.hpp"
 #include "bridge/command_message.hpp"
@@ -26,6 +28,7 @@
 #include <exception>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace aloft::daemon {
@@ -74,8 +77,27 @@ struct PlanHandoff {
 struct PlannerFigures {
   double deadline_ms = 0.0;
   double time_used_ms = 0.0;
-  int depth_reached = 0;
+  PlanFigures plan;  // what the replan chose and bought
 };
+
+// What the executor tells the planner of the flight when it asks for a plan: the compute-aware
+// planner values continuing it (DeliberationTerms).
+struct FlightHandoff {
+  std::optional<Vec2> continuation;  // the end of the fly action being followed
+  bool acting = false;               // an action is being followed (else the vehicle hovers)
+  std::uint64_t generation = 0;
+};
+
+const char* growth_stop_name(GrowthStop stop) {
+  switch (stop) {
+    case GrowthStop::fixed: return "fixed";
+    case GrowthStop::value: return "value";
+    case GrowthStop::budget: return "budget";
+    case GrowthStop::limits: return "limits";
+    case GrowthStop::deadline: return "deadline";
+  }
+  return "?";
+}
 
 // The daemon's own hover commands take ids far above the executor's, so each is new to the
 // vehicle and never collides with one of the executor's.
@@ -255,6 +277,7 @@ class Runtime {
     std::unique_ptr<PlanningContext> context;
     std::uint64_t generation = 0, sequence = 0;
     double last_plan_s = -std::numeric_limits<double>::infinity();
+    std::optional<double> selection_s_per_point;  // the last plan's, for the compute-aware planner
     while (!g_stop.load()) {
       const double now = clock_.now_s();
       planner_beat_.store(now);
@@ -262,7 +285,10 @@ class Runtime {
       const auto belief = belief_.get();
       const auto vehicle = inputs_.vehicle();
       const bool requested = replan_requested_.load();
-      const bool due = requested || now - last_plan_s >= config_.planner.replan_period_s;
+      // The compute-aware planner plans when the executor asks: its T_r ticks are the executor's,
+      // which the meta level may let pass (DeliberationPolicy).
+      const bool due = requested || (!config_.planner.compute_aware &&
+                                     now - last_plan_s >= config_.planner.replan_period_s);
       if (!mission || !belief || belief->generation != mission->generation || !vehicle || !due) {
         std::unique_lock lock(replan_mutex_);
         replan_cv_.wait_for(lock, std::chrono::milliseconds(20));
@@ -280,17 +306,30 @@ class Runtime {
         planning_.store(true);
         ++planning_cycles_;
         const Deadline deadline = Deadline::after(clock_, config_.daemon.planner_deadline_s);
-        auto plan = std::make_shared<const Plan>(replan(*context, config_.planner,
-                                                        *belief->snapshot, vehicle->state.position,
-                                                        time_s, progress, deadline, rng));
+        auto plan = std::make_shared<const Plan>(
+            config_.planner.compute_aware
+                ? plan_compute_aware(*context, config_.planner, *belief->snapshot,
+                                     vehicle->state.position, time_s, progress,
+                                     flight_terms(mission->generation, selection_s_per_point),
+                                     deadline, rng)
+                : replan(*context, config_.planner, *belief->snapshot, vehicle->state.position,
+                         time_s, progress, deadline, rng));
         planning_.store(false);
         const double done = clock_.now_s();
+        const PlanFigures& bought = plan->figures;
+        if (bought.selection_s > 0.0 && bought.n_pg_used > 0) {
+          selection_s_per_point = bought.selection_s / bought.n_pg_used;
+        }
+        log_->debug("plan {}: depth {}, N_obs {}, N_pfs {}, {} points, {} iteration(s), stopped "
+                    "({}), {:.1f} ms{}",
+                    sequence + 1, bought.depth_reached, bought.n_obs_used, bought.n_pfs_used,
+                    bought.n_pg_used, bought.iterations, growth_stop_name(bought.stop),
+                    1e3 * (done - now), bought.kept ? ", continues the flown plan" : "");
         plans_.publish(std::make_shared<const PlanHandoff>(PlanHandoff{plan, done, generation}));
         plans_made_.fetch_add(1);
         last_plan_s = done;
         planner_figures_.publish(std::make_shared<const PlannerFigures>(PlannerFigures{
-            1e3 * config_.daemon.planner_deadline_s, 1e3 * (done - now),
-            plan->figures.depth_reached}));
+            1e3 * config_.daemon.planner_deadline_s, 1e3 * (done - now), plan->figures}));
         const plan_t message = bridge::to_message(
             *plan, mission->mission,
             {static_cast<std::int64_t>(++sequence), time_s, 1e3 * (done - now),
@@ -305,6 +344,19 @@ class Runtime {
     }
   }
 
+  // The compute-aware planner's terms: the clock is the time model (the deadline's), the flight as
+  // the executor last described it when it asked.
+  DeliberationTerms flight_terms(std::uint64_t generation,
+                                 const std::optional<double>& selection_s_per_point) const {
+    DeliberationTerms terms;
+    const auto flight = flight_.get();
+    const bool current = flight && flight->generation == generation;
+    terms.hovering = config_.daemon.hover_while_planning || !current || !flight->acting;
+    if (current) terms.continuation = flight->continuation;
+    terms.selection_s_per_point = selection_s_per_point;
+    return terms;
+  }
+
   void executor_loop() {
     Failsafe failsafe({config_.daemon.vehicle_stale_s, config_.daemon.plan_stale_s});
     std::optional<Executor> executor;
@@ -313,11 +365,13 @@ class Runtime {
     double last_tick_s = -std::numeric_limits<double>::infinity(), next_status_s = 0.0;
     double last_heading_rad = 0.0;
     std::int64_t invalid_reported = 0, restarts_reported = 0;
+    DeliberationPolicy policy(config_.planner);
     fixed_rate(config_.daemon.executor_rate_hz, executor_beat_, executor_health_,
                [&](double now) {
       const auto mission = inputs_.mission();
       if (mission && (!executor || generation != mission->generation)) {
         executor.emplace(mission->mission, executor_options(config_));
+        policy = DeliberationPolicy(config_.planner);
         generation = mission->generation;
         applied_plan = plans_.version();
         last_tick_s = -std::numeric_limits<double>::infinity();
@@ -347,8 +401,8 @@ class Runtime {
         hover.camera_heading_rad = last_heading_rad;
         publish(channels_.command, bridge::to_message(hover, mission->mission, utime_now()));
       } else if (report.action == FailsafeAction::follow_plan) {
-        follow(*executor, *mission, *vehicle, progress, now, applied_plan, hovered_for_cycle,
-               last_tick_s, last_heading_rad);
+        follow(*executor, policy, *mission, *vehicle, progress, now, applied_plan,
+               hovered_for_cycle, last_tick_s, last_heading_rad);
       }
       // At 1 Hz, and at once when the failsafe changes: monitors hear of it within a tick.
       if (now >= next_status_s || report.changed) {
@@ -358,15 +412,19 @@ class Runtime {
     });
   }
 
-  void follow(Executor& executor, const LoadedMission& mission, const TimedVehicleState& vehicle,
-              const MissionProgress& progress, double now, std::uint64_t& applied_plan,
-              std::uint64_t& hovered_for_cycle, double& last_tick_s, double& heading_rad) {
+  void follow(Executor& executor, DeliberationPolicy& policy, const LoadedMission& mission,
+              const TimedVehicleState& vehicle, const MissionProgress& progress, double now,
+              std::uint64_t& applied_plan, std::uint64_t& hovered_for_cycle, double& last_tick_s,
+              double& heading_rad) {
     const double time_s =
         std::max(last_tick_s, vehicle.state.time_s + (now - vehicle.received_s));
     const std::uint64_t version = plans_.version();
     if (version != applied_plan) {
       const auto plan = plans_.get();
-      if (plan && plan->generation == mission.generation) executor.set_plan(plan->plan, time_s);
+      if (plan && plan->generation == mission.generation) {
+        executor.set_plan(plan->plan, time_s);
+        policy.planned(plan->plan->figures, plan->plan->figures.deliberation_s);
+      }
       applied_plan = version;
     }
     // The paper's agent hovers from snapshot to plan (daemon.hover_while_planning).
@@ -385,6 +443,15 @@ class Runtime {
     // Every tick, not only on change: the vehicle takes a stream of commands as a heartbeat.
     publish(channels_.command, bridge::to_message(out.command, mission.mission, utime_now()));
     if (out.status.needs_replan && plans_.version() == applied_plan) {
+      if (!policy.answers(out.status)) {
+        executor.defer_replan(time_s);  // continuing is the cheaper action now
+        policy.skipped();
+        replans_skipped_.fetch_add(1);
+        return;
+      }
+      flight_.publish(std::make_shared<const FlightHandoff>(FlightHandoff{
+          continuation_of(executor, out.status), out.status.mode == ExecutorMode::acting,
+          mission.generation}));
       replan_requested_.store(true);
       replan_cv_.notify_one();
     }
@@ -411,7 +478,7 @@ class Runtime {
     if (const auto figures = planner_figures_.get()) {
       report.planner_deadline_ms = figures->deadline_ms;
       report.planner_time_used_ms = figures->time_used_ms;
-      report.planner_depth_reached = figures->depth_reached;
+      report.planner_depth_reached = figures->plan.depth_reached;
     }
     const InputCounters counters = inputs_.counters();
     report.inbox_drops = counters.frame_drops;
@@ -445,6 +512,8 @@ class Runtime {
   Latest<BeliefHandoff> belief_;
   Latest<PlanHandoff> plans_;
   Latest<PlannerFigures> planner_figures_;
+  Latest<FlightHandoff> flight_;
+  std::atomic<std::int64_t> replans_skipped_{0};
   Latest<LoopHealth> estimator_health_, executor_health_;
   std::atomic<bool> replan_requested_{false};
   std::atomic<bool> planning_{false};
