@@ -81,8 +81,8 @@ agents:
      cost_radius: 50, prior: {mean: [250, 70], sigma: 40},
      truth: {position: [230, 85], velocity: [1.0, 0.5]}}
   - {id: patrol_boat_east, kind: danger, motion: free, max_speed: 4, accel_sigma: 0.8, c_max: 5,
-     cost_radius: 50, prior: {mean: [800, 200], sigma: 40},
-     truth: {position: [820, 215], velocity: [-1.0, 0.0]}}
+     cost_radius: 50, prior: {mean: [760, 110], sigma: 40},      # guards the breakwater approach
+     truth: {position: [770, 100], velocity: [-0.5, 0.3]}}
   - {id: pilot_tug, kind: danger, motion: free, max_speed: 3, c_max: -2,   # followed: near it pays
      cost_radius: 50, prior: {mean: [480, 200], sigma: 25}, truth: {position: [470, 190]}}
   - {id: harbour_police, kind: danger, motion: road, max_speed: 6, c_max: 6, cost_radius: 45,
