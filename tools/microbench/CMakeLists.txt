@@ -7,3 +7,5 @@ target_link_libraries(aloft-microbench PRIVATE aloft aloft_options benchmark::be
 target_include_directories(aloft-microbench PRIVATE ${PROJECT_SOURCE_DIR}/tools/common)
 set_target_properties(aloft-microbench PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/microbench)
+# bm_scale.cpp also replans the shipped config/scenarios/large-*.yaml.
+target_compile_definitions(aloft-microbench PRIVATE ALOFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
