@@ -1,5 +1,6 @@
-# aloft's default configuration: every tunable of the core and the daemon, with the paper's
-# Table 1 (Nyblom, §7) as the planner's defaults. Read by aloftd and aloft-bench; every key is
+# aloft's default configuration: every tunable of the core and the daemon, with the compute-aware
+# planner (docs/model.md), which prices its own thought, as what users fly. The paper's fixed
+# planner (Nyblom, §7, Table 1) is config/paper.yaml. Read by aloftd and aloft-bench; every key is
 # optional, a missing one takes the default below (which is also AloftConfig's default: a unit
 # test holds the two equal). Change any key on a command line with `--set key=value`, the key
 # given in full (planner.n_obs) or by its last part (n_obs). config/README.md is the reference.
@@ -8,10 +9,10 @@
 planner:            # problem generation and forward search (MODEL.md §5-7, §10)
   n_pg: 7           # N_pg, points generated per problem; integer 1-1000 (Table 1)
   depth: 1          # d, forward-search depth in actions; integer 1-20 (Table 1; Table 2 varies it)
-  n_obs: 8          # N_obs, sampled observation sequences per action; integer 1-10000 (Table 1)
+  n_obs: 1          # N_obs, sampled observation sequences per action (the floor); integer 1-10000 (Table 1: 8)
   replan_period_s: 2.0   # T_r, a new problem every T_r seconds; s, > 0 (Table 1)
-  n_pfs: 5          # N_pfs, particles per agent in the forward search; integer 1-1000000 (Table 1)
-  n_pps: 5          # N_pps, particles per agent in point selection; integer 1-1000000 (Table 1)
+  n_pfs: 2          # N_pfs, particles per agent in the forward search (the floor); integer 1-1000000 (Table 1: 5)
+  n_pps: 2          # N_pps, particles per agent in point selection; integer 1-1000000 (Table 1: 5)
   tau_plan_s: 1.0   # tau_plan, the search's simulation step and classify duration; s, > 0 (§7)
   hill_climb_restarts: 10   # random restarts of point selection's hill climb; integer >= 1 (§5.1)
   diversity_penalty: 20.0   # P_div, penalty near already selected points; utility, >= 0 (§5.1)
@@ -22,7 +23,7 @@ planner:            # problem generation and forward search (MODEL.md §5-7, §1
   classify_duration_s: 1.0  # one classify(ot) action lasts this long (tau_plan); s, > 0 (§7)
   anticipate_deliberation: true  # aloft's: when the agent hovers through charged deliberation, the search expects it (docs/model.md); false: the paper's planner
   # The compute-aware planner (docs/model.md, "Compute-aware planning"): aloft's, not the paper's.
-  compute_aware: false      # true: depth, n_obs, n_pfs are the floor the search grows from while it pays; n_pg the most points; plan reuse; T_r ticks may pass
+  compute_aware: true       # false: the paper's fixed planner (config/paper.yaml); true: depth, n_obs, n_pfs are the floor the search grows from while it pays; n_pg the most points; plan reuse; T_r ticks may pass
   max_depth: 4              # deepening stops here; integer 1-20 (below depth: no deepening)
   max_n_obs: 8              # N_obs doubles up to this once the depth is at max_depth; integer 1-10000
   max_n_pfs: 20             # N_pfs doubles with N_obs up to this; integer 1-1000000

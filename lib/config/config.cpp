@@ -537,6 +537,12 @@ std::string yaml_quoted(std::string_view text) {
 
 }  // namespace
 
+AloftConfig paper_config() {
+  AloftConfig config;
+  config.planner = PlannerParameters{};
+  return config;
+}
+
 bool operator==(const AloftConfig& a, const AloftConfig& b) {
   for (const KeySpec& key : key_table())
     if (key.get(a) != key.get(b)) return false;

@@ -1,7 +1,9 @@
 // What aloftd publishes for monitors (daemon/bridge/monitor_messages.*): ALOFT_BELIEF carries at
 // most 100 particles per agent with the whole filter's moments, and ALOFT_PLAN the problem, the
-// chosen action by node and id, and the search figures, all surviving the wire; both read back as
-// the sample and the problem they carry, and a corrupt one is refused naming the field.
+// chosen action by node and id, and the search figures with what the replan chose and bought
+// (sizes, iterations, why growth stopped, price, declined step, kept), all surviving the wire; both
+// read back as the sample, the problem and the choices they carry, and a corrupt one is refused
+// naming the field.
 #include "bridge/monitor_messages.hpp"
 
 #include "aloft/planning/planner.hpp"
@@ -12,8 +14,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace aloft::bridge {
@@ -120,11 +126,64 @@ TEST(BridgeMonitorMessages, PlanCarriesTheProblemTheActionsAndTheFigures) {
   EXPECT_EQ(message.plan_time_ms, 3.5);
   EXPECT_EQ(message.deadline_ms, 500.0);
   EXPECT_EQ(message.expected_value, plan.figures.expected_value);
+  // What the (paper's) replan chose and bought.
+  EXPECT_EQ(message.n_points, plan.figures.n_pg_used);
+  EXPECT_EQ(message.n_obs, plan.figures.n_obs_used);
+  EXPECT_EQ(message.n_search_particles, plan.figures.n_pfs_used);
+  EXPECT_EQ(message.n_selection_particles, plan.figures.n_pps_used);
+  EXPECT_EQ(message.iterations, plan.figures.iterations);
+  EXPECT_EQ(message.growth_stop, plan_t::GROWTH_FIXED);
 
   Plan empty;
   const plan_t none = to_message(empty, mission, {}, 1);
   EXPECT_EQ(none.chosen_action.kind, plan_action_t::KIND_NONE);
   EXPECT_EQ(none.chosen_action.target_node, -1);
+}
+
+TEST(BridgeMonitorMessages, PlanCarriesWhatTheReplanChoseAndBought) {
+  // Every figure set to a value of its own, as the compute-aware planner fills them.
+  const Mission mission = make_random_world(8).mission;
+  Plan plan;
+  PlanFigures& f = plan.figures;
+  f.n_pg_used = 7;
+  f.n_pps_used = 30;
+  f.n_obs_used = 3;
+  f.n_pfs_used = 40;
+  f.iterations = 5;
+  f.stop = GrowthStop::budget;
+  f.price_per_s = 0.25;
+  f.declined_gain = 1.5;
+  f.declined_cost_s = 0.0125;
+  f.has_continuation = true;
+  f.continue_value = 12.75;
+  f.kept = true;
+  const plan_t message = over_the_wire(to_message(plan, mission, {}, 1));
+  EXPECT_EQ(message.n_points, 7);
+  EXPECT_EQ(message.n_selection_particles, 30);
+  EXPECT_EQ(message.n_obs, 3);
+  EXPECT_EQ(message.n_search_particles, 40);
+  EXPECT_EQ(message.iterations, 5);
+  EXPECT_EQ(message.growth_stop, plan_t::GROWTH_BUDGET);
+  EXPECT_EQ(message.price_per_s, 0.25);
+  EXPECT_EQ(message.declined_gain, 1.5);
+  EXPECT_DOUBLE_EQ(message.declined_cost_ms, 12.5);
+  EXPECT_TRUE(message.has_continuation);
+  EXPECT_EQ(message.continue_value, 12.75);
+  EXPECT_TRUE(message.kept);
+  // Each stop goes out as its own GROWTH_* code.
+  const std::pair<GrowthStop, std::int32_t> codes[] = {
+      {GrowthStop::fixed, plan_t::GROWTH_FIXED},   {GrowthStop::value, plan_t::GROWTH_VALUE},
+      {GrowthStop::budget, plan_t::GROWTH_BUDGET}, {GrowthStop::limits, plan_t::GROWTH_LIMITS},
+      {GrowthStop::deadline, plan_t::GROWTH_DEADLINE}};
+  for (const auto& [stop, code] : codes) {
+    f.stop = stop;
+    EXPECT_EQ(to_message(plan, mission, {}, 1).growth_stop, code);
+  }
+  f.kept = false;
+  f.has_continuation = false;
+  const plan_t fresh = to_message(plan, mission, {}, 1);
+  EXPECT_FALSE(fresh.kept);
+  EXPECT_FALSE(fresh.has_continuation);
 }
 
 Plan a_plan(const Mission& mission, const BeliefSnapshot& belief) {
@@ -177,6 +236,40 @@ TEST(BridgeMonitorMessages, APlanReadsBackAsItsProblemAndChosenAction) {
   EXPECT_EQ(back.value->plan.action.kind, plan.action.kind);
   EXPECT_EQ(back.value->plan.action.edge, plan.action.edge);
   EXPECT_EQ(back.value->plan.action.target, plan.action.target);
+  const PlanFigures& figures = back.value->plan.figures;
+  EXPECT_EQ(figures.depth_reached, plan.figures.depth_reached);
+  EXPECT_EQ(figures.expected_value, plan.figures.expected_value);
+  EXPECT_EQ(figures.n_pg_used, plan.figures.n_pg_used);
+  EXPECT_EQ(figures.n_obs_used, plan.figures.n_obs_used);
+  EXPECT_EQ(figures.n_pfs_used, plan.figures.n_pfs_used);
+  EXPECT_EQ(figures.n_pps_used, plan.figures.n_pps_used);
+  EXPECT_EQ(figures.iterations, plan.figures.iterations);
+  EXPECT_EQ(figures.stop, plan.figures.stop);
+  EXPECT_EQ(figures.kept, plan.figures.kept);
+}
+
+TEST(BridgeMonitorMessages, APlansChoicesReadBack) {
+  const Mission mission = make_random_world(8).mission;
+  const auto belief = belief_after_a_second(mission);
+  Plan plan = a_plan(mission, *belief);
+  plan.figures.stop = GrowthStop::deadline;
+  plan.figures.price_per_s = 0.5;
+  plan.figures.declined_gain = 2.0;
+  plan.figures.declined_cost_s = 0.25;
+  plan.figures.has_continuation = true;
+  plan.figures.continue_value = -3.0;
+  plan.figures.kept = true;
+  const Decoded<DecodedPlan> back =
+      from_message(over_the_wire(to_message(plan, mission, {}, 1)), mission);
+  ASSERT_TRUE(back.value) << back.error;
+  const PlanFigures& figures = back.value->plan.figures;
+  EXPECT_EQ(figures.stop, GrowthStop::deadline);
+  EXPECT_EQ(figures.price_per_s, 0.5);
+  EXPECT_EQ(figures.declined_gain, 2.0);
+  EXPECT_DOUBLE_EQ(figures.declined_cost_s, 0.25);
+  EXPECT_TRUE(figures.has_continuation);
+  EXPECT_EQ(figures.continue_value, -3.0);
+  EXPECT_TRUE(figures.kept);
 }
 
 TEST(BridgeMonitorMessages, CorruptBeliefsAndPlansAreRefusedNamingTheField) {
@@ -216,6 +309,42 @@ TEST(BridgeMonitorMessages, CorruptBeliefsAndPlansAreRefusedNamingTheField) {
   p = good_plan;
   p.chosen_action.kind = 9;
   EXPECT_EQ(from_message(p, mission).error, "chosen_action.kind: 9 unknown");
+  // The replan's figures.
+  for (const std::int32_t stop : {-1, 5}) {
+    p = good_plan;
+    p.growth_stop = stop;
+    EXPECT_EQ(from_message(p, mission).error, "growth_stop: " + std::to_string(stop) + " unknown");
+  }
+  p = good_plan;
+  p.n_obs = -2;
+  EXPECT_EQ(from_message(p, mission).error, "n_obs: -2 is negative");
+  p = good_plan;
+  p.n_points = -1;
+  EXPECT_EQ(from_message(p, mission).error, "n_points: -1 is negative");
+  p = good_plan;
+  p.n_search_particles = -1;
+  EXPECT_EQ(from_message(p, mission).error, "n_search_particles: -1 is negative");
+  p = good_plan;
+  p.n_selection_particles = -1;
+  EXPECT_EQ(from_message(p, mission).error, "n_selection_particles: -1 is negative");
+  p = good_plan;
+  p.iterations = -1;
+  EXPECT_EQ(from_message(p, mission).error, "iterations: -1 is negative");
+  p = good_plan;
+  p.depth_reached = -1;
+  EXPECT_EQ(from_message(p, mission).error, "depth_reached: -1 is negative");
+  p = good_plan;
+  p.price_per_s = -0.1;
+  EXPECT_EQ(from_message(p, mission).error, "price_per_s: negative or not finite");
+  p = good_plan;
+  p.declined_cost_ms = std::nan("");
+  EXPECT_EQ(from_message(p, mission).error, "declined_cost_ms: negative or not finite");
+  p = good_plan;
+  p.declined_gain = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(from_message(p, mission).error, "declined_gain: not finite");
+  p = good_plan;
+  p.continue_value = std::nan("");
+  EXPECT_EQ(from_message(p, mission).error, "continue_value: not finite");
 }
 
 }  // namespace

@@ -78,8 +78,30 @@ TEST(ConfigDefaults, ReadmeHasARowForEveryKey) {
   }
 }
 
-TEST(ConfigDefaults, TableOneValues) {
+TEST(ConfigDefaults, TheDefaultIsTheComputeAwarePlannerFromItsFloor) {
   const AloftConfig config;
+  EXPECT_TRUE(config.planner.compute_aware);
+  EXPECT_EQ(config.planner.depth, 1);
+  EXPECT_EQ(config.planner.n_obs, 1);
+  EXPECT_EQ(config.planner.n_pfs, 2);
+  EXPECT_EQ(config.planner.n_pps, 2);
+  EXPECT_EQ(config.simulated_dynamics.sd, SimulatedDynamicsMode::counted);
+}
+
+TEST(ConfigDefaults, PaperYamlIsThePapersFixedPlanner) {
+  const ConfigResult result =
+      load_config_file(std::string(ALOFT_SOURCE_DIR) + "/config/paper.yaml");
+  ASSERT_TRUE(result.config) << (result.errors.empty() ? "" : result.errors[0].to_string());
+  EXPECT_TRUE(*result.config == paper_config());
+  // paper.yaml and default.yaml differ in the planner's floor and nothing else.
+  AloftConfig paper = *result.config;
+  paper.planner = compute_aware_planner();
+  EXPECT_TRUE(paper == AloftConfig{});
+}
+
+TEST(ConfigDefaults, TableOneValues) {
+  const AloftConfig config = paper_config();
+  EXPECT_FALSE(config.planner.compute_aware);
   EXPECT_EQ(config.planner.n_pg, 7);
   EXPECT_EQ(config.planner.depth, 1);
   EXPECT_EQ(config.planner.n_obs, 8);

@@ -1,6 +1,9 @@
 // ALOFT_STATUS's encoding (daemon/core/status_report.*): every field lands where monitors read it,
-// through the wire, and every failsafe state has its code.
+// through the wire (the last replan's choices with plan_t's GROWTH_* codes), and every failsafe
+// state has its code.
 #include "core/status_report.hpp"
+
+#include "aloft/plan_t.hpp"
 
 #include <gtest/gtest.h>
 
@@ -27,6 +30,12 @@ TEST(StatusReport, EveryFieldSurvivesTheWire) {
   report.failsafe = FailsafeState::vehicle_stale;
   report.failsafe_reason = "vehicle state 0.8 s old";
   report.uptime_s = 61.5;
+  report.planner_n_obs = 3;
+  report.planner_n_search_particles = 40;
+  report.planner_n_points = 7;
+  report.planner_plan_kept = true;
+  report.planner_growth_stop = GrowthStop::value;
+  report.planner_replans_skipped = 0x100000005LL;  // needs more than 32 bits
   const status_t message = to_message(report, 99);
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
   message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
@@ -49,6 +58,22 @@ TEST(StatusReport, EveryFieldSurvivesTheWire) {
   EXPECT_EQ(back.failsafe_code, status_t::FAILSAFE_VEHICLE_STALE);
   EXPECT_EQ(back.failsafe_state, "vehicle_stale: vehicle state 0.8 s old");
   EXPECT_EQ(back.uptime_s, 61.5);
+  EXPECT_EQ(back.planner_n_obs, 3);
+  EXPECT_EQ(back.planner_n_search_particles, 40);
+  EXPECT_EQ(back.planner_n_points, 7);
+  EXPECT_TRUE(back.planner_plan_kept);
+  EXPECT_EQ(back.planner_growth_stop, plan_t::GROWTH_VALUE);
+  EXPECT_EQ(back.planner_replans_skipped, 0x100000005LL);
+}
+
+TEST(StatusReport, BeforeAnyReplanThePlannersChoicesAreZero) {
+  const status_t message = to_message(StatusReport{}, 0);
+  EXPECT_EQ(message.planner_n_obs, 0);
+  EXPECT_EQ(message.planner_n_search_particles, 0);
+  EXPECT_EQ(message.planner_n_points, 0);
+  EXPECT_FALSE(message.planner_plan_kept);
+  EXPECT_EQ(message.planner_growth_stop, plan_t::GROWTH_FIXED);
+  EXPECT_EQ(message.planner_replans_skipped, 0);
 }
 
 TEST(StatusReport, EachFailsafeStateHasItsOwnCodeAndNominalIsNone) {

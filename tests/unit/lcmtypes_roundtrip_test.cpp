@@ -15,6 +15,7 @@
 #include "aloft/plan_action_t.hpp"
 #include "aloft/plan_edge_t.hpp"
 #include "aloft/plan_t.hpp"
+#include "aloft/planning/plan.hpp"
 #include "aloft/road_link_t.hpp"
 #include "aloft/road_network_t.hpp"
 #include "aloft/score_t.hpp"
@@ -293,6 +294,18 @@ plan_t sample_plan(Distinct& d) {
   m.plan_time_ms = d.real();
   m.deadline_ms = d.real();
   m.expected_value = d.real();
+  m.n_points = d.int32();
+  m.n_obs = d.int32();
+  m.n_search_particles = d.int32();
+  m.n_selection_particles = d.int32();
+  m.iterations = d.int32();
+  m.growth_stop = plan_t::GROWTH_DEADLINE;
+  m.price_per_s = d.real();
+  m.declined_gain = d.real();
+  m.declined_cost_ms = d.real();
+  m.has_continuation = true;
+  m.continue_value = d.real();
+  m.kept = true;
   return m;
 }
 
@@ -320,6 +333,12 @@ status_t sample_status(Distinct& d) {
   m.failsafe_code = status_t::FAILSAFE_VEHICLE_STALE;
   m.failsafe_state = d.text("vehicle state stale");
   m.uptime_s = d.real();
+  m.planner_n_obs = d.int32();
+  m.planner_n_search_particles = d.int32();
+  m.planner_n_points = d.int32();
+  m.planner_plan_kept = true;
+  m.planner_growth_stop = plan_t::GROWTH_BUDGET;
+  m.planner_replans_skipped = d.int64();
   return m;
 }
 
@@ -570,6 +589,18 @@ void expect_same(const plan_t& expected, const plan_t& actual) {
   ALOFT_EXPECT_FIELD(plan_time_ms);
   ALOFT_EXPECT_FIELD(deadline_ms);
   ALOFT_EXPECT_FIELD(expected_value);
+  ALOFT_EXPECT_FIELD(n_points);
+  ALOFT_EXPECT_FIELD(n_obs);
+  ALOFT_EXPECT_FIELD(n_search_particles);
+  ALOFT_EXPECT_FIELD(n_selection_particles);
+  ALOFT_EXPECT_FIELD(iterations);
+  ALOFT_EXPECT_FIELD(growth_stop);
+  ALOFT_EXPECT_FIELD(price_per_s);
+  ALOFT_EXPECT_FIELD(declined_gain);
+  ALOFT_EXPECT_FIELD(declined_cost_ms);
+  ALOFT_EXPECT_FIELD(has_continuation);
+  ALOFT_EXPECT_FIELD(continue_value);
+  ALOFT_EXPECT_FIELD(kept);
 }
 
 void expect_same(const thread_status_t& expected, const thread_status_t& actual) {
@@ -593,6 +624,12 @@ void expect_same(const status_t& expected, const status_t& actual) {
   ALOFT_EXPECT_FIELD(failsafe_code);
   ALOFT_EXPECT_FIELD(failsafe_state);
   ALOFT_EXPECT_FIELD(uptime_s);
+  ALOFT_EXPECT_FIELD(planner_n_obs);
+  ALOFT_EXPECT_FIELD(planner_n_search_particles);
+  ALOFT_EXPECT_FIELD(planner_n_points);
+  ALOFT_EXPECT_FIELD(planner_plan_kept);
+  ALOFT_EXPECT_FIELD(planner_growth_stop);
+  ALOFT_EXPECT_FIELD(planner_replans_skipped);
 }
 
 void expect_same(const score_t& expected, const score_t& actual) {
@@ -822,6 +859,15 @@ TEST(LcmConstants, CommandActionsMatchLibaloftActions) {
   EXPECT_EQ(command_t::ACTION_HOVER, static_cast<int>(Action::hover));
   EXPECT_EQ(command_t::ACTION_CLASSIFY, static_cast<int>(Action::classify));
   EXPECT_EQ(command_t::ACTION_FINISH, static_cast<int>(Action::finish));
+}
+
+TEST(LcmConstants, GrowthStopsMatchLibaloftGrowthStop) {
+  // plan_t::growth_stop and status_t::planner_growth_stop are converted with static_cast too.
+  EXPECT_EQ(plan_t::GROWTH_FIXED, static_cast<int>(GrowthStop::fixed));
+  EXPECT_EQ(plan_t::GROWTH_VALUE, static_cast<int>(GrowthStop::value));
+  EXPECT_EQ(plan_t::GROWTH_BUDGET, static_cast<int>(GrowthStop::budget));
+  EXPECT_EQ(plan_t::GROWTH_LIMITS, static_cast<int>(GrowthStop::limits));
+  EXPECT_EQ(plan_t::GROWTH_DEADLINE, static_cast<int>(GrowthStop::deadline));
 }
 
 }  // namespace

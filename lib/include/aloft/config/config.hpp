@@ -83,13 +83,18 @@ struct DaemonSettings {
   ChannelNames channels;
 };
 
+// The defaults are what users fly: the compute-aware planner (config/default.yaml). paper_config()
+// is the paper's fixed planner of Table 1 (config/paper.yaml), for reproducing the paper.
 struct AloftConfig {
-  PlannerParameters planner;
+  PlannerParameters planner = compute_aware_planner();
   FilterOptions filter;
   SimulatedDynamics simulated_dynamics;
   ExecutionSettings execution;
   DaemonSettings daemon;
 };
+
+// AloftConfig{} with the paper's fixed planner, PlannerParameters{} (config/paper.yaml).
+AloftConfig paper_config();
 
 // Equal when every key has the same value (see list_config).
 bool operator==(const AloftConfig& a, const AloftConfig& b);

@@ -76,4 +76,17 @@ struct PlannerParameters {
   bool reuse_plan = true;
 };
 
+// The planner users fly (config/default.yaml, AloftConfig's default): the compute-aware planner
+// from the floor of one observation sequence and two particles per agent, which every slowdown
+// measured preferred to Table 1's 8 and 5 (docs/results.md, "Compute-aware planning").
+// PlannerParameters{} stays the paper's Table 1 (config/paper.yaml).
+inline PlannerParameters compute_aware_planner() {
+  PlannerParameters parameters;
+  parameters.compute_aware = true;
+  parameters.n_obs = 1;
+  parameters.n_pfs = 2;
+  parameters.n_pps = 2;
+  return parameters;
+}
+
 }  // namespace aloft
