@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace aloft::bridge {
 namespace {
@@ -110,6 +111,19 @@ plan_t to_message(const Plan& plan, const Mission& mission, const PlanMessageCon
   out.plan_time_ms = context.plan_time_ms;
   out.deadline_ms = context.deadline_ms;
   out.expected_value = plan.figures.expected_value;
+  const PlanFigures& f = plan.figures;
+  out.n_points = f.n_pg_used;
+  out.n_obs = f.n_obs_used;
+  out.n_search_particles = f.n_pfs_used;
+  out.n_selection_particles = f.n_pps_used;
+  out.iterations = f.iterations;
+  out.growth_stop = static_cast<std::int32_t>(f.stop);  // numbered alike (a test checks)
+  out.price_per_s = f.price_per_s;
+  out.declined_gain = f.declined_gain;
+  out.declined_cost_ms = 1e3 * f.declined_cost_s;
+  out.has_continuation = f.has_continuation;
+  out.continue_value = f.continue_value;
+  out.kept = f.kept;
   return out;
 }
 
@@ -144,6 +158,48 @@ std::string particles_of(const agent_belief_t& agent, const Mission& mission, Pa
   }
   if (!(total > 0.0)) return "weight: the sample weighs nothing";
   for (double& w : set.weight) w /= total;
+  return "";
+}
+
+// What the replan chose and bought, into `figures`; or why not (the first bad field).
+std::string figures_of(const plan_t& message, PlanFigures& figures) {
+  const std::pair<const char*, std::int32_t> counts[] = {
+      {"depth_reached", message.depth_reached},
+      {"n_points", message.n_points},
+      {"n_obs", message.n_obs},
+      {"n_search_particles", message.n_search_particles},
+      {"n_selection_particles", message.n_selection_particles},
+      {"iterations", message.iterations}};
+  for (const auto& [field, count] : counts) {
+    if (count < 0) return std::string(field) + ": " + std::to_string(count) + " is negative";
+  }
+  if (message.growth_stop < plan_t::GROWTH_FIXED || message.growth_stop > plan_t::GROWTH_DEADLINE)
+    return "growth_stop: " + std::to_string(message.growth_stop) + " unknown";
+  const std::pair<const char*, double> costs[] = {{"price_per_s", message.price_per_s},
+                                                  {"declined_cost_ms", message.declined_cost_ms}};
+  for (const auto& [field, value] : costs) {
+    if (!std::isfinite(value) || value < 0.0)
+      return std::string(field) + ": negative or not finite";
+  }
+  const std::pair<const char*, double> values[] = {{"declined_gain", message.declined_gain},
+                                                   {"continue_value", message.continue_value}};
+  for (const auto& [field, value] : values) {
+    if (!std::isfinite(value)) return std::string(field) + ": not finite";
+  }
+  figures.depth_reached = message.depth_reached;
+  figures.expected_value = message.expected_value;
+  figures.n_pg_used = message.n_points;
+  figures.n_obs_used = message.n_obs;
+  figures.n_pfs_used = message.n_search_particles;
+  figures.n_pps_used = message.n_selection_particles;
+  figures.iterations = message.iterations;
+  figures.stop = static_cast<GrowthStop>(message.growth_stop);
+  figures.price_per_s = message.price_per_s;
+  figures.declined_gain = message.declined_gain;
+  figures.declined_cost_s = 1e-3 * message.declined_cost_ms;
+  figures.has_continuation = message.has_continuation != 0;
+  figures.continue_value = message.continue_value;
+  figures.kept = message.kept != 0;
   return "";
 }
 
@@ -259,6 +315,8 @@ Decoded<DecodedPlan> from_message(const plan_t& message, const Mission& mission)
       return Result::fail("chosen_action.kind: " + std::to_string(action.kind) + " unknown");
   }
   if (out.plan.has_action) out.plan.sequence.push_back(out.plan.action);
+  const std::string why = figures_of(message, out.plan.figures);
+  if (!why.empty()) return Result::fail(why);
   return Result::ok(std::move(out));
 }
 

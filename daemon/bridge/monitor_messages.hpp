@@ -33,7 +33,10 @@ struct PlanMessageContext {
   double deadline_ms = 0.0;   // the time it was allowed (infinite: none)
 };
 
-// Actions name problem nodes and OT ids; no action (has_action false): KIND_NONE.
+// Actions name problem nodes and OT ids; no action (has_action false): KIND_NONE. The figures'
+// choices go out as n_points (n_pg_used), n_obs, n_search_particles (n_pfs_used),
+// n_selection_particles (n_pps_used), growth_stop (GROWTH_*, numbered as GrowthStop) and
+// declined_cost_ms (1e3 × declined_cost_s).
 plan_t to_message(const Plan& plan, const Mission& mission, const PlanMessageContext& context,
                   std::int64_t utime);
 
@@ -49,9 +52,13 @@ struct DecodedBelief {
 Decoded<DecodedBelief> from_message(const belief_t& message, const Mission& mission);
 
 // An ALOFT_PLAN read back: the problem's nodes and paths and the chosen action (a fly is the edge
-// from node 0 to its target node); the figures are not carried. Refuses, naming the field, a
-// node or vertex outside the world or not finite, an edge between unknown nodes or with fewer
-// than two vertices, or an action naming a node without an edge from node 0 or an unknown target.
+// from node 0 to its target node), and of the figures the depth reached, the expected value and
+// what the replan chose and bought (n_pg/n_pps/n_obs/n_pfs used, iterations, stop, price,
+// declined step, continuation, kept); the search counts and times are not carried. Refuses,
+// naming the field, a node or vertex outside the world or not finite, an edge between unknown
+// nodes or with fewer than two vertices, an action naming a node without an edge from node 0 or
+// an unknown target, a negative count, an unknown growth_stop, a negative or non-finite price or
+// cost, or a non-finite gain or value.
 struct DecodedPlan {
   Plan plan;
   double time_s = 0.0;  // episode time the problem was generated for

@@ -41,6 +41,13 @@ status_t to_message(const StatusReport& report, std::int64_t utime) {
   out.failsafe_state = to_string(report.failsafe);
   if (!report.failsafe_reason.empty()) out.failsafe_state += ": " + report.failsafe_reason;
   out.uptime_s = report.uptime_s;
+  out.planner_n_obs = report.planner_n_obs;
+  out.planner_n_search_particles = report.planner_n_search_particles;
+  out.planner_n_points = report.planner_n_points;
+  out.planner_plan_kept = report.planner_plan_kept;
+  // Numbered alike (tests/unit/lcmtypes_roundtrip_test.cpp checks).
+  out.planner_growth_stop = static_cast<std::int32_t>(report.planner_growth_stop);
+  out.planner_replans_skipped = report.planner_replans_skipped;
   return out;
 }
 

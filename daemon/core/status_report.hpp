@@ -3,6 +3,7 @@
 #pragma once
 
 #include "aloft/execution/failsafe.hpp"
+#include "aloft/planning/plan.hpp"
 #include "aloft/status_t.hpp"
 #include "core/loop_timing.hpp"
 
@@ -22,6 +23,13 @@ struct StatusReport {
   double planner_deadline_ms = 0.0;  // of the last planning cycle
   double planner_time_used_ms = 0.0;
   int planner_depth_reached = 0;
+  // The last replan's choices (PlanFigures: n_obs_used, n_pfs_used, n_pg_used, kept, stop).
+  int planner_n_obs = 0;
+  int planner_n_search_particles = 0;
+  int planner_n_points = 0;
+  bool planner_plan_kept = false;
+  GrowthStop planner_growth_stop = GrowthStop::fixed;  // as plan_t's GROWTH_* on the wire
+  std::int64_t planner_replans_skipped = 0;  // T_r ticks let pass without replanning, since start
   std::int64_t inbox_drops = 0;       // since start
   std::int64_t invalid_messages = 0;  // since start
   FailsafeState failsafe = FailsafeState::no_mission;

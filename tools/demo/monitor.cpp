@@ -1,5 +1,6 @@
 // aloft-monitor: a one-line live view of an aloft bus for `tools/aloft demo` — sim time, the
-// score so far, the last plan's depth and the daemon's failsafe — rewritten in place on stderr
+// score so far, the last plan's depth, N_obs and whether it kept the plan being flown ("d3 o2
+// kept", else "new"), and the daemon's failsafe — rewritten in place on stderr
 // (a new line per second when stderr is not a terminal). Runs until SIGINT/SIGTERM or until the
 // vehicle reports the episode over. One thread.
 #include "aloft/plan_t.hpp"
@@ -27,6 +28,8 @@ struct View {
   double value = 0.0;
   int classified = 0;
   int depth = 0;
+  int n_obs = 0;
+  bool kept = false;
   long plans = 0;
   std::string failsafe = "waiting for aloftd";
   bool over = false;
@@ -41,6 +44,8 @@ struct View {
   }
   void on_plan(const lcm::ReceiveBuffer*, const std::string&, const aloft::plan_t* m) {
     depth = m->depth_reached;
+    n_obs = m->n_obs;
+    kept = m->kept != 0;
     ++plans;
   }
   void on_status(const lcm::ReceiveBuffer*, const std::string&, const aloft::status_t* m) {
@@ -73,14 +78,17 @@ int main(int argc, char** argv) {
     bus.handleTimeout(100);
     const auto now = std::chrono::steady_clock::now();
     if (tty || now >= next_line) {
-      std::fprintf(stderr, "%s t %6.1f s | score %7.2f | classified %d | plans %ld, depth %d | %s%s",
+      std::fprintf(stderr,
+                   "%s t %6.1f s | score %7.2f | classified %d | plans %ld, d%d o%d %s | %s%s",
                    tty ? "\r" : "", view.sim_time_s, view.value, view.classified, view.plans,
-                   view.depth, view.failsafe.c_str(), tty ? "\033[K" : "\n");
+                   view.depth, view.n_obs, view.kept ? "kept" : "new", view.failsafe.c_str(),
+                   tty ? "\033[K" : "\n");
       next_line = now + std::chrono::seconds(1);
     }
   }
-  std::fprintf(stderr, "%s t %6.1f s | score %7.2f | classified %d | plans %ld, depth %d | %s\n",
+  std::fprintf(stderr, "%s t %6.1f s | score %7.2f | classified %d | plans %ld, d%d o%d %s | %s\n",
                tty ? "\r" : "", view.sim_time_s, view.value, view.classified, view.plans,
-               view.depth, view.over ? "episode over" : view.failsafe.c_str());
+               view.depth, view.n_obs, view.kept ? "kept" : "new",
+               view.over ? "episode over" : view.failsafe.c_str());
   return 0;
 }
