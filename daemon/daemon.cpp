@@ -286,9 +286,13 @@ class Runtime {
       const auto vehicle = inputs_.vehicle();
       const bool requested = replan_requested_.load();
       // The compute-aware planner plans when the executor asks: its T_r ticks are the executor's,
-      // which the meta level may let pass (DeliberationPolicy).
-      const bool due = requested || (!config_.planner.compute_aware &&
-                                     now - last_plan_s >= config_.planner.replan_period_s);
+      // which the meta level may let pass (DeliberationPolicy). It plans unasked once the last
+      // plan is half as old as the plan-stale failsafe allows: a hovering failsafe does not tick
+      // the executor, so only a new plan ends it.
+      const double unasked_after_s = config_.planner.compute_aware
+                                         ? 0.5 * config_.daemon.plan_stale_s
+                                         : config_.planner.replan_period_s;
+      const bool due = requested || now - last_plan_s >= unasked_after_s;
       if (!mission || !belief || belief->generation != mission->generation || !vehicle || !due) {
         std::unique_lock lock(replan_mutex_);
         replan_cv_.wait_for(lock, std::chrono::milliseconds(20));
@@ -366,12 +370,14 @@ class Runtime {
     double last_heading_rad = 0.0;
     std::int64_t invalid_reported = 0, restarts_reported = 0;
     DeliberationPolicy policy(config_.planner);
+    double last_deferral_s = -std::numeric_limits<double>::infinity();
     fixed_rate(config_.daemon.executor_rate_hz, executor_beat_, executor_health_,
                [&](double now) {
       const auto mission = inputs_.mission();
       if (mission && (!executor || generation != mission->generation)) {
         executor.emplace(mission->mission, executor_options(config_));
         policy = DeliberationPolicy(config_.planner);
+        last_deferral_s = -std::numeric_limits<double>::infinity();
         generation = mission->generation;
         applied_plan = plans_.version();
         last_tick_s = -std::numeric_limits<double>::infinity();
@@ -386,7 +392,8 @@ class Runtime {
       in.mission_loaded_s = mission ? mission->loaded_s : 0.0;
       in.mission_finished = progress.finished;
       if (vehicle) in.last_vehicle_state_s = vehicle->received_s;
-      if (plan_of_mission) in.last_plan_s = plan->made_s;
+      // A T_r tick let pass keeps the plan in force: it was judged then, so it is as fresh.
+      if (plan_of_mission) in.last_plan_s = std::max(plan->made_s, last_deferral_s);
       const FailsafeReport report = failsafe.update(in);
       if (report.changed) {
         if (report.action == FailsafeAction::follow_plan) log_->info("failsafe: cleared, nominal");
@@ -401,8 +408,10 @@ class Runtime {
         hover.camera_heading_rad = last_heading_rad;
         publish(channels_.command, bridge::to_message(hover, mission->mission, utime_now()));
       } else if (report.action == FailsafeAction::follow_plan) {
-        follow(*executor, policy, *mission, *vehicle, progress, now, applied_plan,
-               hovered_for_cycle, last_tick_s, last_heading_rad);
+        if (follow(*executor, policy, *mission, *vehicle, progress, now, applied_plan,
+                   hovered_for_cycle, last_tick_s, last_heading_rad)) {
+          last_deferral_s = now;
+        }
       }
       // At 1 Hz, and at once when the failsafe changes: monitors hear of it within a tick.
       if (now >= next_status_s || report.changed) {
@@ -412,7 +421,8 @@ class Runtime {
     });
   }
 
-  void follow(Executor& executor, DeliberationPolicy& policy, const LoadedMission& mission,
+  // Follows the plan one tick; true when it let a T_r tick pass instead of asking for a plan.
+  bool follow(Executor& executor, DeliberationPolicy& policy, const LoadedMission& mission,
               const TimedVehicleState& vehicle, const MissionProgress& progress, double now,
               std::uint64_t& applied_plan, std::uint64_t& hovered_for_cycle, double& last_tick_s,
               double& heading_rad) {
@@ -434,8 +444,8 @@ class Runtime {
       hovered_for_cycle = cycle;
     }
     const auto belief = belief_.get();
-    if (!belief || belief->generation != mission.generation) return;
-    if (progress.classified.size() != mission.mission.agents.size()) return;
+    if (!belief || belief->generation != mission.generation) return false;
+    if (progress.classified.size() != mission.mission.agents.size()) return false;
     const ExecutorOutput out = executor.tick(time_s, vehicle.state.position, *belief->snapshot,
                                              progress);
     last_tick_s = time_s;
@@ -447,7 +457,7 @@ class Runtime {
         executor.defer_replan(time_s);  // continuing is the cheaper action now
         policy.skipped();
         replans_skipped_.fetch_add(1);
-        return;
+        return true;
       }
       flight_.publish(std::make_shared<const FlightHandoff>(FlightHandoff{
           continuation_of(executor, out.status), out.status.mode == ExecutorMode::acting,
@@ -455,6 +465,7 @@ class Runtime {
       replan_requested_.store(true);
       replan_cv_.notify_one();
     }
+    return false;
   }
 
   void publish_status(const FailsafeReport& failsafe, double now, std::int64_t& invalid_reported,
@@ -479,10 +490,16 @@ class Runtime {
       report.planner_deadline_ms = figures->deadline_ms;
       report.planner_time_used_ms = figures->time_used_ms;
       report.planner_depth_reached = figures->plan.depth_reached;
+      report.planner_n_obs = figures->plan.n_obs_used;
+      report.planner_n_search_particles = figures->plan.n_pfs_used;
+      report.planner_n_points = figures->plan.n_pg_used;
+      report.planner_plan_kept = figures->plan.kept;
+      report.planner_growth_stop = figures->plan.stop;
     }
     const InputCounters counters = inputs_.counters();
     report.inbox_drops = counters.frame_drops;
     report.invalid_messages = counters.invalid;
+    report.planner_replans_skipped = replans_skipped_.load();
     report.failsafe = failsafe.state;
     report.failsafe_reason = failsafe.reason;
     report.uptime_s = now;
