@@ -7,12 +7,12 @@
 # Units are SI and in the key's name (_s seconds, _m metres, _hz per second).
 
 planner:            # problem generation and forward search (MODEL.md §5-7, §10)
-  n_pg: 7           # N_pg, points generated per problem; integer 1-1000 (Table 1)
+  n_pg: 10          # N_pg, points generated per problem (compute-aware: the most); integer 1-1000 (Table 1: 7)
   depth: 1          # d, forward-search depth in actions; integer 1-20 (Table 1; Table 2 varies it)
   n_obs: 1          # N_obs, sampled observation sequences per action (the floor); integer 1-10000 (Table 1: 8)
   replan_period_s: 2.0   # T_r, a new problem every T_r seconds; s, > 0 (Table 1)
-  n_pfs: 2          # N_pfs, particles per agent in the forward search (the floor); integer 1-1000000 (Table 1: 5)
-  n_pps: 2          # N_pps, particles per agent in point selection; integer 1-1000000 (Table 1: 5)
+  n_pfs: 1          # N_pfs, particles per agent in the forward search (the floor); integer 1-1000000 (Table 1: 5)
+  n_pps: 1          # N_pps, particles per agent in point selection; integer 1-1000000 (Table 1: 5)
   tau_plan_s: 1.0   # tau_plan, the search's simulation step and classify duration; s, > 0 (§7)
   hill_climb_restarts: 10   # random restarts of point selection's hill climb; integer >= 1 (§5.1)
   diversity_penalty: 20.0   # P_div, penalty near already selected points; utility, >= 0 (§5.1)
@@ -27,12 +27,12 @@ planner:            # problem generation and forward search (MODEL.md §5-7, §1
   max_depth: 4              # deepening stops here; integer 1-20 (below depth: no deepening)
   max_n_obs: 8              # N_obs doubles up to this once the depth is at max_depth; integer 1-10000
   max_n_pfs: 20             # N_pfs doubles with N_obs up to this; integer 1-1000000
-  min_n_pg: 3               # the fewest points a replan selects when compute is dear; integer 1-1000
+  min_n_pg: 2               # the fewest points a replan selects when compute is dear; integer 1-1000
   deliberation_budget_s: 2.0  # the most one replan may think beyond its floor, in its time model (counted s, or the clock's); s, > 0
   hover_price_per_s: 0.2    # points a second of hovering deliberation costs beyond c_t and the danger rate there; >= 0
   flying_price_per_s: 0.02  # points a second of deliberation costs while the previous plan is flown; >= 0
   value_change_prior: 3.0   # expected change of a root gap (points) before one is measured: the median of d1 -> d2; >= 0
-  replan_worth: 1.0         # the most one replan's thought is worth (points): selection spends <= half of it / price; > 0
+  replan_worth: 0.5         # the most one replan's thought is worth (points): selection spends <= half of it / price; > 0
   max_skipped_replans: 3    # T_r ticks in a row that may pass without a replan when replans do not pay; integer 0-1000
   reuse_plan: true          # the plan being flown is a candidate of the next replan (its next node a problem node)
 

@@ -25,7 +25,7 @@ planner:            # problem generation and forward search (MODEL.md §5-7, §1
   max_depth: 4              # deepening stops here; integer 1-20 (below depth: no deepening)
   max_n_obs: 8              # N_obs doubles up to this once the depth is at max_depth; integer 1-10000
   max_n_pfs: 20             # N_pfs doubles with N_obs up to this; integer 1-1000000
-  min_n_pg: 3               # the fewest points a replan selects when compute is dear; integer 1-1000
+  min_n_pg: 2               # the fewest points a replan selects when compute is dear; integer 1-1000
   deliberation_budget_s: 2.0  # the most one replan may think beyond its floor, in its time model (counted s, or the clock's); s, > 0
   hover_price_per_s: 0.2    # points a second of hovering deliberation costs beyond c_t and the danger rate there; >= 0
   flying_price_per_s: 0.02  # points a second of deliberation costs while the previous plan is flown; >= 0

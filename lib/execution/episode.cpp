@@ -179,9 +179,23 @@ EpisodeOptions episode_options(const AloftConfig& config) {
   return options;
 }
 
+// The CPU clock as the modelled computer sees it: cost_scale times slower.
+class ScaledClock final : public Clock {
+ public:
+  ScaledClock(const Clock& clock, double scale) : clock_(clock), scale_(scale) {}
+  double now_s() const override { return scale_ * clock_.now_s(); }
+
+ private:
+  const Clock& clock_;
+  double scale_;
+};
+
 EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& options,
-                          std::uint64_t seed, const Clock* cpu_clock, EpisodeTrace* trace) {
-  check_options(options, cpu_clock);
+                          std::uint64_t seed, const Clock* cpu_clock_in, EpisodeTrace* trace) {
+  check_options(options, cpu_clock_in);
+  std::optional<ScaledClock> scaled;
+  if (cpu_clock_in != nullptr) scaled.emplace(*cpu_clock_in, options.dynamics.cost_scale);
+  const Clock* cpu_clock = scaled ? &*scaled : nullptr;
   Simulator sim(scenario);
   const Mission& mission = sim.mission();
   Rng root(seed);

@@ -75,13 +75,14 @@ bool nominal_and_flying(const BusProbe& probe, double after_sim_s) {
 }
 
 // The bench's values for the default scenario's seeds, under the model closest to the daemon's:
-// the planner's real CPU time charged, flying the previous plan while planning, and the compute
-// the daemon at 10x has per plan: its 0.5 s deadline of daemon time is 50 ms of CPU.
+// the planner's real CPU time charged, flying the previous plan while planning, on a computer as
+// slow as the daemon's at 10x (cost_scale 10: a CPU millisecond is 10 ms of the mission) with its
+// deadline (0.5 s of mission time, 50 ms of CPU).
 std::vector<double> bench_values(int repeats) {
   const std::string csv = kWork + "/bench-default.csv";
   ChildProcess bench({ALOFT_BENCH_PATH, "--scenario", scenario("default"), "--repeats",
-                      std::to_string(repeats), "--sd", "measured", "--budget", "0.05", "--set",
-                      "plan_while_flying=true", "--jobs", "1", "-q", "--csv", csv},
+                      std::to_string(repeats), "--sd", "measured", "--budget", "0.5", "--set",
+                      "cost_scale=10", "--set", "plan_while_flying=true", "--jobs", "1", "-q", "--csv", csv},
                      kWork + "/bench");
   EXPECT_EQ(bench.wait(300.0), 0) << bench.stderr_text();
   std::ifstream in(csv);

@@ -82,9 +82,10 @@ TEST(ConfigDefaults, TheDefaultIsTheComputeAwarePlannerFromItsFloor) {
   const AloftConfig config;
   EXPECT_TRUE(config.planner.compute_aware);
   EXPECT_EQ(config.planner.depth, 1);
+  EXPECT_EQ(config.planner.n_pg, 10);
   EXPECT_EQ(config.planner.n_obs, 1);
-  EXPECT_EQ(config.planner.n_pfs, 2);
-  EXPECT_EQ(config.planner.n_pps, 2);
+  EXPECT_EQ(config.planner.n_pfs, 1);
+  EXPECT_EQ(config.planner.n_pps, 1);
   EXPECT_EQ(config.simulated_dynamics.sd, SimulatedDynamicsMode::counted);
 }
 
@@ -141,7 +142,7 @@ TEST(ConfigParse, GivenKeysChangeOnlyThemselves) {
   EXPECT_EQ(c.daemon.lcm_url, "udpm://239.255.76.67:7700?ttl=0");
   EXPECT_EQ(c.daemon.channels.plan, "MY_PLAN");
   EXPECT_EQ(c.daemon.channels.status, "ALOFT_STATUS");
-  EXPECT_EQ(c.planner.n_pg, 7);
+  EXPECT_EQ(c.planner.n_pg, AloftConfig{}.planner.n_pg);  // untouched
   EXPECT_EQ(c.filter.particles, 500u);
 }
 
@@ -281,7 +282,7 @@ TEST(ConfigOverrides, ShortAndLongKeys) {
   EXPECT_FALSE(c.filter.regularise);
   EXPECT_EQ(c.simulated_dynamics.utility_evaluation_cost_s, 2.5e-5);
   EXPECT_EQ(c.planner.prune_rule, PruneRule::literal);
-  EXPECT_EQ(c.planner.n_pg, 7);
+  EXPECT_EQ(c.planner.n_pg, AloftConfig{}.planner.n_pg);  // untouched
 }
 
 TEST(ConfigOverrides, LaterOverrideWinsAndBaseIsKept) {

@@ -200,8 +200,8 @@ int main(int argc, char** argv) {
       ->type_name("aloft|greedy|oracle")
       ->check(CLI::IsMember({"aloft", "greedy", "oracle"}));
   app.add_option("--budget", budget_s,
-                 "sd measured only: the search's CPU budget per plan (s); default none (the "
-                 "requested depth)")
+                 "sd measured only: the planner's budget per plan (s of CPU x cost_scale); default "
+                 "none (the paper's planner: the requested depth)")
       ->type_name("S")
       ->check(aloft::cli::finite_positive());
   app.add_option("--jobs", jobs,

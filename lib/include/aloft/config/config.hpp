@@ -39,6 +39,8 @@ struct SimulatedDynamics {
   double simulation_particle_cost_s = 2.788e-4;  // per particle of a simulation step
   // Every unit cost above × this: how much slower than the calibrated computer the modelled one
   // is (0.01: a hundred times faster; 10: ten times slower). One key to sweep slowdowns with.
+  // Under measured, the CPU clock × this (the planner's clock and what is charged): a computer
+  // this many times slower than this one, as aloftd at --time-scale K is.
   double cost_scale = 1.0;
   // false: the agent hovers while it deliberates (the paper); true: it keeps flying its plan.
   bool plan_while_flying = false;

@@ -92,8 +92,8 @@ struct EpisodeOptions {
   // The executor's knobs; its replan_period_s and classify_duration_s are always replaced by
   // `parameters`' (one T_r for the planner's horizon and the executor's clock).
   ExecutorOptions executor;
-  // measured only: the search's budget on cpu_clock (Deadline::after). Infinite: Deadline::never,
-  // i.e. one search at the requested depth as under off and counted.
+  // measured only: the search's budget on cpu_clock × dynamics.cost_scale (Deadline::after).
+  // Infinite: Deadline::never, i.e. one search at the requested depth as under off and counted.
   double planning_budget_s = std::numeric_limits<double>::infinity();
 };
 

@@ -55,7 +55,7 @@ struct PlannerParameters {
   int max_depth = 4;     // deepening stops here
   int max_n_obs = 8;     // N_obs doubles up to this
   int max_n_pfs = 20;    // N_pfs doubles (with N_obs) up to this
-  int min_n_pg = 3;      // the fewest points a replan selects when compute is dear
+  int min_n_pg = 2;      // the fewest points a replan selects when compute is dear
   // The most one replan may think, in the time model it runs under (counted seconds, or the
   // deadline's clock, whichever ends first).
   double deliberation_budget_s = 2.0;
@@ -77,15 +77,18 @@ struct PlannerParameters {
 };
 
 // The planner users fly (config/default.yaml, AloftConfig's default): the compute-aware planner
-// from the floor of one observation sequence and two particles per agent, which every slowdown
-// measured preferred to Table 1's 8 and 5 (docs/results.md, "Compute-aware planning").
+// from the floor of one observation sequence and one particle per agent, with up to 10 points and
+// down to 2 (docs/results.md, "Compute-aware planning", says which figures chose them).
 // PlannerParameters{} stays the paper's Table 1 (config/paper.yaml).
 inline PlannerParameters compute_aware_planner() {
   PlannerParameters parameters;
   parameters.compute_aware = true;
+  parameters.n_pg = 10;
+  parameters.min_n_pg = 2;
   parameters.n_obs = 1;
-  parameters.n_pfs = 2;
-  parameters.n_pps = 2;
+  parameters.n_pfs = 1;
+  parameters.n_pps = 1;
+  parameters.replan_worth = 0.5;
   return parameters;
 }
 
