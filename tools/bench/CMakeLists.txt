@@ -95,5 +95,20 @@ add_test(NAME aloft_reproduce_paper_scenarios
           ${PROJECT_SOURCE_DIR}/tools/bench/reproduce-paper ${bench_work}/reproduce scenarios)
 set_tests_properties(aloft_reproduce_paper_scenarios PROPERTIES
   PASS_REGULAR_EXPRESSION "scenario-harbour-off.*planner=greedy \\| 1 \\|")
+# compute-aware: its usage, a refused part, and the search and report at one slowdown end to end.
+add_test(NAME aloft_compute_aware_help COMMAND ${PROJECT_SOURCE_DIR}/tools/bench/compute-aware --help)
+set_tests_properties(aloft_compute_aware_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: tools/bench/compute-aware OUT")
+add_test(NAME aloft_compute_aware_bad_part
+  COMMAND ${CMAKE_COMMAND} -E env ALOFT_BUILD_DIR=${CMAKE_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR}/tools/bench/compute-aware ${bench_work}/compute-aware-bad bogus)
+set_tests_properties(aloft_compute_aware_bad_part PROPERTIES PASS_REGULAR_EXPRESSION "unknown part 'bogus'")
+add_test(NAME aloft_compute_aware_search_report
+  COMMAND ${CMAKE_COMMAND} -E env ALOFT_BUILD_DIR=${CMAKE_BINARY_DIR} SLOWDOWNS=3 SEARCH_WORLDS=1
+          WORLDS=2 JOBS=2 ${PROJECT_SOURCE_DIR}/tools/bench/compute-aware ${bench_work}/compute-aware
+          search report)
+set_tests_properties(aloft_compute_aware_search_report PROPERTIES
+  PASS_REGULAR_EXPRESSION "cost_scale 3; fixed: depth=.*\\| default \\| 2 \\|.*\\| fixed \\| 2 \\|.*\\| greedy \\| 2 \\|.*pairs")
+set_tests_properties(aloft_compute_aware_help aloft_compute_aware_bad_part
+  aloft_compute_aware_search_report PROPERTIES LABELS tool)
 set_tests_properties(aloft_reproduce_paper_help aloft_reproduce_paper_bad_part
   aloft_reproduce_paper_table1 aloft_reproduce_paper_scenarios PROPERTIES LABELS tool)

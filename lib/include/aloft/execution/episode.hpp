@@ -9,12 +9,13 @@
 //   2. the executor ticks (sim time, true vehicle position — the pose is known exactly —, the
 //      latest belief, the progress the simulator has reported);
 //   3. when the executor says needs_replan and no deliberation is under way, the planner runs on
-//      the belief of this moment (see PlannerKind) — unless the compute-aware planner's
+//      the belief of this moment (see PlannerKind), unless the compute-aware planner's
 //      DeliberationPolicy lets this T_r tick pass (Executor::defer_replan; counted in
-//      plans_skipped) —; the compute-aware planner (parameters.compute_aware) prices its thought by
-//      the counted model's unit costs (measured: by the CPU clock, under planning_budget_s), sees
-//      the agent as hovering unless it flies its plan while deliberating, and is offered the end
-//      of the flight being followed as a candidate; its deliberation time is charged by the
+//      plans_skipped). The compute-aware planner (parameters.compute_aware) prices its thought by
+//      the counted model's unit costs (measured: by the CPU clock × cost_scale, under
+//      planning_budget_s; off: by the counted costs, never hovering), sees the agent as hovering
+//      unless it flies its plan while deliberating, and is offered the end of the flight being
+//      followed as a candidate. The deliberation time is charged by the
 //      DeliberationModel (MODEL.md §9), and the executor ticks again at the same time so the
 //      step's command already reflects the plan (off) or the hover (charged, not flying);
 //   4. Simulator::step(kStep_s, command); every sensor frame it returns is fed to the estimator
