@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -122,8 +123,12 @@ int run_paired(const std::vector<std::string>& files) {
   if (!a) return fail(error);
   const auto b = read_csv(files[1], error);
   if (!b) return fail(error);
-  const auto comparison = compare_paired(*a, files[0], *b, files[1], error);
+  auto comparison = compare_paired(*a, files[0], *b, files[1], error);
   if (!comparison) return fail("--paired: " + error);
+  if (comparison->label_a == comparison->label_b) {  // e.g. both "base": name them by file
+    comparison->label_a = std::filesystem::path(files[0]).stem().string();
+    comparison->label_b = std::filesystem::path(files[1]).stem().string();
+  }
   std::cout << paired_report(*comparison) << std::flush;
   return 0;
 }
