@@ -281,8 +281,9 @@ class Growth {
   double depth_cost_ratio_ = 0.0;
 };
 
-void answer_with(const SearchIteration& iteration, Plan& plan) {
+void answer_with(const SearchIteration& iteration, int n_pfs, Plan& plan) {
   plan.has_action = !iteration.sequence.empty();
+  plan.figures.n_pfs_used = n_pfs;
   plan.sequence = iteration.sequence;
   if (plan.has_action) plan.action = plan.sequence.front();
   plan.figures.depth_reached = iteration.depth;
@@ -301,6 +302,78 @@ void answer_from_partial(const SearchIteration& iteration, Plan& plan) {
   plan.sequence.assign(1, best->action);
   plan.figures.n_obs_used = iteration.n_obs;
   plan.figures.expected_value = best->value;
+}
+
+// Of the open steps, the one of the largest expected gain − price · cost, when that is positive
+// and the step fits in `room_s`; `declined` is the best step not taken.
+struct Choice {
+  const Step* chosen = nullptr;
+  const Step* declined = nullptr;
+  bool over_budget = false;  // a step that would have paid did not fit
+};
+
+Choice choose_step(const std::vector<Step>& steps, double price, double room_s) {
+  Choice choice;
+  const auto net = [price](const Step& step) { return step.gain - price * step.cost_s; };
+  for (const Step& step : steps) {
+    if (!choice.over_budget && (choice.declined == nullptr || net(step) > net(*choice.declined))) {
+      choice.declined = &step;
+    }
+    if (net(step) <= 0.0) continue;
+    if (step.cost_s > room_s) {
+      choice.over_budget = true;
+      choice.declined = &step;
+      continue;
+    }
+    if (choice.chosen == nullptr || net(step) > net(*choice.chosen)) choice.chosen = &step;
+  }
+  return choice;
+}
+
+// Grows the search from its complete floor `answer` one step at a time while a step pays
+// (header, item 4); returns the last complete iteration, which `plan` then holds.
+template <typename RoomFn, typename RunFn>
+SearchIteration grow(SearchIteration answer, const PlannerParameters& parameters,
+                     const DeliberationTerms& terms, double price, RoomFn room_s, RunFn run,
+                     const Spending& spending, Plan& plan) {
+  PlanFigures& work = plan.figures;
+  Growth growth(parameters);
+  int n_pfs = parameters.n_pfs;
+  growth.completed(answer, n_pfs, spending.seconds_of(answer));
+  work.stop = GrowthStop::limits;
+  for (;;) {
+    const std::vector<Step> steps = growth.candidates(terms.counted ? &*terms.counted : nullptr);
+    if (steps.empty()) return answer;
+    const Choice choice = choose_step(steps, price, room_s());
+    if (choice.chosen == nullptr) {
+      work.stop = choice.over_budget ? GrowthStop::budget : GrowthStop::value;
+      work.declined_gain = choice.declined->gain;
+      work.declined_cost_s = choice.declined->cost_s;
+      return answer;
+    }
+    const Step step = *choice.chosen;
+    SearchIteration next = run(step);
+    if (!next.completed) {
+      work.deadline_hit = true;
+      work.stop = GrowthStop::deadline;
+      return answer;
+    }
+    answer = std::move(next);
+    n_pfs = step.n_pfs;
+    answer_with(answer, n_pfs, plan);
+    growth.completed(answer, n_pfs, spending.seconds_of(answer));
+  }
+}
+
+// Plan reuse's figures: the search's value of flying on with the plan being flown, and whether
+// the answer does.
+void record_continuation(const SearchIteration& answer, const PlanAction& continuing, Plan& plan) {
+  for (const RootActionValue& v : answer.root_values) {
+    if (!same_action(v.action, continuing)) continue;
+    plan.figures.has_continuation = true;
+    plan.figures.continue_value = v.value;
+  }
+  plan.figures.kept = plan.has_action && same_action(plan.action, continuing);
 }
 
 }  // namespace
@@ -392,71 +465,28 @@ Plan plan_compute_aware(const PlanningContext& context, const PlannerParameters&
     return root;
   };
 
-  Growth growth(parameters);
-  int n_pfs = parameters.n_pfs;
-  SearchIteration answer = session.run(root_of(n_pfs), parameters.depth, parameters.n_obs,
-                                       search_rng);
+  SearchIteration answer = session.run(root_of(parameters.n_pfs), parameters.depth,
+                                       parameters.n_obs, search_rng);
   ++work.iterations;
-  work.stop = GrowthStop::limits;
   if (budget.clock != nullptr) session.set_deadline(budget);
   if (!answer.completed) {
     work.deadline_hit = true;
     work.stop = GrowthStop::deadline;
     answer_from_partial(answer, plan);
   } else {
-    answer_with(answer, plan);
-    work.n_pfs_used = n_pfs;
-    growth.completed(answer, n_pfs, spending.seconds_of(answer));
-    for (;;) {
-      const std::vector<Step> steps =
-          growth.candidates(terms.counted ? &*terms.counted : nullptr);
-      if (steps.empty()) break;
-      const Step* chosen = nullptr;
-      const Step* declined = &steps.front();
-      bool over_budget = false;
-      for (const Step& step : steps) {
-        const double net = step.gain - price * step.cost_s;
-        if (!over_budget && net > declined->gain - price * declined->cost_s) declined = &step;
-        if (net <= 0.0) continue;
-        if (spending.spent_s() + step.cost_s > parameters.deliberation_budget_s ||
-            (budget.clock != nullptr && budget.clock->now_s() + step.cost_s > budget.at_s)) {
-          over_budget = true;
-          declined = &step;
-          continue;
-        }
-        if (chosen == nullptr || net > chosen->gain - price * chosen->cost_s) chosen = &step;
-      }
-      if (chosen == nullptr) {
-        work.stop = over_budget ? GrowthStop::budget : GrowthStop::value;
-        work.declined_gain = declined->gain;
-        work.declined_cost_s = declined->cost_s;
-        break;
-      }
-      const Step step = *chosen;
-      const SearchIteration next = session.run(root_of(step.n_pfs), step.depth, step.n_obs,
-                                               search_rng);
+    answer_with(answer, parameters.n_pfs, plan);
+    const auto room_s = [&] {
+      double room = parameters.deliberation_budget_s - spending.spent_s();
+      if (budget.clock != nullptr) room = std::min(room, budget.at_s - budget.clock->now_s());
+      return room;
+    };
+    const auto run = [&](const Step& step) {
       ++work.iterations;
-      if (!next.completed) {
-        work.deadline_hit = true;
-        work.stop = GrowthStop::deadline;
-        break;
-      }
-      answer = next;
-      n_pfs = step.n_pfs;
-      answer_with(answer, plan);
-      work.n_pfs_used = n_pfs;
-      growth.completed(answer, n_pfs, spending.seconds_of(answer));
-    }
+      return session.run(root_of(step.n_pfs), step.depth, step.n_obs, search_rng);
+    };
+    answer = grow(answer, parameters, terms, price, room_s, run, spending, plan);
   }
-
-  if (continuing) {
-    for (const RootActionValue& v : answer.root_values) {
-      if (!same_action(v.action, *continuing)) continue;
-      work.has_continuation = true;
-      work.continue_value = v.value;
-    }
-    work.kept = plan.has_action && same_action(plan.action, *continuing);
-  }
+  if (continuing) record_continuation(answer, *continuing, plan);
   work.deliberation_s = spending.spent_s();
   work.time_used_s = deadline.now_s() - clock_start_s;
   return plan;
