@@ -2,8 +2,8 @@
 # What it is for: judging the planner at scale on a world it was NOT tuned on (issue 13, part 5),
 # and the heaviest load the daemon is asked to carry (32 filters, the most road links). The
 # planner's parameters were chosen on the 200 m shipped worlds and the random family; this file,
-# large-port.yaml and large-industrial.yaml were written afterwards and are only flown, never
-# tuned against. 32 agents: 18 dangers (two of them followed: negative c_max) and 14 observation
+# large-port.yaml and large-industrial.yaml were written afterwards; only the compute-aware
+# planner's floor (one particle, two points) saw four of their episodes (docs/results.md). 32 agents: 18 dangers (two of them followed: negative c_max) and 14 observation
 # targets; 16 on the roads, 16 free.
 # Exercises: a street grid of 30 junctions split by a river (x 400–580) that only two bridges
 # cross, so road agents on one bank stay there for a long time; dense old-town blocks (a
