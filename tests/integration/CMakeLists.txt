@@ -19,7 +19,8 @@ foreach(test_name IN ITEMS
     DaemonRestartedMidFlightLearnsTheTargetsAlreadyClassified
     GarbageOnEveryInputChannelIsCountedAndTheDaemonKeepsFlying
     GarbageCommandsAreRefusedAndCountedByTheSim
-    EstimatorJitterWhileThePlannerIsBusyIsReportedAndWithinTwoMilliseconds)
+    EstimatorJitterWhileThePlannerIsBusyIsReportedAndWithinTwoMilliseconds
+    SixteenAgentsOfAThousandParticlesKeepTheEstimatorWithinAMillisecondAndThePlannerInsideItsDeadline)
   add_test(NAME hil_${test_name} COMMAND hil_test --gtest_filter=Hil.${test_name})
   set_tests_properties(hil_${test_name} PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 400)
 endforeach()

@@ -97,6 +97,7 @@ BusProbe::BusProbe(const std::string& url) : bus_(url) {
   bus_.subscribe("ALOFT_SCORE", &BusProbe::on_score, this);
   bus_.subscribe("ALOFT_BELIEF", &BusProbe::on_belief, this);
   bus_.subscribe("ALOFT_COMMAND", &BusProbe::on_command, this);
+  bus_.subscribe("ALOFT_PLAN", &BusProbe::on_plan, this);
   thread_ = std::thread([this] {
     while (!stop_.load()) bus_.handleTimeout(20);
   });
@@ -129,6 +130,19 @@ void BusProbe::on_command(const lcm::ReceiveBuffer*, const std::string&, const c
   last_command_s_ = wall_now_s();
 }
 
+void BusProbe::on_plan(const lcm::ReceiveBuffer*, const std::string&, const plan_t* message) {
+  TimedPlan plan;
+  plan.wall_s = wall_now_s();
+  plan.sequence = message->sequence;
+  plan.plan_time_ms = message->plan_time_ms;
+  plan.deadline_ms = message->deadline_ms;
+  plan.depth_reached = message->depth_reached;
+  plan.n_points = message->n_points;
+  plan.growth_stop = message->growth_stop;
+  const std::lock_guard lock(mutex_);
+  plans_.push_back(plan);
+}
+
 std::vector<TimedVehicle> BusProbe::vehicles() const {
   const std::lock_guard lock(mutex_);
   return vehicles_;
@@ -148,6 +162,11 @@ std::optional<TimedBelief> BusProbe::last_belief() const {
 std::optional<double> BusProbe::last_command_wall_s() const {
   const std::lock_guard lock(mutex_);
   return last_command_s_;
+}
+
+std::vector<TimedPlan> BusProbe::plans() const {
+  const std::lock_guard lock(mutex_);
+  return plans_;
 }
 
 void BusProbe::publish_raw(const std::string& channel, const std::vector<std::uint8_t>& bytes) {

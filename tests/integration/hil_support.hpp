@@ -5,6 +5,7 @@
 
 #include "aloft/belief_t.hpp"
 #include "aloft/command_t.hpp"
+#include "aloft/plan_t.hpp"
 #include "aloft/score_t.hpp"
 #include "aloft/status_t.hpp"
 #include "aloft/vehicle_state_t.hpp"
@@ -55,6 +56,12 @@ struct TimedStatus : Timed {
 struct TimedBelief : Timed {
   belief_t belief;
 };
+// The figures of one ALOFT_PLAN (the problem and the sequence are not kept).
+struct TimedPlan : Timed {
+  std::int64_t sequence = 0;
+  double plan_time_ms = 0.0, deadline_ms = 0.0;
+  std::int32_t depth_reached = 0, n_points = 0, growth_stop = 0;
+};
 
 // Listens on `url` in its own thread from construction to destruction.
 class BusProbe {
@@ -67,6 +74,7 @@ class BusProbe {
   std::optional<score_t> last_score() const;
   std::optional<TimedBelief> last_belief() const;
   std::optional<double> last_command_wall_s() const;
+  std::vector<TimedPlan> plans() const;
   void publish_raw(const std::string& channel, const std::vector<std::uint8_t>& bytes);
 
   // Polls `condition` every 10 ms until it holds or timeout_s passes; returns whether it held.
@@ -78,6 +86,7 @@ class BusProbe {
   void on_score(const lcm::ReceiveBuffer*, const std::string&, const score_t* message);
   void on_belief(const lcm::ReceiveBuffer*, const std::string&, const belief_t* message);
   void on_command(const lcm::ReceiveBuffer*, const std::string&, const command_t* message);
+  void on_plan(const lcm::ReceiveBuffer*, const std::string&, const plan_t* message);
 
   lcm::LCM bus_;
   std::atomic<bool> stop_{false};
@@ -87,6 +96,7 @@ class BusProbe {
   std::optional<score_t> score_;
   std::optional<TimedBelief> belief_;
   std::optional<double> last_command_s_;
+  std::vector<TimedPlan> plans_;
   std::mutex publish_mutex_;
   std::thread thread_;
 };

@@ -16,6 +16,7 @@
 #include <csignal>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <optional>
@@ -36,12 +37,14 @@ std::string scenario(const std::string& name) {
   return kSource + "/config/scenarios/" + name + ".yaml";
 }
 
+// `extra`: more of aloftd's arguments, after these (e.g. "--set", "filter.particles=1000").
 std::unique_ptr<ChildProcess> start_daemon(int port, double scale, int seed,
-                                           const std::string& tag) {
-  return std::make_unique<ChildProcess>(
-      std::vector<std::string>{ALOFTD_PATH, "--lcm-url", url_of(port), "--time-scale",
-                               std::to_string(scale), "--seed", std::to_string(seed)},
-      kWork + "/" + tag + "-aloftd");
+                                           const std::string& tag,
+                                           const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> argv{ALOFTD_PATH, "--lcm-url", url_of(port), "--time-scale",
+                                std::to_string(scale), "--seed", std::to_string(seed)};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return std::make_unique<ChildProcess>(argv, kWork + "/" + tag + "-aloftd");
 }
 
 std::unique_ptr<ChildProcess> start_sim(int port, double rate, const std::string& file,
@@ -424,6 +427,154 @@ TEST(Hil, EstimatorJitterWhileThePlannerIsBusyIsReportedAndWithinTwoMilliseconds
     if (r->machine_late_ms <= kBound_ms) {
       FAIL() << "estimator jitter p99 " << r->p99_ms << " ms while the machine stayed within "
              << r->machine_late_ms << " ms";
+    }
+    stalled += " " + std::to_string(r->machine_late_ms);
+  }
+  GTEST_SKIP() << "the machine itself stalled by more than " << kBound_ms
+               << " ms in every run (ms:" << stalled << "): the bound could not be checked";
+}
+
+// One run of aloftd at 16 agents × 1000 particles (issue 13, part 5): what its status and its
+// plans said after 15 s of uptime, and what the machine did meanwhile.
+struct ScaleReading {
+  double p99_ms = -1.0, max_ms = -1.0, uptime_s = 0.0;
+  double rate_hz = 0.0;          // the estimator's, the mean over the statuses from 5 s of uptime on
+  std::int64_t overruns = -1;    // the estimator's, since start
+  double machine_late_ms = 0.0;  // the StallWatch's worst over the same run
+  double deadline_ms = 0.0;      // the planner's, as the last status reports it
+  double status_used_max_ms = 0.0;  // the largest planner_time_used_ms of any status
+  double status_used_last_ms = 0.0;
+  std::vector<double> plan_ms;      // every ALOFT_PLAN's plan_time_ms, in order
+  double plan_deadline_max_ms = 0.0, plan_deadline_min_ms = 0.0;
+  int deepest = 0, deadline_stops = 0;
+};
+
+// aloftd (--set filter.particles=1000) and aloft-sim at real time on large-industrial (16 agents:
+// 9 dangers, 7 targets), read once the daemon has been up 15 s and has a plan: 15 s at 10 Hz is
+// 150 wakes, so the estimator's p99 (over the last 1000) is their second worst.
+std::optional<ScaleReading> read_at_scale(int attempt) {
+  const int port = 7738;
+  BusProbe probe(url_of(port));
+  const StallWatch machine;
+  const std::string tag = "scale" + std::to_string(attempt);
+  auto daemon = start_daemon(port, 1.0, 13, tag, {"--set", "filter.particles=1000"});
+  auto sim = start_sim(port, 1.0, scenario("large-industrial"), tag);
+  const bool got = BusProbe::wait_for(
+      [&] {
+        const auto s = last_status(probe);
+        return s && s->status.uptime_s > 15.0 && s->status.planner_depth_reached > 0;
+      },
+      40.0);
+  if (!got) return std::nullopt;
+  ScaleReading reading;
+  reading.machine_late_ms = machine.max_late_ms();
+  const std::vector<TimedStatus> statuses = probe.statuses();
+  const status_t& last = statuses.back().status;
+  reading.uptime_s = last.uptime_s;
+  reading.deadline_ms = last.planner_deadline_ms;
+  reading.status_used_last_ms = last.planner_time_used_ms;
+  double rate_sum = 0.0;
+  int rates = 0;
+  for (const TimedStatus& s : statuses) {
+    reading.status_used_max_ms = std::max(reading.status_used_max_ms, s.status.planner_time_used_ms);
+    for (const thread_status_t& t : s.status.threads) {
+      if (t.name != "estimator") continue;
+      if (s.status.uptime_s >= 5.0) {
+        rate_sum += t.rate_hz;
+        ++rates;
+      }
+      if (&s == &statuses.back()) {
+        reading.p99_ms = t.jitter_p99_ms;
+        reading.max_ms = t.jitter_max_ms;
+        reading.overruns = t.overruns;
+      }
+    }
+  }
+  if (rates > 0) reading.rate_hz = rate_sum / rates;
+  const std::vector<TimedPlan> plans = probe.plans();
+  reading.plan_deadline_min_ms = std::numeric_limits<double>::infinity();
+  for (const TimedPlan& plan : plans) {
+    reading.plan_ms.push_back(plan.plan_time_ms);
+    reading.plan_deadline_max_ms = std::max(reading.plan_deadline_max_ms, plan.deadline_ms);
+    reading.plan_deadline_min_ms = std::min(reading.plan_deadline_min_ms, plan.deadline_ms);
+    reading.deepest = std::max(reading.deepest, static_cast<int>(plan.depth_reached));
+    if (plan.growth_stop == plan_t::GROWTH_DEADLINE) ++reading.deadline_stops;
+  }
+  return reading;
+}
+
+TEST(Hil, SixteenAgentsOfAThousandParticlesKeepTheEstimatorWithinAMillisecondAndThePlannerInsideItsDeadline) {
+  // Issue 13, part 5: "aloftd with 16 agents × 1000 particles keeps its 10 Hz estimator (jitter
+  // p99 <= 1 ms on a quiet machine) and plans inside its deadline".
+  //
+  // The estimator, as in the 2 ms jitter test above but at 1 ms: a run in which the machine itself
+  // woke a do-nothing top-priority thread more than 1 ms late says nothing about aloftd and is
+  // run again, up to four times. The test fails on a run over 1 ms in which the machine stayed
+  // within 1 ms, and is skipped, saying so, if the machine stalled in all four. A judged run (its
+  // p99 within 1 ms, or the machine quiet) must also have kept the 10 Hz rate (the mean of the
+  // statuses' 1 s windows within 0.2 Hz of it: fewer than two wakes in 10 s lost) and overrun no
+  // period: a tick is ≈ 0.8 ms of the 100 ms (docs/benchmarks.md), so only a stall of
+  // the machine longer than a period could make one, and in a run with such a stall the
+  // overruns are not judged.
+  //
+  // The planner, in every run: each plan's time, and the status's planner_time_used_ms, within
+  // its deadline (planner_deadline_s, 0.5 s) and an allowance. What the daemon measures
+  // (daemon/daemon.cpp, planner_loop) is from the top of the planning cycle to just after the
+  // planner returns; the deadline starts inside it, after the mission's PlanningContext is built,
+  // and bounds point selection (sized by its price, never cut), problem generation and the search
+  // (which polls it at every node). So beyond the deadline it holds only (1) the context's build,
+  // in the first plan of a mission only (on large-industrial the first plan took 12–27 ms, the
+  // next shallow ones 2–3 ms), (2) the search node in flight when the deadline passes and the
+  // answer's assembly (well under 1 ms), and (3) time the planner thread (SCHED_OTHER) spent off
+  // the CPU after its last poll: the machine's own stall, which the StallWatch sees, or other
+  // runnable work's turn (a few CFS slices). 50 ms and the machine's worst wake cover these; a
+  // point selection that alone ran past the deadline is not covered, and fails.
+  constexpr double kBound_ms = 1.0;
+  constexpr double kPlannerAllowance_ms = 50.0;
+  constexpr double kDeadline_ms = 500.0;  // config/default.yaml: daemon.planner_deadline_s
+  std::string stalled;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    const std::optional<ScaleReading> r = read_at_scale(attempt);
+    ASSERT_TRUE(r) << "no status with 15 s of uptime and a plan";
+    ASSERT_GE(r->p99_ms, 0.0) << "no estimator in the status";
+    ASSERT_FALSE(r->plan_ms.empty()) << "no ALOFT_PLAN heard";
+    std::vector<double> sorted = r->plan_ms;
+    std::sort(sorted.begin(), sorted.end());
+    const double median_ms = sorted[sorted.size() / 2], most_ms = sorted.back();
+    std::cout << "16 agents x 1000 particles, " << r->uptime_s << " s: estimator jitter p99 "
+              << r->p99_ms << " ms, max " << r->max_ms << " ms, rate " << r->rate_hz
+              << " Hz, overruns " << r->overruns << "; the machine's worst wake "
+              << r->machine_late_ms << " ms late; " << r->plan_ms.size() << " plans, "
+              << median_ms << " ms median, " << most_ms << " ms most (first "
+              << r->plan_ms.front() << " ms), deepest " << r->deepest << ", "
+              << r->deadline_stops << " stopped by the deadline; status time used "
+              << r->status_used_last_ms << " ms (most " << r->status_used_max_ms << ") of "
+              << r->deadline_ms << " ms\n";
+    // The planner, judged in every run.
+    const double allowed_ms = kDeadline_ms + kPlannerAllowance_ms + r->machine_late_ms;
+    EXPECT_EQ(r->deadline_ms, kDeadline_ms);
+    EXPECT_EQ(r->plan_deadline_min_ms, kDeadline_ms);
+    EXPECT_EQ(r->plan_deadline_max_ms, kDeadline_ms);
+    EXPECT_LE(most_ms, allowed_ms) << "a plan took " << most_ms << " ms";
+    EXPECT_LE(r->status_used_max_ms, allowed_ms);
+    EXPECT_GT(r->status_used_last_ms, 0.0);
+    const bool quiet = r->machine_late_ms <= kBound_ms;
+    if (r->p99_ms <= kBound_ms || quiet) {
+      EXPECT_NEAR(r->rate_hz, 10.0, 0.2) << "the estimator's mean rate";
+      if (r->p99_ms > kBound_ms) {
+        FAIL() << "estimator jitter p99 " << r->p99_ms << " ms while the machine stayed within "
+               << r->machine_late_ms << " ms";
+      }
+      // A p99 within the bound in a run whose machine stalled by more than a period may hold
+      // that stall's overrun.
+      if (r->machine_late_ms < 100.0 - kBound_ms) {
+        EXPECT_EQ(r->overruns, 0);
+      }
+      RecordProperty("estimator_jitter_p99_ms", std::to_string(r->p99_ms));
+      RecordProperty("estimator_jitter_max_ms", std::to_string(r->max_ms));
+      RecordProperty("machine_worst_wake_ms", std::to_string(r->machine_late_ms));
+      RecordProperty("planner_most_ms", std::to_string(most_ms));
+      return;
     }
     stalled += " " + std::to_string(r->machine_late_ms);
   }
