@@ -330,6 +330,8 @@ class Runtime {
                     bought.n_pg_used, bought.iterations, growth_stop_name(bought.stop),
                     1e3 * (done - now), bought.kept ? ", continues the flown plan" : "");
         plans_.publish(std::make_shared<const PlanHandoff>(PlanHandoff{plan, done, generation}));
+        // A request made before this plan was published is answered by it.
+        replan_requested_.store(false);
         plans_made_.fetch_add(1);
         last_plan_s = done;
         planner_figures_.publish(std::make_shared<const PlannerFigures>(PlannerFigures{
@@ -452,7 +454,8 @@ class Runtime {
     heading_rad = out.command.camera_heading_rad;
     // Every tick, not only on change: the vehicle takes a stream of commands as a heartbeat.
     publish(channels_.command, bridge::to_message(out.command, mission.mission, utime_now()));
-    if (out.status.needs_replan && plans_.version() == applied_plan) {
+    // A request while the planner works is answered by the plan it is making.
+    if (out.status.needs_replan && plans_.version() == applied_plan && !planning_.load()) {
       if (!policy.answers(out.status)) {
         executor.defer_replan(time_s);  // continuing is the cheaper action now
         policy.skipped();
