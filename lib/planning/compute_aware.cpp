@@ -96,22 +96,28 @@ double price_per_s(const PlanningContext& context, const PlannerParameters& para
 struct SelectionSize {
   int points = 0;
   int restarts = 0;
+  int particles = 0;  // N_pps
 };
 
-// Points to select, and restarts per point: as many as half the affordable deliberation pays
-// for (header, item 2) — points first, down to min_n_pg, then restarts, down to one.
+// The counted cost of one hill-climbing restart over `particles` per agent.
+double restart_cost_s(const OperationCosts& c, int particles, std::size_t agents) {
+  return kEvaluationsPerRestart *
+         (c.utility_evaluation_s +
+          c.utility_particle_s * static_cast<double>(particles) * static_cast<double>(agents));
+}
+
+// Points to select, restarts per point and particles: as many as half the affordable deliberation
+// pays for (header, item 2) — points first, down to min_n_pg, then restarts, down to one; and
+// when every point is affordable with room to spare, N_pps doubled while it fits (up to
+// max_n_pfs) under the counted model.
 SelectionSize selection_size(const PlannerParameters& parameters, const DeliberationTerms& terms,
                              std::size_t agents, double price) {
   const int most = parameters.n_pg;
   const int fewest = std::min(parameters.min_n_pg, most);
-  SelectionSize size{most, parameters.hill_climb_restarts};
+  SelectionSize size{most, parameters.hill_climb_restarts, parameters.n_pps};
   double per_restart_s = std::numeric_limits<double>::quiet_NaN();
   if (terms.counted) {
-    const OperationCosts& c = *terms.counted;
-    const double evaluation_s =
-        c.utility_evaluation_s +
-        c.utility_particle_s * static_cast<double>(parameters.n_pps) * static_cast<double>(agents);
-    per_restart_s = kEvaluationsPerRestart * evaluation_s;
+    per_restart_s = restart_cost_s(*terms.counted, parameters.n_pps, agents);
   } else if (terms.selection_s_per_point) {
     per_restart_s = *terms.selection_s_per_point / parameters.hill_climb_restarts;
   }
@@ -125,6 +131,14 @@ SelectionSize selection_size(const PlannerParameters& parameters, const Delibera
   if (points < fewest) {
     const double affordable = std::floor(allowance_s / (per_restart_s * fewest));
     size.restarts = static_cast<int>(std::clamp(affordable, 1.0, restarts));
+  }
+  if (terms.counted && points >= most) {
+    const int cap = std::max(parameters.n_pps, parameters.max_n_pfs);
+    while (2 * size.particles <= cap &&
+           most * restarts * restart_cost_s(*terms.counted, 2 * size.particles, agents) <=
+               allowance_s) {
+      size.particles *= 2;
+    }
   }
   return size;
 }
@@ -424,7 +438,7 @@ Plan plan_compute_aware(const PlanningContext& context, const PlannerParameters&
 
   Rng selection_rng = rng.split(kSelectionStream);
   Rng search_rng = rng.split(kSearchStream);
-  const std::vector<ParticleSet> selection_particles =
+  std::vector<ParticleSet> selection_particles =
       replan_steps::subsample_all(belief, parameters.n_pps, selection_rng);
   const double price =
       price_per_s(context, parameters, terms, selection_particles, agent_position, work);
@@ -434,7 +448,12 @@ Plan plan_compute_aware(const PlanningContext& context, const PlannerParameters&
   const SelectionSize size = selection_size(parameters, terms, mission.agents.size(), price);
   sized.n_pg = size.points;
   sized.hill_climb_restarts = size.restarts;
+  sized.n_pps = size.particles;
+  if (size.particles != parameters.n_pps) {
+    selection_particles = replan_steps::subsample_all(belief, size.particles, selection_rng);
+  }
   work.n_pg_used = sized.n_pg;
+  work.n_pps_used = sized.n_pps;
   const PointSelectionResult selection = select_points(context, sized, selection_particles,
                                                        progress, agent_position, selection_rng);
   work.utility_evaluations += selection.utility_evaluations;
