@@ -112,6 +112,20 @@ TEST(ComputeAware, ThinkingThatCannotPayStaysAtTheFloor) {
   EXPECT_GE(plan.figures.price_per_s, 1e6);
 }
 
+TEST(ComputeAware, CheapThoughtBuysEveryPointAndMoreSelectionParticles) {
+  Case c(3);
+  OperationCosts cheap = calibrated();
+  for (double* cost : {&cheap.utility_evaluation_s, &cheap.utility_particle_s,
+                       &cheap.simulation_step_s, &cheap.simulation_particle_s}) {
+    *cost *= 1e-6;
+  }
+  c.terms.counted = cheap;
+  const Plan plan = c.plan();
+  EXPECT_EQ(plan.figures.n_pg_used, c.parameters.n_pg);
+  // N_pps doubles from 2 while it fits, up to max_n_pfs = 20: 4, 8, 16.
+  EXPECT_EQ(plan.figures.n_pps_used, 16);
+}
+
 TEST(ComputeAware, AnswersAreNeverRatedBelowContinuingThePlanBeingFlown) {
   for (std::uint64_t world = 1; world <= 6; ++world) {
     SCOPED_TRACE(world);
