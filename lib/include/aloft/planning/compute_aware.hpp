@@ -8,7 +8,9 @@
 //     previous plan meanwhile, flying_price_per_s.
 //  2. Point selection sized to its price: at most half of replan_worth / π seconds go to it, so
 //     between min_n_pg and n_pg points are selected, each priced by the counted model (or, under
-//     a clock, by the last replan's measured seconds per point; unknown: n_pg).
+//     a clock, by the last replan's measured seconds per point; unknown: n_pg), with fewer
+//     hill-climbing restarts when even min_n_pg points do not fit, and N_pps doubled (up to
+//     max_n_pfs) while every point still fits.
 //  3. Plan reuse: the node the plan being flown is heading to is one more problem node, so the
 //     root of the search can fly on to it, valued in the new belief beside every other action;
 //     the answer is the argmax, so a replan never returns what its own estimate rates below
