@@ -6,7 +6,7 @@
 # given in full (planner.n_obs) or by its last part (n_obs). config/README.md is the reference.
 # Units are SI and in the key's name (_s seconds, _m metres, _hz per second).
 
-planner:            # problem generation and forward search (MODEL.md §5-7, §10)
+planner:            # problem generation and forward search (the paper's §5-7, §10)
   n_pg: 10          # N_pg, points generated per problem (compute-aware: the most); integer 1-1000 (Table 1: 7)
   depth: 1          # d, forward-search depth in actions; integer 1-20 (Table 1; Table 2 varies it)
   n_obs: 1          # N_obs, sampled observation sequences per action (the floor); integer 1-10000 (Table 1: 8)
@@ -36,13 +36,13 @@ planner:            # problem generation and forward search (MODEL.md §5-7, §1
   max_skipped_replans: 3    # T_r ticks in a row that may pass without a replan when replans do not pay; integer 0-1000
   reuse_plan: true          # the plan being flown is a candidate of the next replan (its next node a problem node)
 
-filter:             # the particle filter of each external agent (MODEL.md §4)
+filter:             # the particle filter of each external agent (the paper's §4)
   particles: 500    # N, particles per agent; integer 1-1000000 (the paper's figure)
   resample_fraction: 0.5  # resample when ESS < fraction * N; 0 < f <= 1 (N/2 in §4)
   max_prior_redraws: 32   # redraws of a free prior draw outside the world or in a no-fly zone; integer >= 0
   regularise: true  # shrinkage kernel after resampling; false is the plain SIR filter of §4 (docs/model.md)
 
-simulated_dynamics: # how deliberation time is charged in the bench (MODEL.md §9; the paper's SD)
+simulated_dynamics: # how deliberation time is charged in the bench (the paper's §9, its SD)
   sd: counted       # off (deliberation is free) | counted (the paper's SD = yes) | measured (CPU time)
   # counted model: an operation costs a fixed part plus a part per particle it touches (all
   # agents); s, each >= 0. This machine's costs (aloft-bench --fit-costs) x 1000 (utility) and
@@ -54,12 +54,12 @@ simulated_dynamics: # how deliberation time is charged in the bench (MODEL.md §
   cost_scale: 1.0   # every unit cost above x this: the modelled computer's slowdown (0.01 = 100x faster); >= 0
   plan_while_flying: false  # false: hover while deliberating (the paper); true: keep flying the plan
 
-execution:          # the executor (MODEL.md §8)
+execution:          # the executor (the paper's §8)
   arrival_tolerance_m: 1.0  # a waypoint is passed, a flight complete, within this distance; m, > 0
   camera_directions: 36     # candidate camera headings, evenly spaced (§6.3); integer 1-3600
   continue_sequence: false  # true: go on with the plan's next action while a replan is asked for
 
-daemon:             # aloftd's threads and I/O (ARCHITECTURE.md)
+daemon:             # aloftd's threads and I/O (docs/architecture.md)
   estimator_rate_hz: 10.0   # estimator thread's fixed rate, the sensor's 10 Hz; Hz, > 0
   executor_rate_hz: 20.0    # executor thread's fixed rate; Hz, > 0
   planner_deadline_s: 0.5   # the anytime planner's budget per replanning; s, > 0, keep well under T_r
@@ -67,7 +67,7 @@ daemon:             # aloftd's threads and I/O (ARCHITECTURE.md)
   plan_stale_s: 5.0         # no new plan for this long (2.5 T_r): failsafe; s, > 0
   hover_while_planning: false  # false: keep flying the last plan while planning; true: hover from snapshot to plan (the paper)
   lcm_url: ""       # LCM provider URL; empty: LCM's default (LCM_DEFAULT_URL or its built-in)
-  channels:         # LCM channel names (ARCHITECTURE.md); non-empty printable ASCII, no spaces
+  channels:         # LCM channel names (docs/architecture.md); non-empty printable ASCII, no spaces
     mission: ALOFT_MISSION
     vehicle_state: ALOFT_VEHICLE_STATE
     detections: ALOFT_DETECTIONS

@@ -1,8 +1,8 @@
-# default: the everyday test world, the MODEL.md §11 example made richer.
+# default: the everyday test world, the model's example scenario made richer.
 # Exercises: four buildings (one non-convex, one a triangle), a restricted no-fly zone the camera
 # sees across (blocks_sight: false), a six-node road network with a branch, a road danger, a free
 # danger that starts moving, one observation target and two finish areas of different reward.
-# Sensor and cost parameters are left at MODEL.md's defaults on purpose.
+# Sensor and cost parameters are left at the defaults of docs/model.md on purpose.
 aloft_scenario: 1
 name: default
 seed: 1
