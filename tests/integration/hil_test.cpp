@@ -380,6 +380,16 @@ struct JitterReading {
 // One 15 s run of aloftd and aloft-sim at real time on harbour (whose replans are the dearest),
 // the estimator's jitter read from ALOFT_STATUS; 15 s at 10 Hz is 150 wakes, so the p99 (over the
 // last 1000) is their second worst.
+// Waits (40 s at most) for a status with 15 s of uptime and a plan made.
+bool wait_for_planning_status(BusProbe& probe) {
+  return BusProbe::wait_for(
+      [&] {
+        const auto s = last_status(probe);
+        return s && s->status.uptime_s > 15.0 && s->status.planner_depth_reached > 0;
+      },
+      40.0);
+}
+
 std::optional<JitterReading> read_jitter(int attempt) {
   const int port = 7735;
   BusProbe probe(url_of(port));
@@ -387,13 +397,7 @@ std::optional<JitterReading> read_jitter(int attempt) {
   const std::string tag = "jitter" + std::to_string(attempt);
   auto daemon = start_daemon(port, 1.0, 4, tag);
   auto sim = start_sim(port, 1.0, scenario("harbour"), tag);
-  const bool got = BusProbe::wait_for(
-      [&] {
-        const auto s = last_status(probe);
-        return s && s->status.uptime_s > 15.0 && s->status.planner_depth_reached > 0;
-      },
-      40.0);
-  if (!got) return std::nullopt;
+  if (!wait_for_planning_status(probe)) return std::nullopt;
   JitterReading reading;
   const auto s = last_status(probe);
   reading.uptime_s = s->status.uptime_s;
@@ -459,13 +463,7 @@ std::optional<ScaleReading> read_at_scale(int attempt) {
   const std::string tag = "scale" + std::to_string(attempt);
   auto daemon = start_daemon(port, 1.0, 13, tag, {"--set", "filter.particles=1000"});
   auto sim = start_sim(port, 1.0, scenario("large-industrial"), tag);
-  const bool got = BusProbe::wait_for(
-      [&] {
-        const auto s = last_status(probe);
-        return s && s->status.uptime_s > 15.0 && s->status.planner_depth_reached > 0;
-      },
-      40.0);
-  if (!got) return std::nullopt;
+  if (!wait_for_planning_status(probe)) return std::nullopt;
   ScaleReading reading;
   reading.machine_late_ms = machine.max_late_ms();
   const std::vector<TimedStatus> statuses = probe.statuses();
