@@ -7,6 +7,7 @@
 #include "aloft/core/random.hpp"
 #include "aloft/execution/executor.hpp"
 #include "aloft/planning/compute_aware.hpp"
+#include "aloft/planning/finish_reflex.hpp"
 #include "aloft/planning/mission_progress.hpp"
 #include "aloft/planning/planner.hpp"
 #include "aloft/planning/planning_context.hpp"
@@ -89,56 +90,27 @@ std::shared_ptr<const BeliefSnapshot> truth_snapshot(const Simulator& sim) {
   return snapshot;
 }
 
-// The point of `area` nearest p, `inset_m` inside (the middle along a thinner axis).
-Vec2 goal_in(const Box& area, const Vec2& p, double inset_m) {
-  const Vec2 size = area.size();
-  const double inset_x = std::min(inset_m, 0.5 * size.x());
-  const double inset_y = std::min(inset_m, 0.5 * size.y());
-  const Box inner{{area.min.x() + inset_x, area.min.y() + inset_y},
-                  {area.max.x() - inset_x, area.max.y() - inset_y}};
-  return inner.clamp(p);
-}
-
-// The greedy policy's plan (header, PlannerKind::greedy).
+// The greedy policy's plan (header, PlannerKind::greedy): the finish reflex.
 Plan greedy_plan(const PlanningContext& context, const Vec2& vehicle, double time_s,
                  double arrival_tolerance_m) {
-  const Mission& mission = context.mission();
   Plan plan;
   plan.problem.nodes = {vehicle};
   plan.problem.edges_from = {{}};
-  for (const FinishArea& area : mission.finish_areas) {
-    if (area.area.contains(vehicle)) {
-      plan.has_action = true;
-      plan.action = {ActionKind::finish, -1, -1};
-      plan.sequence = {plan.action};
-      plan.figures.expected_value = area.reward;
-      return plan;
-    }
-  }
-  const double time_left_s = mission.duration_s - time_s;
-  std::optional<Path> best_path;
-  double best_value = -std::numeric_limits<double>::infinity();
-  for (const FinishArea& area : mission.finish_areas) {
-    std::optional<Path> path = context.path_planner().plan(
-        vehicle, goal_in(area.area, vehicle, arrival_tolerance_m + kGoalMargin_m));
-    if (!path) continue;
-    const double flight_s = path->length_m / mission.vehicle.speed_mps;
-    if (flight_s > time_left_s) continue;
-    const double value = area.reward - mission.time_cost_per_s * flight_s;
-    if (value > best_value) {
-      best_value = value;
-      best_path = std::move(path);
-    }
-  }
-  if (!best_path) return plan;
-  plan.problem.nodes.push_back(best_path->waypoints.back());
-  plan.problem.edges.push_back({0, 1, std::move(*best_path)});
-  plan.problem.edges_from = {{0}, {}};
-  plan.problem.planned_paths = 1;
+  std::optional<FinishReflex> reflex =
+      finish_reflex(context, vehicle, time_s, arrival_tolerance_m + kGoalMargin_m);
+  if (!reflex) return plan;
   plan.has_action = true;
-  plan.action = {ActionKind::fly, 0, -1};
+  plan.figures.expected_value = reflex->value;
+  if (reflex->inside) {
+    plan.action = {ActionKind::finish, -1, -1};
+  } else {
+    plan.problem.nodes.push_back(reflex->path.waypoints.back());
+    plan.problem.edges.push_back({0, 1, std::move(reflex->path)});
+    plan.problem.edges_from = {{0}, {}};
+    plan.problem.planned_paths = 1;
+    plan.action = {ActionKind::fly, 0, -1};
+  }
   plan.sequence = {plan.action};
-  plan.figures.expected_value = best_value;
   return plan;
 }
 
