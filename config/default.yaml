@@ -35,6 +35,7 @@ planner:            # problem generation and forward search (the paper's §5-7, 
   replan_worth: 0.5         # the most one replan's thought is worth (points): selection spends <= half of it / price; > 0
   max_skipped_replans: 3    # T_r ticks in a row that may pass without a replan when replans do not pay; integer 0-1000
   reuse_plan: true          # the plan being flown is a candidate of the next replan (its next node a problem node)
+  one_point_per_finish_area: true  # aloft's: an area holding a selected point adds its R_fa to no later point (docs/model.md); false: the paper's selection
 
 filter:             # the particle filter of each external agent (the paper's §4)
   particles: 500    # N, particles per agent; integer 1-1000000 (the paper's figure)

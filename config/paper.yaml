@@ -33,6 +33,7 @@ planner:            # problem generation and forward search (the paper's §5-7, 
   replan_worth: 1.0         # the most one replan's thought is worth (points): selection spends <= half of it / price; > 0
   max_skipped_replans: 3    # T_r ticks in a row that may pass without a replan when replans do not pay; integer 0-1000
   reuse_plan: true          # the plan being flown is a candidate of the next replan (its next node a problem node)
+  one_point_per_finish_area: false  # the paper's selection: every point inside an area scores its R_fa; true: aloft's (docs/model.md)
 
 filter:             # the particle filter of each external agent (the paper's §4)
   particles: 500    # N, particles per agent; integer 1-1000000 (the paper's figure)

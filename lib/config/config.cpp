@@ -273,6 +273,8 @@ std::vector<KeySpec> build_key_table() {
   keys.push_back(integer_key("planner.max_skipped_replans",
                              ALOFT_FIELD(planner.max_skipped_replans), 0, 1000));
   keys.push_back(bool_key("planner.reuse_plan", ALOFT_FIELD(planner.reuse_plan)));
+  keys.push_back(bool_key("planner.one_point_per_finish_area",
+                          ALOFT_FIELD(planner.one_point_per_finish_area)));
   // filter: FilterOptions (MODEL.md §4).
   keys.push_back(integer_key("filter.particles", ALOFT_FIELD(filter.particles), 1, kMaxCount));
   keys.push_back(real_key("filter.resample_fraction", ALOFT_FIELD(filter.resample_fraction),

@@ -190,8 +190,23 @@ class HillClimber {
 
   double objective(const Vec2& p) {
     ++evaluations_;
-    return unchecked_utility(mission_, sight_blockers_, particles_, progress_, p) +
+    return unchecked_utility(mission_, sight_blockers_, particles_, progress_, p) -
+           represented_finish(p) +
            diversity_penalty(mission_.finish_areas, parameters_, selected_, p);
+  }
+
+  // With one_point_per_finish_area: the R_fa of the areas containing p that already hold a
+  // selected point, which p's utility counted but the problem already has a node for.
+  double represented_finish(const Vec2& p) const {
+    if (!parameters_.one_point_per_finish_area || progress_.finished) return 0.0;
+    double sum = 0.0;
+    for (const FinishArea& finish : mission_.finish_areas) {
+      if (!finish.area.contains(p)) continue;
+      const bool held = std::any_of(selected_.begin(), selected_.end(),
+                                    [&](const Vec2& q) { return finish.area.contains(q); });
+      if (held) sum += finish.reward;
+    }
+    return sum;
   }
 
   std::optional<Vec2> random_free_point(Rng& rng) const {

@@ -118,7 +118,7 @@ TEST(ConfigDefaults, StructsHaveNoFieldsTheTableMisses) {
   // lib/config/config.cpp's table, a line in config/default.yaml and a row in config/README.md.
   EXPECT_EQ(sizeof(PlannerParameters), 168u) << "PlannerParameters changed: give the new field a key";
   EXPECT_EQ(sizeof(FilterOptions), 24u) << "FilterOptions changed: give the new field a key";
-  EXPECT_EQ(config_keys().size(), 57u);
+  EXPECT_EQ(config_keys().size(), 58u);
 }
 
 TEST(ConfigParse, EmptyAndCommentOnlyFilesGiveTheDefaults) {
@@ -180,7 +180,7 @@ TEST(ConfigErrors, WrongTypes) {
             "prune_alpha, prune_rule, safety_margin_m, classify_duration_s, "
             "anticipate_deliberation, compute_aware, max_depth, max_n_obs, max_n_pfs, min_n_pg, "
             "deliberation_budget_s, hover_price_per_s, flying_price_per_s, value_change_prior, "
-            "replan_worth, max_skipped_replans, reuse_plan), got '3'");
+            "replan_worth, max_skipped_replans, reuse_plan, one_point_per_finish_area), got '3'");
   EXPECT_EQ(only_error("- 1\n").reason, "the top level must be a map of groups (planner:, filter:, ...)");
 }
 

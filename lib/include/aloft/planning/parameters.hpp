@@ -74,6 +74,11 @@ struct PlannerParameters {
   int max_skipped_replans = 3;
   // The plan being flown is a candidate of the next replan (its next node a problem node).
   bool reuse_plan = true;
+  // Point selection (aloft's, not the paper's; point_selection.hpp): a finish area that already
+  // holds a selected point adds its R_fa to no later point, so one node stands for each area and
+  // the other points go where the belief is. false: the paper's, where every point in an area
+  // scores its R_fa and, in a kilometre world, every climb from a flat start ends in one.
+  bool one_point_per_finish_area = false;
 };
 
 // The planner users fly (config/default.yaml, AloftConfig's default): the compute-aware planner
@@ -89,6 +94,7 @@ inline PlannerParameters compute_aware_planner() {
   parameters.n_pfs = 1;
   parameters.n_pps = 1;
   parameters.replan_worth = 0.5;
+  parameters.one_point_per_finish_area = true;
   return parameters;
 }
 

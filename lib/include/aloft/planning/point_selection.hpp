@@ -91,6 +91,12 @@ struct PointSelectionResult {
 //   (half the side when the area is thinner than two insets), so it is strictly inside and stays so
 //   under small path-following error. A point already inside an area has no such neighbour (it
 //   would be itself);
+// - with parameters.one_point_per_finish_area (aloft's, not the paper's), the objective leaves
+//   out the R_fa of every area that already holds a selected point: finishing is worth the same
+//   anywhere in an area, so one node stands for it. Without it, in a kilometre world where most
+//   of the map is flat, every climb from a flat start takes the finish-area neighbour and all
+//   n_pg points end in areas (large-industrial: 7 of 7 in the 140-point area, no target ever
+//   classified even with free thought);
 // - reachability is the costly check (one path planned), so it is asked only of the climbs' end
 //   points: best first, until one is reachable. A round whose end points are all unreachable adds
 //   no point, so fewer than n_pg points come back only when that happens (or no free point is
