@@ -320,27 +320,13 @@ TEST(PlanningSelectPoints, UnreachableEverywhereGivesNoPoints) {
   EXPECT_GT(result.utility_evaluations, 0u);
 }
 
-TEST(PlanningSelectPoints, FirstPointGoesIntoTheFinishArea) {
+TEST(PlanningSelectPoints, FirstPointGoesIntoTheFinishAreaAndOnePerAreaKeepsTheRestOut) {
   // Nothing but a finish area's reward: from any restart, the finish-area neighbour is free and
-  // worth R_fa > 0, so every climb ends inside the area, and so does the first point.
-  Mission mission = mission_of({danger(5.0, 40.0)});
-  const Box area{{150.0, 20.0}, {170.0, 40.0}};
-  mission.finish_areas.push_back({area, 25.0});
-  const StandIn stand_in{&mission};
-  PlannerParameters parameters;
-  parameters.n_pg = 3;
-  const PointSelectionResult result =
-      select(mission, stand_in, parameters, {particles_at({{20.0, 180.0}})}, 9);
-  ASSERT_EQ(result.points.size(), 3u);
-  EXPECT_TRUE(area.contains(result.points[0])) << result.points[0].transpose();
-}
-
-TEST(PlanningSelectPoints, OnePointPerFinishAreaLeavesTheRestOutOfIt) {
-  // The world above. The paper's selection: a second point inside the 20 m area is worth at least
-  // R_fa − P_div (1 − 28.3 / 30) ≈ 23.9 > 0, the most any point outside is worth, and every climb
-  // reaches the area by its finish-area neighbour, so the second point is inside too. With one
-  // point per area, inside is worth 0 − a penalty (every point of the area is within r_div = 30 m
-  // of the first), so the later points stay outside it.
+  // worth R_fa > 0, so every climb ends inside the area, and so does the first point. The paper's
+  // selection: a second point inside the 20 m area is worth at least R_fa − P_div (1 − 28.3 / 30)
+  // ≈ 23.9 > 0, the most any point outside is worth, so it is inside too. With one point per area,
+  // inside is worth 0 − a penalty (every point of the area is within r_div = 30 m of the first),
+  // so the later points stay outside it.
   Mission mission = mission_of({danger(5.0, 40.0)});
   const Box area{{150.0, 20.0}, {170.0, 40.0}};
   mission.finish_areas.push_back({area, 25.0});
@@ -350,6 +336,7 @@ TEST(PlanningSelectPoints, OnePointPerFinishAreaLeavesTheRestOutOfIt) {
   const std::vector<ParticleSet> particles{particles_at({{20.0, 180.0}})};
   const PointSelectionResult paper = select(mission, stand_in, parameters, particles, 9);
   ASSERT_EQ(paper.points.size(), 3u);
+  EXPECT_TRUE(area.contains(paper.points[0])) << paper.points[0].transpose();
   EXPECT_TRUE(area.contains(paper.points[1])) << paper.points[1].transpose();
   parameters.one_point_per_finish_area = true;
   const PointSelectionResult one = select(mission, stand_in, parameters, particles, 9);
