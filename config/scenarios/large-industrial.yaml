@@ -2,7 +2,8 @@
 # What it is for: judging the planner at scale on a world it was NOT tuned on (issue 13, part 5).
 # The planner's parameters were chosen on the 200 m shipped worlds and the random family; this
 # file, large-port.yaml and large-town.yaml were written afterwards; only the compute-aware
-# planner's floor (one particle, two points) saw four of their episodes (docs/results.md). 16 agents: 9 dangers (one followed: an inspector to shadow) and 7 observation
+# planner's floor (one particle, two points) saw four of their episodes, and the experiments that
+# found one point per finish area flew all three (docs/results.md, "What was tried and dropped"). 16 agents: 9 dangers (one followed: an inspector to shadow) and 7 observation
 # targets; 8 on the roads, 8 free.
 # Exercises: a ring road with a cross and two service lanes (22 nodes) with a dead-end dock, big halls that block
 # sight for a long way, U- and L-shaped buildings whose yards hold targets, a chemical plant and

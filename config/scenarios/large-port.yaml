@@ -2,7 +2,9 @@
 # What it is for: judging the planner at scale on a world it was NOT tuned on (issue 13, part 5).
 # The shipped 200 m worlds and the random family are what the planner's parameters were chosen
 # on; this file, large-industrial.yaml and large-town.yaml were written afterwards and are only
-# flown, except four episodes that the compute-aware planner's floor saw (docs/results.md). It is the smallest of the three: 8 agents (5 dangers, one of them
+# flown, except four episodes that the compute-aware planner's floor saw, and the experiments that
+# found one point per finish area, which flew all three (docs/results.md, "What was tried and
+# dropped"). It is the smallest of the three: 8 agents (5 dangers, one of them
 # a tug to be followed, and 3 observation targets; 4 free, 4 on the roads).
 # Exercises: distances five times the paper's (the start is ≥ 800 m from every finish area), water
 # in the south where boats move freely, piers and a quay road on which the road agents drive,

@@ -3,7 +3,8 @@
 # and the heaviest load the daemon is asked to carry (32 filters, the most road links). The
 # planner's parameters were chosen on the 200 m shipped worlds and the random family; this file,
 # large-port.yaml and large-industrial.yaml were written afterwards; only the compute-aware
-# planner's floor (one particle, two points) saw four of their episodes (docs/results.md). 32 agents: 18 dangers (two of them followed: negative c_max) and 14 observation
+# planner's floor (one particle, two points) saw four of their episodes, and the experiments that
+# found one point per finish area flew all three (docs/results.md, "What was tried and dropped"). 32 agents: 18 dangers (two of them followed: negative c_max) and 14 observation
 # targets; 16 on the roads, 16 free.
 # Exercises: a street grid of 30 junctions split by a river (x 400–580) that only two bridges
 # cross, so road agents on one bank stay there for a long time; dense old-town blocks (a
