@@ -110,29 +110,29 @@ double mean_of(const std::vector<double>& v) {
   return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
 }
 
-double variance_of(const std::vector<double>& v) {
-  const double m = mean_of(v);
-  double sum = 0.0;
-  for (const double x : v) sum += (x - m) * (x - m);
-  return sum / static_cast<double>(v.size() - 1);
+// The Mann-Whitney rank-sum test's z for samples a and b (the normal approximation, which is close
+// for 8 and 30; values are continuous, so ties are left out): how far a's rank sum lies from what
+// it would be were both samples drawn from one distribution.
+double rank_sum_z(const std::vector<double>& a, const std::vector<double>& b) {
+  double u = 0.0;  // pairs (x in a, y in b) with x > y, halves for ties
+  for (const double x : a) {
+    for (const double y : b) u += x > y ? 1.0 : x == y ? 0.5 : 0.0;
+  }
+  const double n = static_cast<double>(a.size()), m = static_cast<double>(b.size());
+  return (u - n * m / 2.0) / std::sqrt(n * m * (n + m + 1.0) / 12.0);
 }
 
-// Student's t, the 99.5 % quantile (a two-sided 1 % test: a CI run fails by chance once in a
-// hundred), for df = 1..30; the normal's beyond.
-double t_995(double df) {
-  static const double table[] = {63.657, 9.925, 5.841, 4.604, 4.032, 3.707, 3.499, 3.355, 3.250,
-                                 3.169,  3.106, 3.055, 3.012, 2.977, 2.947, 2.921, 2.898, 2.878,
-                                 2.861,  2.845, 2.831, 2.819, 2.807, 2.797, 2.787, 2.779, 2.771,
-                                 2.763,  2.756, 2.750};
-  const int k = static_cast<int>(std::floor(df));  // rounding df down is the conservative side
-  return k < 1 ? table[0] : k <= 30 ? table[k - 1] : 2.576;
-}
+// The normal's 99.5 % quantile: a two-sided 1 % test, so a CI run fails by chance once in a hundred.
+constexpr double kZ995 = 2.576;
 
 TEST(Hil, AMissionFliesToItsEndAndTheDaemonAgreesWithTheBench) {
   // The two drivers fly the same core: 8 live episodes (seeds 0-7, sim and daemon at 10x) and 30
   // of the bench's (seeds 0-29, the planner's CPU time charged, flying while planning) must not
-  // differ in mean by Welch's two-sample t-test at 1 %, and the live mean must lie inside the
-  // bench's range.
+  // differ in distribution by the two-sided rank-sum test at 1 %, and the live median must lie
+  // inside the bench's range. Ranks, not means: a measured episode now and then ends far below
+  // the rest (the bench's lows were 13.7, -8 and -60 over runs of 30, the rest 40-69), and one such
+  // episode in either sample moved its mean by more than the means' standard error, so Welch's
+  // test on means failed on an outlier while the two bulks agreed.
   const std::vector<double> bench = bench_values(30);
   ASSERT_EQ(bench.size(), 30u);
   const auto [low, high] = std::minmax_element(bench.begin(), bench.end());
@@ -148,19 +148,19 @@ TEST(Hil, AMissionFliesToItsEndAndTheDaemonAgreesWithTheBench) {
     ASSERT_TRUE(value) << sim->stdout_text();
     live.push_back(*value);
   }
-  const double live_mean = mean_of(live), bench_mean = mean_of(bench);
-  const double a = variance_of(live) / live.size(), b = variance_of(bench) / bench.size();
-  const double se = std::sqrt(a + b);
-  const double df = (a + b) * (a + b) /
-                    (a * a / (live.size() - 1.0) + b * b / (bench.size() - 1.0));  // Welch
-  std::cout << "live mean of 8 runs " << live_mean << ", bench mean of 30 " << bench_mean
-            << " (range " << *low << " .. " << *high << "), Welch se " << se << ", df " << df
-            << '\n';
-  RecordProperty("live_mean", std::to_string(live_mean));
-  RecordProperty("bench_mean", std::to_string(bench_mean));
-  EXPECT_LE(std::abs(live_mean - bench_mean), t_995(df) * se);
-  EXPECT_GE(live_mean, *low);
-  EXPECT_LE(live_mean, *high);
+  const double z = rank_sum_z(live, bench);
+  std::vector<double> sorted = live;
+  std::sort(sorted.begin(), sorted.end());
+  const double live_median = 0.5 * (sorted[3] + sorted[4]);
+  std::cout << "live mean of 8 runs " << mean_of(live) << " (median " << live_median
+            << "), bench mean of 30 " << mean_of(bench) << " (range " << *low << " .. " << *high
+            << "), rank-sum z " << z << '\n';
+  RecordProperty("live_mean", std::to_string(mean_of(live)));
+  RecordProperty("bench_mean", std::to_string(mean_of(bench)));
+  RecordProperty("rank_sum_z", std::to_string(z));
+  EXPECT_LE(std::abs(z), kZ995);
+  EXPECT_GE(live_median, *low);
+  EXPECT_LE(live_median, *high);
 }
 
 TEST(Hil, SimKilledMidFlightTheDaemonReportsWithinASecondAndResumesWithANewSim) {
