@@ -9,7 +9,7 @@
 namespace aloft::bridge {
 namespace {
 
-// MODEL.md's enumerations are numbered as the message's constants (lcmtypes/README.md).
+// The core's enumerations are numbered as the message's constants (lcmtypes/README.md).
 static_assert(agent_spec_t::KIND_DANGER == static_cast<int>(AgentKind::danger));
 static_assert(agent_spec_t::KIND_TARGET == static_cast<int>(AgentKind::target));
 static_assert(agent_spec_t::MOTION_FREE == static_cast<int>(MotionKind::free));

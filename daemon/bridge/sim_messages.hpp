@@ -19,7 +19,8 @@ namespace aloft::bridge {
 
 enum class VehicleMode : std::int8_t { idle, flying, hovering, classifying, finished };
 
-// The vehicle as ALOFT_VEHICLE_STATE reports it; the pose is known exactly (MODEL.md §1).
+// The vehicle as ALOFT_VEHICLE_STATE reports it; the pose is known exactly (docs/model.md,
+// "Conventions").
 struct VehicleState {
   double time_s = 0.0;  // episode time
   Vec2 position{0.0, 0.0};
@@ -47,7 +48,8 @@ Decoded<VehicleState> from_message(const vehicle_state_t& message, const Mission
 // frame.detections is parallel to mission.agents (nothing: no detection of that agent).
 detections_t to_message(const SensorFrame& frame, const Mission& mission, std::int64_t utime);
 // Also refuses a detection farther from the camera than its range plus the noise's reach
-// (P_max / α, MODEL.md §3: no draw of the model lands there) and two detections of one agent.
+// (P_max / α, docs/model.md, "radial detection noise": no draw of the model lands there) and two
+// detections of one agent.
 Decoded<SensorFrame> from_message(const detections_t& message, const Mission& mission);
 
 classification_t to_message(const ClassificationEvent& event, const Mission& mission,

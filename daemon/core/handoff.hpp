@@ -1,8 +1,8 @@
-// The two ways aloftd's threads hand each other data (ARCHITECTURE.md: no thread waits on
-// another's computation): Latest<T>, the newest immutable snapshot (belief, plan, vehicle state),
-// and Inbox<T>, a bounded queue of messages to be taken in order (sensor frames), which drops its
-// oldest entry when full and counts it. Each holds its lock only to move a pointer or a message;
-// any thread may call either side.
+// The two ways aloftd's threads hand each other data (daemon/README.md, "Threads": no thread
+// waits on another's computation): Latest<T>, the newest immutable snapshot (belief, plan,
+// vehicle state), and Inbox<T>, a bounded queue of messages to be taken in order (sensor frames),
+// which drops its oldest entry when full and counts it. Each holds its lock only to move a
+// pointer or a message; any thread may call either side.
 #pragma once
 
 #include <cstddef>

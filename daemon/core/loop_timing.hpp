@@ -1,8 +1,8 @@
-// Timing of aloftd's fixed-rate loops (ARCHITECTURE.md: an absolute steady_clock schedule; an
-// overrun skips the missed periods, never bursts, and is counted) and their health figures for
-// ALOFT_STATUS. Pure: times are seconds on the caller's steady clock, passed in. A LoopTiming is
-// owned and fed by its loop's thread; `take_window` returns a plain value the loop hands to the
-// status publisher.
+// Timing of aloftd's fixed-rate loops (daemon/README.md, "Threads": an absolute steady_clock
+// schedule; an overrun skips the missed periods, never bursts, and is counted) and their health
+// figures for ALOFT_STATUS. Pure: times are seconds on the caller's steady clock, passed in. A
+// LoopTiming is owned and fed by its loop's thread; `take_window` returns a plain value the loop
+// hands to the status publisher.
 #pragma once
 
 #include <cstddef>
