@@ -165,9 +165,17 @@ class HillClimber {
         parameters_(parameters),
         particles_(particles),
         progress_(progress),
-        steps_(neighbourhood_steps()) {}
+        steps_(neighbourhood_steps()),
+        held_(mission.finish_areas.size(), false) {}
 
-  std::vector<Vec2>& selected() { return selected_; }
+  // Adds a point to the selection; with one_point_per_finish_area, the areas it lies in are held.
+  void select(const Vec2& p) {
+    selected_.push_back(p);
+    for (std::size_t i = 0; i < held_.size(); ++i) {
+      held_[i] = held_[i] || mission_.finish_areas[i].area.contains(p);
+    }
+  }
+  std::vector<Vec2> take_selected() { return std::move(selected_); }
   std::uint64_t evaluations() const { return evaluations_; }
 
   // The climbs' end points of one round, best first (stable: restart order on ties).
@@ -200,11 +208,9 @@ class HillClimber {
   double represented_finish(const Vec2& p) const {
     if (!parameters_.one_point_per_finish_area || progress_.finished) return 0.0;
     double sum = 0.0;
-    for (const FinishArea& finish : mission_.finish_areas) {
-      if (!finish.area.contains(p)) continue;
-      const bool held = std::any_of(selected_.begin(), selected_.end(),
-                                    [&](const Vec2& q) { return finish.area.contains(q); });
-      if (held) sum += finish.reward;
+    for (std::size_t i = 0; i < held_.size(); ++i) {
+      const FinishArea& finish = mission_.finish_areas[i];
+      if (held_[i] && finish.area.contains(p)) sum += finish.reward;
     }
     return sum;
   }
@@ -247,6 +253,7 @@ class HillClimber {
   const MissionProgress& progress_;
   const std::array<Vec2, 24> steps_;
   std::vector<Vec2> selected_;
+  std::vector<bool> held_;  // per finish area: a selected point lies in it
   std::uint64_t evaluations_ = 0;
 };
 
@@ -332,15 +339,16 @@ PointSelectionResult select_points(const Mission& mission, const SightBlockers& 
   for (int round = 0; round < parameters.n_pg; ++round) {
     for (const Candidate& candidate : climber.climb_round(rng)) {
       if (flight_space.is_reachable(start, candidate.point)) {
-        climber.selected().push_back(candidate.point);
+        climber.select(candidate.point);
         break;
       }
     }
   }
   std::uint64_t particles_per_evaluation = 0;
   for (const ParticleSet& set : particles) particles_per_evaluation += set.size();
-  return {std::move(climber.selected()), climber.evaluations(),
-          climber.evaluations() * particles_per_evaluation};
+  const std::uint64_t evaluations = climber.evaluations();
+  return {climber.take_selected(), evaluations,
+          evaluations * particles_per_evaluation};
 }
 
 }  // namespace aloft
