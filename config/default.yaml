@@ -6,7 +6,7 @@
 # given in full (planner.n_obs) or by its last part (n_obs). config/README.md is the reference.
 # Units are SI and in the key's name (_s seconds, _m metres, _hz per second).
 
-planner:            # problem generation and forward search (the paper's §5-7, §10)
+planner:            # problem generation and forward search (docs/model.md §5-7, §10)
   n_pg: 10          # N_pg, points generated per problem (compute-aware: the most); integer 1-1000 (Table 1: 7)
   depth: 1          # d, forward-search depth in actions; integer 1-20 (Table 1; Table 2 varies it)
   n_obs: 1          # N_obs, sampled observation sequences per action (the floor); integer 1-10000 (Table 1: 8)
@@ -43,7 +43,7 @@ filter:             # the particle filter of each external agent (the paper's §
   max_prior_redraws: 32   # redraws of a free prior draw outside the world or in a no-fly zone; integer >= 0
   regularise: true  # shrinkage kernel after resampling; false is the plain SIR filter of §4 (docs/model.md)
 
-simulated_dynamics: # how deliberation time is charged in the bench (the paper's §9, its SD)
+simulated_dynamics: # how deliberation time is charged in the bench (docs/model.md §9; the paper's SD)
   sd: counted       # off (deliberation is free) | counted (the paper's SD = yes) | measured (CPU time)
   # counted model: an operation costs a fixed part plus a part per particle it touches (all
   # agents); s, each >= 0. This machine's costs (aloft-bench --fit-costs) x 1000 (utility) and
@@ -55,7 +55,7 @@ simulated_dynamics: # how deliberation time is charged in the bench (the paper's
   cost_scale: 1.0   # every unit cost above x this: the modelled computer's slowdown (0.01 = 100x faster); >= 0
   plan_while_flying: false  # false: hover while deliberating (the paper); true: keep flying the plan
 
-execution:          # the executor (the paper's §8)
+execution:          # the executor (docs/model.md §8)
   arrival_tolerance_m: 1.0  # a waypoint is passed, a flight complete, within this distance; m, > 0
   camera_directions: 36     # candidate camera headings, evenly spaced (§6.3); integer 1-3600
   continue_sequence: false  # true: go on with the plan's next action while a replan is asked for

@@ -172,8 +172,8 @@ class Runtime {
     messages_.fetch_add(1);
   }
 
-  // The absolute-schedule loop of ARCHITECTURE.md: wake at start + k · period; an overrun skips
-  // the missed wakes and counts them. Publishes its health figures every kHealthWindow_s.
+  // The absolute-schedule loop of daemon/README.md, Threads: wake at start + k · period; an overrun
+  // skips the missed wakes and counts them. Publishes its health figures every kHealthWindow_s.
   template <typename Body>
   void fixed_rate(double rate_hz, std::atomic<double>& beat, Latest<LoopHealth>& health,
                   Body body) {

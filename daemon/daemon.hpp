@@ -1,4 +1,4 @@
-// aloftd's runtime (ARCHITECTURE.md, Threads of aloftd): the lcm-io thread (the only caller of
+// aloftd's runtime (daemon/README.md, Threads): the lcm-io thread (the only caller of
 // handleTimeout), the estimator at a fixed rate, the anytime planner, the executor at a fixed
 // rate, and the calling thread as the supervisor (systemd readiness and watchdog). The logic is
 // libaloft's; this adds threads, clocks and I/O. Threads share only DaemonInputs, Latest<T>

@@ -237,7 +237,7 @@ constexpr std::int64_t kMaxCount = 1'000'000;
 std::vector<KeySpec> build_key_table() {
   std::vector<KeySpec> keys;
 #define ALOFT_FIELD(expr) [](auto& c) -> auto& { return c.expr; }
-  // planner: PlannerParameters (MODEL.md §5–7, §10; Table 1).
+  // planner: PlannerParameters (docs/model.md §5–7, §10; Table 1).
   keys.push_back(integer_key("planner.n_pg", ALOFT_FIELD(planner.n_pg), 1, 1000));
   keys.push_back(integer_key("planner.depth", ALOFT_FIELD(planner.depth), 1, 20));
   keys.push_back(integer_key("planner.n_obs", ALOFT_FIELD(planner.n_obs), 1, 10000));
@@ -275,13 +275,13 @@ std::vector<KeySpec> build_key_table() {
   keys.push_back(bool_key("planner.reuse_plan", ALOFT_FIELD(planner.reuse_plan)));
   keys.push_back(bool_key("planner.one_point_per_finish_area",
                           ALOFT_FIELD(planner.one_point_per_finish_area)));
-  // filter: FilterOptions (MODEL.md §4).
+  // filter: FilterOptions (docs/model.md §4).
   keys.push_back(integer_key("filter.particles", ALOFT_FIELD(filter.particles), 1, kMaxCount));
   keys.push_back(real_key("filter.resample_fraction", ALOFT_FIELD(filter.resample_fraction),
                           Range{Bound{0, false}, Bound{1, true}}));
   keys.push_back(integer_key("filter.max_prior_redraws", ALOFT_FIELD(filter.max_prior_redraws), 0, 10000));
   keys.push_back(bool_key("filter.regularise", ALOFT_FIELD(filter.regularise)));
-  // simulated_dynamics (MODEL.md §9).
+  // simulated_dynamics (docs/model.md §9).
   keys.push_back(choice_key<SimulatedDynamicsMode>(
       "simulated_dynamics.sd", ALOFT_FIELD(simulated_dynamics.sd),
       {{SimulatedDynamicsMode::off, "off"},
@@ -299,11 +299,11 @@ std::vector<KeySpec> build_key_table() {
                           ALOFT_FIELD(simulated_dynamics.cost_scale), at_least(0)));
   keys.push_back(bool_key("simulated_dynamics.plan_while_flying",
                           ALOFT_FIELD(simulated_dynamics.plan_while_flying)));
-  // execution (MODEL.md §8).
+  // execution (docs/model.md §8).
   keys.push_back(real_key("execution.arrival_tolerance_m", ALOFT_FIELD(execution.arrival_tolerance_m), above(0)));
   keys.push_back(integer_key("execution.camera_directions", ALOFT_FIELD(execution.camera_directions), 1, 3600));
   keys.push_back(bool_key("execution.continue_sequence", ALOFT_FIELD(execution.continue_sequence)));
-  // daemon (ARCHITECTURE.md).
+  // daemon (daemon/README.md, Threads).
   keys.push_back(real_key("daemon.estimator_rate_hz", ALOFT_FIELD(daemon.estimator_rate_hz), above(0)));
   keys.push_back(real_key("daemon.executor_rate_hz", ALOFT_FIELD(daemon.executor_rate_hz), above(0)));
   keys.push_back(real_key("daemon.planner_deadline_s", ALOFT_FIELD(daemon.planner_deadline_s), above(0)));

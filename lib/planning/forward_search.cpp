@@ -24,7 +24,7 @@ constexpr std::uint64_t kDelayStream = 0x0DE1A7;  // the root's advance, split f
 // A flight whose length exceeds a whole number of steps by less than this fraction of a step gets
 // no extra sliver of a step (rounding in path lengths would otherwise add one now and then).
 constexpr double kStepRoundingFraction = 1e-9;
-// MODEL.md §4: resample when the effective sample size falls below half the particle count.
+// docs/model.md §4: resample when the effective sample size falls below half the particle count.
 constexpr double kResampleFraction = 0.5;
 // F's flights to finish areas see the dangers predicted to the middle of each of this many parts.
 constexpr int kDangerChunks = 2;

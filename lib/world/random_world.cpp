@@ -689,7 +689,7 @@ class WorldDraw {
       AgentSpec agent;
       agent.kind = danger ? AgentKind::danger : AgentKind::target;
       agent.id = danger ? numbered_name('d', i + 1) : numbered_name('t', i - options_.dangers + 1);
-      if (!danger) agent.max_speed_mps = 2.0;  // MODEL.md §2: OTs are slower
+      if (!danger) agent.max_speed_mps = 2.0;  // docs/model.md §2: OTs are slower
       agent.motion =
           rng_.bernoulli(options_.road_agent_probability) ? MotionKind::road : MotionKind::free;
       std::optional<Vec2> position =

@@ -1,4 +1,4 @@
-// The YAML side of the scenario loader (MODEL.md §11): types, keys and references, with lines.
+// The YAML side of the scenario loader (docs/model.md §11): types, keys and references, with lines.
 // The semantic checks (ranges, geometry, containment) are validate_scenario's; this file runs them
 // on what it parsed and puts the lines back on their key paths.
 #include "aloft/world/scenario_loader.hpp"
@@ -553,7 +553,7 @@ class YamlScenarioReader {
     if (const Entry* kind_entry = find(*f, "kind")) kind = read_kind(*kind_entry);
     if (kind) agent.kind = *kind;
     if (const Entry* motion = find(*f, "motion")) read_motion(*motion, agent.motion);
-    if (agent.kind == AgentKind::target) agent.max_speed_mps = 2.0;  // MODEL.md §2
+    if (agent.kind == AgentKind::target) agent.max_speed_mps = 2.0;  // docs/model.md §2
     read_number(*f, "max_speed", agent.max_speed_mps);
     read_number(*f, "accel_sigma", agent.accel_sigma);
     read_number(*f, "c_max", agent.c_max_per_s);

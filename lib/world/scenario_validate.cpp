@@ -1,6 +1,6 @@
-// The semantic checks of a scenario (MODEL.md §1–3, §11), shared by validate_scenario (scenarios
-// built in code) and the YAML loader (which adds the lines). Key paths are those of the file
-// format, so an error reads the same whichever way the scenario was made.
+// The semantic checks of a scenario (docs/model.md §1–3, §11), shared by validate_scenario
+// (scenarios built in code) and the YAML loader (which adds the lines). Key paths are those of the
+// file format, so an error reads the same whichever way the scenario was made.
 #include "aloft/world/scenario_loader.hpp"
 
 #include "aloft/config/yaml_reading.hpp"
@@ -151,7 +151,7 @@ class Checker {
     probability("sensor.epsilon", sensor.epsilon, false);
     const bool beta_ok = probability("sensor.beta", sensor.beta, false);
     const bool gamma_ok = probability("sensor.gamma", sensor.gamma, false);
-    // γ > β: an empty frame must be more likely where the agent is not seen (MODEL.md §3).
+    // γ > β: an empty frame must be more likely where the agent is not seen (docs/model.md §3).
     if (beta_ok && gamma_ok && sensor.gamma <= sensor.beta)
       fail("sensor.gamma", "must be greater than beta (" + format_number(sensor.beta) +
                                "), got " + format_number(sensor.gamma));

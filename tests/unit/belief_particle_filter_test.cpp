@@ -1,5 +1,5 @@
 // The SIR filter of one agent (lib/belief/particle_filter.*, observation_update.*, agent_motion.*):
-// initialisation, the exact observation update of MODEL.md §3, motion, recovery.
+// initialisation, the exact observation update of docs/model.md §3, motion, recovery.
 #include "aloft/belief/agent_motion.hpp"
 #include "aloft/belief/observation_update.hpp"
 #include "aloft/belief/particle_filter.hpp"

@@ -17,7 +17,8 @@ const Vec2 kVehicle{100.0, 100.0};
 
 double degrees(double rad) { return rad / kDeg; }
 
-// Vehicle at (100, 100) with MODEL.md's camera (60 m, 90°); agents added by the tests.
+// Vehicle at (100, 100) with the default camera (docs/model.md §1: 60 m, 90°); agents added by
+// the tests.
 struct World {
   Mission mission;
   BeliefSnapshot belief;

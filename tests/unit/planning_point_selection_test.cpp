@@ -83,7 +83,7 @@ TEST(PlanningPointUtility, DangerAtKnownDistance) {
 }
 
 TEST(PlanningPointUtility, FollowedTargetAttracts) {
-  // C_max < 0: MODEL.md's form gives +|C_max| · (1 − d / C_R) where the paper's (1) gives 0.
+  // C_max < 0: docs/model.md's form (§5.1) gives +|C_max| · (1 − d / C_R), the paper's (1) 0.
   const Mission mission = mission_of({danger(-5.0, 40.0)});
   EXPECT_DOUBLE_EQ(utility(mission, {particles_at({kP + k20m})}, nothing_done(mission), kP), 2.5);
 }

@@ -15,7 +15,7 @@ Polygon square(double x0, double y0, double x1, double y1) {
   return Polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
 }
 
-// An empty 200 m world, the vehicle at (10, 10), MODEL.md's defaults otherwise.
+// An empty 200 m world, the vehicle at (10, 10), docs/model.md's defaults otherwise.
 Scenario open_world() {
   Scenario scenario;
   scenario.mission.name = "test";

@@ -1,5 +1,5 @@
-// Tests of the scenario loader and validator (MODEL.md §11): valid files load into the expected
-// Scenario, and each kind of bad input is reported with its exact line and key path.
+// Tests of the scenario loader and validator (docs/model.md §11): valid files load into the
+// expected Scenario, and each kind of bad input is reported with its exact line and key path.
 #include "aloft/world/scenario_loader.hpp"
 
 #include "aloft/world/random_world.hpp"

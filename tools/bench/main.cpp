@@ -1,6 +1,6 @@
 // aloft-bench: lock-step episodes (run_episode) over random worlds or scenario files, for a grid
 // of configurations, in parallel; one CSV row per episode and a Markdown summary per
-// configuration (ARCHITECTURE.md, "aloft-bench"). This file parses the command line and builds
+// configuration (docs/architecture.md, "aloft-bench"). This file parses the command line and builds
 // the run; runner.cpp runs it, summary.cpp summarises, csv_table.cpp reads and writes the CSV.
 #include "csv_table.hpp"
 #include "fit_costs.hpp"

@@ -1,4 +1,4 @@
-// Point selection benchmarks (MODEL.md §5.1) on random worlds of the paper's family (2 dangers,
+// Point selection benchmarks (docs/model.md §5) on random worlds of the paper's family (2 dangers,
 // 1 OT, 2 finish areas) with a belief fresh from each mission's priors: one expected point utility
 // at N_pps = 5 particles per agent (the paper's first counted operation, §7.1), and one whole
 // select_points at Table 1's n_pg = 7, n_pps = 5.

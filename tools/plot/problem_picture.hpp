@@ -1,6 +1,6 @@
 // The problem picture (the paper's Fig. 2): one replan drawn — the belief's particles, the
-// expected point utility of MODEL.md §5.1 over the world as a heat map, the selected points, the
-// pruned problem graph's paths, and the chosen action. Any thread, one canvas each.
+// expected point utility of docs/model.md §5.1 over the world as a heat map, the selected points,
+// the pruned problem graph's paths, and the chosen action. Any thread, one canvas each.
 #pragma once
 
 #include "canvas.hpp"

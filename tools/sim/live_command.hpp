@@ -1,6 +1,6 @@
 // aloft-sim's live mode: the Simulator in (scaled) real time on an LCM bus, as the vehicle and the
-// ground station for aloftd (ARCHITECTURE.md, LCM channels). Owns its LCM instance and simulator;
-// one thread.
+// ground station for aloftd (docs/architecture.md, LCM channels). Owns its LCM instance and
+// simulator; one thread.
 #pragma once
 
 #include <ostream>

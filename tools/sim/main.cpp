@@ -1,5 +1,5 @@
-// aloft-sim: the vehicle and the world's truth as a separate process (ARCHITECTURE.md). This file
-// only parses the command line and hands over to one mode; each mode lives in its own file.
+// aloft-sim: the vehicle and the world's truth as a separate process (docs/architecture.md). This
+// file only parses the command line and hands over to one mode; each mode lives in its own file.
 #include "check_command.hpp"
 #include "live_command.hpp"
 #include "scripted_demo_command.hpp"

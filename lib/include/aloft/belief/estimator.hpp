@@ -1,8 +1,8 @@
-// Estimator: the belief of MODEL.md §4 for a whole mission, one ParticleFilter per external agent,
-// advanced one sensor tick at a time. It owns the filters and a private copy of the mission data
-// they read (held behind a shared_ptr, so moving an Estimator keeps every model's pointers valid).
-// It owns nothing random: the caller passes the Rng to the constructor and to every tick, so one
-// seed and one input sequence give one belief, bit for bit. Single-threaded (the daemon's
+// Estimator: the belief of docs/model.md §4 for a whole mission, one ParticleFilter per external
+// agent, advanced one sensor tick at a time. It owns the filters and a private copy of the mission
+// data they read (held behind a shared_ptr, so moving an Estimator keeps every model's pointers
+// valid). It owns nothing random: the caller passes the Rng to the constructor and to every tick,
+// so one seed and one input sequence give one belief, bit for bit. Single-threaded (the daemon's
 // estimator thread); other threads get immutable BeliefSnapshots through `snapshot()`.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The observation update of MODEL.md §3 on a ParticleSet: multiply each weight by the shared
+// The observation update of docs/model.md §3 on a ParticleSet: multiply each weight by the shared
 // ObservationModel's likelihood of the tick's detection (or of its absence), then renormalise.
 // The likelihood values come only from ObservationModel and visibility only from Camera::in_view
 // and SightBlockers::clear; what is added here is the order of the work, so that the expensive part

@@ -1,8 +1,8 @@
-// ParticleFilter: the SIR particle filter of one external agent (MODEL.md §4). It owns its particles
-// and a scratch set for resampling (both sized once, so a tick never allocates) and borrows the
-// agent's motion model, whose mission data must outlive it. It owns nothing random: every draw
-// comes from the Rng passed to each call. Single-threaded: the estimator's thread drives it; other
-// threads read copies (BeliefSnapshot).
+// ParticleFilter: the SIR particle filter of one external agent (docs/model.md §4). It owns its
+// particles and a scratch set for resampling (both sized once, so a tick never allocates) and
+// borrows the agent's motion model, whose mission data must outlive it. It owns nothing random:
+// every draw comes from the Rng passed to each call. Single-threaded: the estimator's thread drives
+// it; other threads read copies (BeliefSnapshot).
 //
 // A tick is predict → update → resample_if_degenerate, the Estimator's order.
 //
@@ -37,13 +37,13 @@ struct FilterOptions {
   // most this many times; then the particle takes the valid point nearest the prior mean.
   int max_prior_redraws = 32;
   // After each resampling, move the particles by a shrinkage kernel (see `regularise`), so that
-  // copies of one particle separate. false gives MODEL.md §4's plain SIR filter.
+  // copies of one particle separate. false gives docs/model.md §4's plain SIR filter.
   bool regularise = true;
 };
 
 class ParticleFilter {
  public:
-  // Initialised from agent.prior (MODEL.md §4): positions N(mean, σ² I) with σ = prior.sigma_m.
+  // Initialised from agent.prior (docs/model.md §4): positions N(mean, σ² I), σ = prior.sigma_m.
   //  - Free agents: invalid draws are redrawn (see FilterOptions). Velocity starts at zero: the
   //    prior says nothing of it, the truth of a scenario starts at rest by default, and the random
   //    walk spreads the velocities by σ_a √t within the first seconds.

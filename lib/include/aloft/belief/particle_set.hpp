@@ -1,6 +1,6 @@
-// ParticleSet: the weighted particles of one external agent (MODEL.md §2, §4), structure of arrays
-// so the motion model and the observation update stream through them. A plain value: whoever holds
-// one owns it (a ParticleFilter its live set, a BeliefSnapshot a frozen copy, the planner its
+// ParticleSet: the weighted particles of one external agent (docs/model.md §2, §4), structure of
+// arrays so the motion model and the observation update stream through them. A plain value: whoever
+// holds one owns it (a ParticleFilter its live set, a BeliefSnapshot a frozen copy, the planner its
 // subsamples). Not synchronised; share it across threads only as const (e.g. inside a snapshot).
 //
 // Free agents use (x, y, vx, vy). Road agents use (link, distance_m, speed_mps, direction) and keep
@@ -65,8 +65,8 @@ PositionMoments position_moments(const ParticleSet& particles);
 
 // N particles drawn from `particles` by systematic resampling (one uniform from `rng`, then N
 // evenly spaced points on the weights' cumulative sum), equally weighted 1/N. The planner's
-// N_pfs / N_pps subsamples (MODEL.md §4, §7.1): deterministic given the Rng's state, and each
-// particle appears floor(N w_i) or ceil(N w_i) times. Requires a non-empty set and n > 0.
+// N_pfs / N_pps subsamples (docs/model.md §4; paper §7.1): deterministic given the Rng's state, and
+// each particle appears floor(N w_i) or ceil(N w_i) times. Requires a non-empty set and n > 0.
 ParticleSet subsample(const ParticleSet& particles, std::size_t n, Rng& rng);
 
 }  // namespace aloft

@@ -1,4 +1,4 @@
-// The weight arithmetic of the SIR filters (MODEL.md §4): effective sample size and systematic
+// The weight arithmetic of the SIR filters (docs/model.md §4): effective sample size and systematic
 // resampling. Free functions on spans owned by the caller; no allocation, no state. Any thread.
 #pragma once
 

@@ -19,7 +19,7 @@
 
 namespace aloft {
 
-// MODEL.md §9: how deliberation time is charged in the bench's lock-step episodes.
+// docs/model.md §9: how deliberation time is charged in the bench's lock-step episodes.
 enum class SimulatedDynamicsMode {
   off,      // deliberation is free (the paper's "SD = no")
   counted,  // counted operations × unit costs (the paper's model, "SD = yes")
@@ -46,7 +46,7 @@ struct SimulatedDynamics {
   bool plan_while_flying = false;
 };
 
-// The executor's knobs (MODEL.md §8), mapped onto ExecutorOptions (execution/executor.hpp) by
+// The executor's knobs (docs/model.md §8), mapped onto ExecutorOptions (execution/executor.hpp) by
 // `executor_options`; T_r and the classify duration come from the planner group.
 struct ExecutionSettings {
   // A waypoint is passed, and a fly action complete, within this distance: a real vehicle needs
@@ -56,7 +56,7 @@ struct ExecutionSettings {
   bool continue_sequence = false;  // go on with the plan's next action while a replan is asked for
 };
 
-// LCM channel names (ARCHITECTURE.md, LCM channels).
+// LCM channel names (docs/architecture.md, LCM channels).
 struct ChannelNames {
   std::string mission = "ALOFT_MISSION";
   std::string vehicle_state = "ALOFT_VEHICLE_STATE";
@@ -69,9 +69,9 @@ struct ChannelNames {
   std::string score = "ALOFT_SCORE";
 };
 
-// aloftd's threads and I/O (ARCHITECTURE.md, Threads of aloftd).
+// aloftd's threads and I/O (daemon/README.md, Threads).
 struct DaemonSettings {
-  double estimator_rate_hz = 10.0;  // the sensor's rate (MODEL.md §3)
+  double estimator_rate_hz = 10.0;  // the sensor's rate (docs/model.md §3)
   double executor_rate_hz = 20.0;
   // The anytime planner's budget per replanning, from snapshot to plan; well inside T_r so the
   // plan is fresh when it lands.

@@ -1,5 +1,5 @@
-// Greedy camera pointing (MODEL.md §8, paper §6.2): of N candidate headings (every 360°/N), the
-// one whose footprint holds the most relevance of the belief's particles. Pure functions on
+// Greedy camera pointing (docs/model.md §8, paper §6.2): of N candidate headings (every 360°/N),
+// the one whose footprint holds the most relevance of the belief's particles. Pure functions on
 // borrowed data; they own nothing and any thread may call them.
 //
 // Relevance of a particle with weight w at distance d from the vehicle, counted for a candidate

@@ -1,5 +1,5 @@
-// The counted model of deliberation time (MODEL.md §9, the paper's §7.1): what a plan would have
-// cost a planner whose operations take fixed unit times. Pure arithmetic on a plan's counts.
+// The counted model of deliberation time (docs/model.md §9, the paper's §7.1): what a plan would
+// have cost a planner whose operations take fixed unit times. Pure arithmetic on a plan's counts.
 #pragma once
 
 #include "aloft/config/config.hpp"

@@ -1,6 +1,6 @@
 // Lock-step episodes: the truth Simulator, the Estimator, the planner and the Executor of one
 // mission run together in one thread, faster than real time — what aloft-bench measures
-// (ARCHITECTURE.md, "aloft-bench"). `run_episode` owns everything it builds and returns only
+// (docs/architecture.md, "aloft-bench"). `run_episode` owns everything it builds and returns only
 // plain figures; it keeps no state between calls, so any number of threads may run episodes side
 // by side, each with its own arguments. The optional CPU clock is read by the calling thread only.
 //
@@ -16,7 +16,7 @@
 //      planning_budget_s; off: by the counted costs, never hovering), sees the agent as hovering
 //      unless it flies its plan while deliberating, and is offered the end of the flight being
 //      followed as a candidate. The deliberation time is charged by the
-//      DeliberationModel (MODEL.md §9), and the executor ticks again at the same time so the
+//      DeliberationModel (docs/model.md §9), and the executor ticks again at the same time so the
 //      step's command already reflects the plan (off) or the hover (charged, not flying);
 //   4. Simulator::step(kStep_s, command); every sensor frame it returns is fed to the estimator
 //      (dt = the frame's time − the previous frame's; the first frame's from time 0).
@@ -85,7 +85,7 @@ enum class PlannerKind {
 struct EpisodeOptions {
   PlannerParameters parameters;  // Table 1 by default
   PlannerKind planner = PlannerKind::aloft;
-  // MODEL.md §9: dynamics.sd is off (the plan applies at the step it was requested), counted
+  // docs/model.md §9: dynamics.sd is off (the plan applies at the step it was requested), counted
   // (counted_deliberation_s of execution/deliberation.hpp: operations and their particles ×
   // unit costs ≥ 0 and finite) or measured (the planner's CPU time by cpu_clock);
   // plan_while_flying: keep flying the previous plan while deliberating instead of hovering.

@@ -1,5 +1,5 @@
-// Executor: follows the current Plan one tick at a time (MODEL.md §8, paper §6.2–6.3) — flies the
-// chosen edge, classifies, finishes, points the camera greedily — and says when to replan. It
+// Executor: follows the current Plan one tick at a time (docs/model.md §8, paper §6.2–6.3) — flies
+// the chosen edge, classifies, finishes, points the camera greedily — and says when to replan. It
 // turns each tick's inputs into the aloft::Command to send and a status; it holds the plan it
 // follows (shared, immutable) and a copy of the mission data it reads. No clock, no randomness:
 // time comes in with every call. Single-threaded: the daemon's executor thread (20 Hz) or the

@@ -1,6 +1,6 @@
-// Failsafe: aloftd's supervisor of its own inputs (ARCHITECTURE.md, executor thread) as a pure,
-// table-driven state machine. Every executor tick it is told what the daemon knows — whether a
-// mission is loaded or finished, when the latest vehicle state and the latest plan arrived — and
+// Failsafe: aloftd's supervisor of its own inputs (daemon/README.md, Threads: the executor) as a
+// pure, table-driven state machine. Every executor tick it is told what the daemon knows — whether
+// a mission is loaded or finished, when the latest vehicle state and the latest plan arrived — and
 // answers with the state the daemon is in, what the executor must do about it, and why, in words
 // for ALOFT_STATUS. The transition table in failsafe.cpp is the whole policy; each failsafe has
 // its trigger and its own clear condition (its resume):

@@ -1,8 +1,8 @@
-// Forward search in belief space over one generated Problem (MODEL.md §7; paper §2.2, §6.1): the
-// depth-limited expectimax with sampled observation sequences that chooses the planner's action,
-// anytime under a Deadline by iterative deepening. A pure function of its arguments: it owns its
-// working copies of the belief, borrows the model and the problem for the call, and draws every
-// random number from the Rng it is given. Any thread, each call with its own Rng.
+// Forward search in belief space over one generated Problem (docs/model.md §7; paper §2.2, §6.1):
+// the depth-limited expectimax with sampled observation sequences that chooses the planner's
+// action, anytime under a Deadline by iterative deepening. A pure function of its arguments: it
+// owns its working copies of the belief, borrows the model and the problem for the call, and draws
+// every random number from the Rng it is given. Any thread, each call with its own Rng.
 //
 // State of a search node: one ParticleSet per agent (the N_pfs subsample, carried forward), the
 // agent's problem node and the mission time, per target the PROBABILITY that it is still
@@ -32,9 +32,9 @@
 //  3. per agent, an observation is sampled: a particle picked at random by weight, and an
 //     observation drawn from it by ObservationModel::draw through the omnidirectional camera; the
 //     set is weighed with it (weigh_culled, normalise_weights: the filters' own code) and
-//     systematically resampled when its effective sample size falls below N/2 (MODEL.md §4; the
-//     filter's regularisation kernel is not applied: it answers a collapse over hundreds of ticks,
-//     not over the search's few steps, and would cost polygon tests per particle).
+//     systematically resampled when its effective sample size falls below N/2 (docs/model.md §4;
+//     the filter's regularisation kernel is not applied: it answers a collapse over hundreds of
+//     ticks, not over the search's few steps, and would cost polygon tests per particle).
 // The episode's end (mission duration) cuts a step short and ends the branch with what it accrued.
 // An action's value is the mean over N_obs sampled observation sequences, each continuing
 // independently to the cutoff; sequence k at a node starts from the same random stream for every
@@ -55,20 +55,20 @@
 //      depth-1 search hopped between nearby points instead of leaving (closed loop, crossroads:
 //      90 s loitering in a 15-point area while the 40-point one was 80 m off past a patrol); the
 //      prediction matters because the danger that makes the flight costly is often still coming.
-//  B = what one more classify action at the node would be worth, with the expected point utility
-//      of MODEL.md §5.1 (SearchModel::point_utility, finish term off: F has it) giving the shape:
+//  B = what one more classify action at the node would be worth, with the expected point utility of
+//      docs/model.md §5.1 (SearchModel::point_utility, finish term off: F has it) giving the shape:
 //      B = T_cl · U_d + Σ_t κ_t q_t U_t, where T_cl = classify_duration_s, U_d is the dangers' part
 //      (a cost per second, so charged for T_cl), U_t target t's U_ot, q_t its unclassified
-//      probability and κ_t = 1 − exp(−λ_max T_cl), the chance that one classify action at the
-//      best intensity succeeds (U_ot is R_cl λ_d / λ_max, so κ_t U_t ≈ R_cl (1 − exp(−λ_d T_cl))).
-//      Why not U_ot unscaled: it credits a node near a target with the whole R_cl, as if the
-//      target were already classified, so hovering near it by flying between nearby points was
-//      worth as much as classifying, and a depth-1 search put classification off indefinitely
-//      (in a closed-loop trial against the simulator: 40 s circling a target beside a danger). With
-//      κ_t, classifying now beats flying near by q_t P (R_cl − κ_t U_t) > 0, while nodes near a
-//      target still draw the agent from afar. U_d and each U_t come from separate calls (targets
-//      switched on one at a time in the progress passed): 1 + (targets with q_t > 0) calls per
-//      evaluation, each one counted utility_evaluations.
+//      probability and κ_t = 1 − exp(−λ_max T_cl), the chance that one classify action at the best
+//      intensity succeeds (U_ot is R_cl λ_d / λ_max, so κ_t U_t ≈ R_cl (1 − exp(−λ_d T_cl))). Why
+//      not U_ot unscaled: it credits a node near a target with the whole R_cl, as if the target
+//      were already classified, so hovering near it by flying between nearby points was worth as
+//      much as classifying, and a depth-1 search put classification off indefinitely (in a
+//      closed-loop trial against the simulator: 40 s circling a target beside a danger). With κ_t,
+//      classifying now beats flying near by q_t P (R_cl − κ_t U_t) > 0, while nodes near a target
+//      still draw the agent from afar. U_d and each U_t come from separate calls (targets switched
+//      on one at a time in the progress passed): 1 + (targets with q_t > 0) calls per evaluation,
+//      each one counted utility_evaluations.
 //
 // Deliberation delay (SearchOptions::deliberation_delay_s = D > 0; aloft's, not the paper's): the
 // plan will act D after the root's moment, the agent hovering meanwhile, so the search starts from
@@ -108,7 +108,7 @@
 
 namespace aloft {
 
-// The expected point utility of MODEL.md §5.1 (belief terms only), as expected_point_utility
+// The expected point utility of docs/model.md §5.1 (belief terms only), as expected_point_utility
 // computes it; the planner binds that function to its PlanningContext. Must be deterministic.
 using PointUtility = std::function<double(std::span<const ParticleSet> particles,
                                           const MissionProgress& progress, const Vec2& p)>;

@@ -1,4 +1,4 @@
-// OperationCosts: what a planner's counted operations cost in seconds (MODEL.md §9's counted
+// OperationCosts: what a planner's counted operations cost in seconds (docs/model.md §9's counted
 // model, with aloft's per-particle parts), and CountedClock, the Clock whose time is the cost of
 // the work counted so far — so that a Deadline can stop a search under the counted model as the
 // CPU clock stops it under measured compute, deterministically. Plain values; a CountedClock

@@ -1,4 +1,4 @@
-// PlannerParameters: every knob of problem generation and forward search (MODEL.md §5–7, §10),
+// PlannerParameters: every knob of problem generation and forward search (docs/model.md §5–7, §10),
 // with the paper's Table 1 as defaults. A plain value, copied into whoever plans.
 // The paper's symbols, documented once: N_pg = n_pg (points generated), d = depth, N_obs = n_obs
 // (sampled observation sequences per action), T_r = replan_period_s, N_pfs = n_pfs (particles per

@@ -1,6 +1,6 @@
 // PathPlanner: collision-free shortest paths between any two free points of a mission's world,
-// keeping `safety_margin_m` from every no_fly obstacle (MODEL.md §6). Built once per mission (the
-// roadmap over the static obstacles), then immutable: `plan` is const and any thread may call it.
+// keeping `safety_margin_m` from every no_fly obstacle (docs/model.md §6). Built once per mission
+// (the roadmap over the static obstacles), then immutable: `plan` is const, any thread may call it.
 //
 // The roadmap is a reduced visibility graph of the obstacles inflated by the margin, not the
 // paper's PRM: in a 2D polygonal world it gives the shortest paths up to a derived bound instead

@@ -1,5 +1,5 @@
-// The planner's one full replan (MODEL.md §5–7, paper §5–6): from a belief snapshot to a Plan —
-// subsample N_pps particles per agent, select N_pg points, generate the problem (the agent's
+// The planner's one full replan (docs/model.md §5–7, paper §5–6): from a belief snapshot to a Plan
+// — subsample N_pps particles per agent, select N_pg points, generate the problem (the agent's
 // position and the points, paths between them, pruned), subsample N_pfs particles per agent, and
 // search it under the deadline. A pure function: it reads the PlanningContext and the snapshot,
 // draws only from the Rng it is given and owns nothing after it returns. Any thread (the daemon's

@@ -1,4 +1,4 @@
-// Point selection (MODEL.md §5.1): the expected utility of a point over a belief subsample, and
+// Point selection (docs/model.md §5): the expected utility of a point over a belief subsample, and
 // the choice of N_pg points one at a time by random-restart hill climbing. Pure functions; any
 // thread, each call with its own Rng.
 //
@@ -24,19 +24,20 @@
 
 namespace aloft {
 
-// The belief terms of U(p) (MODEL.md §5.1) averaged over the particles: dangers' U_do, unclassified
-// targets' U_ot, and the finish-area term U_fa when p is in an area and the agent has not finished.
-// `particles` is parallel to mission.agents (each a subsample, equally or unequally weighted: the
-// mean is weighted). The diversity penalty is not included: it depends on the points already chosen.
+// The belief terms of U(p) (docs/model.md §5.1) averaged over the particles: dangers' U_do,
+// unclassified targets' U_ot, and the finish-area term U_fa when p is in an area and the agent has
+// not finished. `particles` is parallel to mission.agents (each a subsample, equally or unequally
+// weighted: the mean is weighted). The diversity penalty is not included: it depends on the points
+// already chosen.
 //
 // Per particle at distance d from p:
 // - danger, when its line of sight to p is clear: U_do = −C_max · max(0, 1 − d / C_R). This is
-//   MODEL.md's form of the paper's (1): equal to it for C_max ≥ 0, and it attracts towards a
-//   followed target (C_max < 0), where (1) as printed is always 0.
+//   docs/model.md's form (§5.1) of the paper's (1): equal to it for C_max ≥ 0, and it attracts
+//   towards a followed target (C_max < 0), where (1) as printed is always 0.
 // - unclassified target, when d < Cl_R and its line of sight to p is clear:
 //   U_ot = R_cl · (1 − d / Cl_R). The paper's (2) does not mention sight; aloft requires it because
-//   classification only progresses while the target is visible (MODEL.md §2), so a target behind a
-//   building is worth nothing from here.
+//   classification only progresses while the target is visible (docs/model.md §2), so a target
+//   behind a building is worth nothing from here.
 // - plus R_fa for every finish area containing p (closed box) while progress.finished is false;
 //   this term does not depend on the particles.
 // Sight is the sight blockers' rule (line_of_sight.hpp), with no camera range or field of view: it
@@ -80,7 +81,7 @@ struct PointSelectionResult {
 // point of the nearest finish area). Only points that the path planner can reach from `start`
 // count. Every evaluation of the utility at one point is counted once.
 //
-// The choices MODEL.md leaves open:
+// The choices the paper leaves open (docs/model.md records them):
 // - a restart point is drawn uniformly in the bounds until it is free (at most
 //   kMaxFreeDraws draws; a restart that finds none is skipped);
 // - a climb is steepest ascent: all free neighbours are evaluated and the best (the first in

@@ -1,4 +1,4 @@
-// Problem: the small discrete planning problem of MODEL.md §6 generated from a belief — the
+// Problem: the small discrete planning problem of docs/model.md §6 generated from a belief — the
 // problem's nodes (node 0 is the agent's position, the others the selected points) and the
 // collision-free paths between them that survive the triple pruning. A plain value produced once
 // per replan by `generate_problem` and then read by the forward search; any thread may read it.

@@ -1,7 +1,7 @@
-// Simulator: the world's truth of MODEL.md §1–3: the vehicle flying commanded paths, the external
-// agents moving with the shared motion models, the camera drawing detections from the shared
-// observation model, and the episode's score term by term. Used in-process by the bench and the
-// tests, and behind LCM by aloft-sim. It owns a copy of its Scenario and its own random engines
+// Simulator: the world's truth of docs/model.md §1–3: the vehicle flying commanded paths, the
+// external agents moving with the shared motion models, the camera drawing detections from the
+// shared observation model, and the episode's score term by term. Used in-process by the bench and
+// the tests, and behind LCM by aloft-sim. It owns a copy of its Scenario and its own random engines
 // (derived from scenario.seed), so one seed and one sequence of (dt, command) give the same
 // episode bit for bit. Single-threaded: one thread drives one Simulator.
 //

@@ -1,6 +1,7 @@
-// Camera: the UAV camera's pose and footprint (MODEL.md §1, §3), and visibility through it. A small
-// immutable value: the simulator builds one per sensor tick, the filter weighs particles against
-// it, the planner uses the omnidirectional variant (a circle of radius V_max, §6.1). Any thread.
+// Camera: the UAV camera's pose and footprint (docs/model.md §1, §3), and visibility through it.
+// A small immutable value: the simulator builds one per sensor tick, the filter weighs particles
+// against it, the planner uses the omnidirectional variant (a circle of radius V_max, paper §6.1).
+// Any thread.
 //
 // Conventions (decided here, used everywhere): headings are counter-clockwise from +x; the
 // footprint is closed (a point at exactly the range or at exactly ±fov/2 is in view); the camera's

@@ -1,5 +1,5 @@
-// The external agents' motion models of MODEL.md §2, shared by the truth simulator (one state per
-// agent) and the particle filters (hundreds of states per agent per tick). Batch, structure of
+// The external agents' motion models of docs/model.md §2, shared by the truth simulator (one state
+// per agent) and the particle filters (hundreds of states per agent per tick). Batch, structure of
 // arrays: the caller owns the state arrays; a model only borrows them for one `predict` call.
 // A model is a small immutable value that points at mission data (bounds, obstacles, roads) it
 // does not own; that data must outlive it. `predict` is const and allocation-free; any thread may
@@ -80,9 +80,9 @@ struct RoadMotion {
   }
 };
 
-// A road state for an agent at `position` moving with `velocity` (MODEL.md §4, §2): the nearest
-// point of the roads; speed |velocity| clamped to [0, v_max]; direction the one along the link
-// closer to the velocity (+1 when the velocity is zero or perpendicular).
+// A road state for an agent at `position` moving with `velocity` (docs/model.md §4, §2): the
+// nearest point of the roads; speed |velocity| clamped to [0, v_max]; direction the one along the
+// link closer to the velocity (+1 when the velocity is zero or perpendicular).
 struct RoadState {
   int link = 0;
   double distance_m = 0.0;

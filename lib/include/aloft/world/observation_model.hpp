@@ -1,13 +1,13 @@
-// ObservationModel: MODEL.md §3's sensor model, one object for both sides of it: the likelihoods
-// the particle filters weigh with, and the draws the truth simulator makes, so the two can never
-// drift apart. Built from a SensorSpec (validated here), then immutable; const methods, any thread
-// (each with its own Rng for the draws).
+// ObservationModel: docs/model.md §3's sensor model, one object for both sides of it: the
+// likelihoods the particle filters weigh with, and the draws the truth simulator makes, so the two
+// can never drift apart. Built from a SensorSpec (validated here), then immutable; const methods,
+// any thread (each with its own Rng for the draws).
 //
 // Likelihoods of one sensor tick for a state at p (visible = Camera::visible):
 //   detection at p':  max(ε, P_max − α |p − p'|) if visible, else ε
 //   no detection:     β if visible, else γ
 //
-// Draws (the simulator's truth), read from MODEL.md §3 as follows:
+// Draws (the simulator's truth), read from docs/model.md §3 as follows:
 //  - A visible agent is detected with probability 1 − β, at its true position plus a radial noise
 //    whose density IN THE PLANE is ∝ max(0, P_max − α r). In polar coordinates the area element
 //    brings a factor r, so the distance r has density ∝ r (P_max − α r) on [0, R], R = P_max / α:

@@ -1,6 +1,6 @@
-// The random world family of the paper's experiments (§7, MODEL.md §1, §10): 2 dangers, 1 OT,
-// 2 finish areas, 4–8 obstacles, a road network of 6–12 nodes. One seed, one world; every world
-// is valid (passes validate_scenario), its start is free and every finish area is reachable.
+// The random world family of the paper's experiments (paper §7; docs/model.md §1, §10): 2 dangers,
+// 1 OT, 2 finish areas, 4–8 obstacles, a road network of 6–12 nodes. One seed, one world; every
+// world is valid (passes validate_scenario), its start is free and every finish area is reachable.
 // Pure functions of their arguments, no shared state: any thread may call them.
 #pragma once
 
@@ -12,8 +12,9 @@
 
 namespace aloft {
 
-// The knobs of the family; the defaults are the paper's (MODEL.md §1, §10). Sizes are bounding-box
-// sides: an obstacle "10–40 m across" has both sides of its bounding box in [10, 40] m.
+// The knobs of the family; the defaults are the paper's (docs/model.md §1, §10). Sizes are
+// bounding-box sides: an obstacle "10–40 m across" has both sides of its bounding box in
+// [10, 40] m.
 struct RandomWorldOptions {
   int dangers = 2;
   int targets = 1;
@@ -51,7 +52,7 @@ struct RandomWorldOptions {
 //   leave their nodes ≥ 25° from existing roads;
 // - agents "d1", "d2", "t1": each on the roads (a uniform link, a uniform point on it) or free with
 //   road_agent_probability, ≥ 1 m clear of no_fly, at rest; priors are truth + N(0, σ²) per axis
-//   clamped into the world; everything else takes MODEL.md's defaults (OTs: v_max = 2 m/s).
+//   clamped into the world; everything else takes docs/model.md's defaults (OTs: v_max = 2 m/s).
 // An element that cannot be placed in 200 draws makes the whole world be redrawn (up to 200
 // times). About 0.2 ms per world. Throws std::invalid_argument when `options` are inconsistent
 // (naming the field), and std::runtime_error if no valid world was found (only possible with

@@ -1,4 +1,4 @@
-// RoadNetwork: an undirected graph of named nodes joined by straight links (MODEL.md §1).
+// RoadNetwork: an undirected graph of named nodes joined by straight links (docs/model.md §1).
 // Immutable after construction; shared read-only by the simulator, the filters and the planner.
 #pragma once
 

@@ -1,6 +1,6 @@
-// The world model of MODEL.md §1–3 and §11 as plain data: a Mission (what the daemon is told) and
-// a Scenario (the mission plus the truth only the simulator may read). Defaults are MODEL.md's.
-// Values are owned by value; once loaded, a mission is shared read-only.
+// The world model of docs/model.md §1–3 and §11 as plain data: a Mission (what the daemon is told)
+// and a Scenario (the mission plus the truth only the simulator may read). Defaults are
+// docs/model.md's. Values are owned by value; once loaded, a mission is shared read-only.
 #pragma once
 
 #include "aloft/geometry/polygon.hpp"
@@ -36,7 +36,8 @@ struct VehicleSpec {
   double camera_fov_rad = 90.0 * std::numbers::pi / 180.0;  // fov
 };
 
-// The observation model of MODEL.md §3, shared by the simulator (to draw) and the filters (to weigh).
+// The observation model of docs/model.md §3, shared by the simulator (to draw) and the filters
+// (to weigh).
 struct SensorSpec {
   double rate_hz = 10.0;
   double p_max = 1.0;          // P_max

@@ -1,5 +1,5 @@
-// Loading and validating scenario files (MODEL.md §11). Every problem of a file is reported, one
-// per line, as `FILE:LINE: key.path: reason`; a file with any problem yields no scenario.
+// Loading and validating scenario files (docs/model.md §11). Every problem of a file is reported,
+// one per line, as `FILE:LINE: key.path: reason`; a file with any problem yields no scenario.
 #pragma once
 
 #include "aloft/world/scenario.hpp"
