@@ -24,3 +24,20 @@ foreach(test_name IN ITEMS
   add_test(NAME hil_${test_name} COMMAND hil_test --gtest_filter=Hil.${test_name})
   set_tests_properties(hil_${test_name} PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 400)
 endforeach()
+
+# aloft-view over real LCM and HTTP (label `integration`): values, garbage, clients that leave,
+# restarts of aloftd and aloft-sim, log replay, bad input.
+add_executable(view_test view_test.cpp hil_support.cpp)
+target_link_libraries(view_test PRIVATE aloft_lcmtypes aloft_options GTest::gtest_main
+                                Threads::Threads PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+add_dependencies(view_test aloft-view aloftd aloft-sim)
+set(view_work ${CMAKE_CURRENT_BINARY_DIR}/view-output)
+file(MAKE_DIRECTORY ${view_work})
+target_compile_definitions(view_test PRIVATE
+  ALOFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VIEW_WORK_DIR="${view_work}"
+  ALOFT_VIEW_PATH="$<TARGET_FILE:aloft-view>"
+  ALOFTD_PATH="$<TARGET_FILE:aloftd>"
+  ALOFT_SIM_PATH="$<TARGET_FILE:aloft-sim>")
+include(GoogleTest)
+gtest_discover_tests(view_test TEST_PREFIX view_ PROPERTIES LABELS integration TIMEOUT 120)

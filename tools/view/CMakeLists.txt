@@ -1,7 +1,7 @@
 # aloft-view: the operator's live map (a page served over HTTP by cpp-httplib, fed from LCM or an
 # lcm-logger file). aloft_view_core holds everything but main, which the tests share.
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-find_package(nlohmann_json REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
+find_package(nlohmann_json REQUIRED GLOBAL)
 include(GNUInstallDirs)
 
 add_library(aloft_view_core STATIC view_state.cpp log_replay.cpp hub.cpp)
