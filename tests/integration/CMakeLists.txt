@@ -41,3 +41,14 @@ target_compile_definitions(view_test PRIVATE
   ALOFT_SIM_PATH="$<TARGET_FILE:aloft-sim>")
 include(GoogleTest)
 gtest_discover_tests(view_test TEST_PREFIX view_ PROPERTIES LABELS integration TIMEOUT 120)
+
+# aloft-view's page in headless Chromium against a live demo at 10x, then a replay of it: the
+# known colours at known places on the screenshots, updates arrived, nothing erred.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME view_browser_live_and_replay
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/view_browser_test.py
+          --view $<TARGET_FILE:aloft-view> --daemon $<TARGET_FILE:aloftd>
+          --sim $<TARGET_FILE:aloft-sim> --scenario ${PROJECT_SOURCE_DIR}/config/scenarios/harbour.yaml
+          --work ${view_work}/browser)
+set_tests_properties(view_browser_live_and_replay PROPERTIES LABELS integration RUN_SERIAL TRUE
+                     TIMEOUT 300)

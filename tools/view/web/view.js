@@ -228,8 +228,11 @@ function updatePanel() {
   const st = u.status;
   const banner = document.getElementById("failsafe");
   if (st) {
-    banner.textContent = st.failsafe_code === 0 ? "flying: no failsafe" : `FAILSAFE: ${st.failsafe}`;
-    banner.className = "banner " + (st.failsafe_code === 0 ? "ok" : "alarm");
+    // status_t's FAILSAFE_NONE (0) and FAILSAFE_FINISHED (4) are no alarm.
+    const calm = st.failsafe_code === 0 || st.failsafe_code === 4;
+    banner.textContent = st.failsafe_code === 0 ? "flying: no failsafe"
+      : st.failsafe_code === 4 ? "mission finished" : `FAILSAFE: ${st.failsafe}`;
+    banner.className = "banner " + (calm ? "ok" : "alarm");
     rows("health-table", st.threads.map((th) => [
       th.name, `${fixed(th.rate_hz, 1)} Hz, p99 ${fixed(th.jitter_p99_ms, 2)} ms, ${th.overruns} overruns`,
       th.overruns > 0 ? "stale" : ""]).concat([
