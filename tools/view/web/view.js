@@ -52,7 +52,10 @@ function drawWorld(t) {
   context.strokeStyle = COLOURS.road;
   context.lineWidth = Math.max(2, 4 * t.scale);
   context.lineCap = "round";
-  for (const [from, to] of m.roads.links) polyline(t, [m.roads.nodes[from], m.roads.nodes[to]]), context.stroke();
+  for (const [from, to] of m.roads.links) {
+    polyline(t, [m.roads.nodes[from], m.roads.nodes[to]]);
+    context.stroke();
+  }
   for (const area of m.finish_areas) {
     const [ax, ay] = px(t, area.min), [cx, cy] = px(t, area.max);
     context.fillStyle = COLOURS.finish;
@@ -106,7 +109,10 @@ function drawBelief(t, belief) {
 function drawPlan(t, plan) {
   context.strokeStyle = COLOURS.edge;
   context.lineWidth = 1;
-  for (const edge of plan.edges) polyline(t, edge.path), context.stroke();
+  for (const edge of plan.edges) {
+    polyline(t, edge.path);
+    context.stroke();
+  }
   context.fillStyle = COLOURS.node;
   for (const node of plan.nodes.slice(1)) {
     const [x, y] = px(t, node);
