@@ -86,3 +86,45 @@ add_test(NAME lcmtypes_jar_contents
           -DTYPES=${ALOFT_LCM_TYPE_LIST}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_jar.cmake)
 set_tests_properties(lcmtypes_jar_contents PROPERTIES LABELS unit TIMEOUT 60)
+
+# LCM's windows, live, as tools/aloft starts them (check_gui.sh; each under a private Xvfb, on
+# LCM ports of its own by PID: 7800-7899 and 7900-7999; the HIL tests use 7731-7738).
+#   lcm_spy_live     `tools/aloft spy --no-build` while aloft-sim publishes: it stays up, finds
+#                    every aloft type, and shows each channel decoded as its type. The table is
+#                    read inside the real program by a Java agent, SpyProbe (spy-probe.jar, given
+#                    through JAVA_TOOL_OPTIONS).
+#   lcm_replay_live  `tools/aloft replay --no-build` of a recorded flight: it stays up, and
+#                    lcm-logger on its URL records every channel of the flight again.
+# They need aloft-sim, so only with the tools.
+set(ALOFT_SPY_PROBE_DIR ${CMAKE_CURRENT_BINARY_DIR}/spy-probe)
+set(ALOFT_SPY_PROBE_JAR ${CMAKE_CURRENT_BINARY_DIR}/spy-probe.jar)
+set(ALOFT_SPY_PROBE_MANIFEST ${CMAKE_CURRENT_BINARY_DIR}/spy-probe-manifest.txt)
+file(WRITE ${ALOFT_SPY_PROBE_MANIFEST} "Premain-Class: SpyProbe\n")
+add_custom_command(
+  OUTPUT ${ALOFT_SPY_PROBE_JAR}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${ALOFT_SPY_PROBE_DIR}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ALOFT_SPY_PROBE_DIR}
+  COMMAND ${Java_JAVAC_EXECUTABLE} -nowarn -encoding UTF-8 -d ${ALOFT_SPY_PROBE_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR}/SpyProbe.java
+  COMMAND ${Java_JAR_EXECUTABLE} cfm ${ALOFT_SPY_PROBE_JAR} ${ALOFT_SPY_PROBE_MANIFEST}
+          -C ${ALOFT_SPY_PROBE_DIR} SpyProbe.class
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/SpyProbe.java
+  COMMENT "javac + jar: ${ALOFT_SPY_PROBE_JAR} (the lcm_spy_live test's agent)"
+  VERBATIM)
+add_custom_target(aloft_spy_probe ALL DEPENDS ${ALOFT_SPY_PROBE_JAR})
+
+if(ALOFT_BUILD_TOOLS)
+  set(check_gui ${CMAKE_CURRENT_SOURCE_DIR}/check_gui.sh)
+  set(flight ${PROJECT_SOURCE_DIR}/config/scenarios/default.yaml)
+  list(LENGTH ALOFT_LCM_TYPES type_count)
+  add_test(NAME lcm_spy_live
+    COMMAND ${check_gui} spy ${PROJECT_SOURCE_DIR}/tools/aloft ${CMAKE_BINARY_DIR}
+            $<TARGET_FILE:aloft-sim> ${flight} 7800 ${type_count} ${ALOFT_SPY_PROBE_JAR}
+            ALOFT_MISSION=mission_t ALOFT_VEHICLE_STATE=vehicle_state_t
+            ALOFT_DETECTIONS=detections_t ALOFT_SCORE=score_t)
+  add_test(NAME lcm_replay_live
+    COMMAND ${check_gui} replay ${PROJECT_SOURCE_DIR}/tools/aloft ${CMAKE_BINARY_DIR}
+            $<TARGET_FILE:aloft-sim> ${flight} 7900)
+  set_tests_properties(lcm_spy_live lcm_replay_live
+    PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 150)
+endif()
