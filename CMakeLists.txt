@@ -24,19 +24,24 @@ endif()
 
 include(cmake/AloftCompilerFlags.cmake)
 include(cmake/AloftDependencies.cmake)
+# The version --version prints: generated/aloft/version.hpp, target aloft_version.
+include(cmake/AloftVersion.cmake)
 
 enable_testing()
 
 add_subdirectory(lcmtypes)
 add_subdirectory(lib)
-# The programs' shared command-line checks (tools/cli, header-only over CLI11).
+# The programs' shared command-line checks and --version (tools/cli, header-only over CLI11).
 add_library(aloft_cli INTERFACE)
 target_include_directories(aloft_cli INTERFACE ${PROJECT_SOURCE_DIR}/tools/cli)
-target_link_libraries(aloft_cli INTERFACE CLI11::CLI11)
+target_link_libraries(aloft_cli INTERFACE CLI11::CLI11 aloft_version)
 add_subdirectory(daemon)
 if(ALOFT_BUILD_TOOLS)
   add_subdirectory(tools)
   add_subdirectory(systemd)
+else()
+  # aloft-view decodes whatever the bus carries: its unit tests run under the sanitizers too.
+  add_subdirectory(tools/view)
 endif()
 add_subdirectory(tests)
 

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
       "with particle filters, plans under a deadline, and commands the vehicle over LCM "
       "(channels in the config's daemon.channels)."};
   app.set_help_flag("-h,--help", "Print this help and exit");
+  aloft::cli::add_version_flag(app, "aloftd");
   std::string config_file;
   app.add_option("--config", config_file,
                  "Configuration file (YAML, every key optional; default: the built-in defaults, "

@@ -142,6 +142,7 @@ int main(int argc, char** argv) {
       "one Markdown row per configuration: worlds (its episodes), mean value, 95 % CI (1.96 sd / sqrt n), mean\n"
       "plan ms (deliberation as charged, plan-weighted) and mean depth reached."};
   app.set_help_flag("-h,--help", "Print this help and exit");
+  aloft::cli::add_version_flag(app, "aloft-bench");
 
   int world_count = 0;
   std::uint64_t seed0 = 0;

@@ -1,8 +1,12 @@
 // What aloft's programs share on their command lines (CLI11): checks for numeric options that also
 // refuse NaN and infinities (CLI11's own Range, PositiveNumber and NonNegativeNumber compare with
 // < and <=, which a NaN passes, so "--rate nan" used to run), and the parse that turns a usage
-// error into exit status 2, as any other bad input. Header-only and stateless.
+// error into exit status 2, as any other bad input; and --version, the same for every program.
+// Header-only and stateless, but for the version's text (version.hpp, in target aloft_version,
+// which aloft_cli links).
 #pragma once
+
+#include "version.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -56,10 +60,21 @@ inline CLI::Validator finite_non_negative() {
   return detail::finite_number([](double v) { return v >= 0.0 ? "" : "is < 0"; }, ">= 0");
 }
 
+// What `PROGRAM --version` prints: "aloftd 0.1.0 (git 1fe1d13)" (the commit when built from a
+// checkout; cmake/AloftVersion.cmake).
+inline std::string version_line(const std::string& program) {
+  return program + " " + version_string();
+}
+
+// Adds --version to `app`: prints version_line(program) on stdout, and parse() returns 0.
+inline void add_version_flag(CLI::App& app, const std::string& program) {
+  app.set_version_flag("--version", version_line(program), "Print the version and exit");
+}
+
 // The exit status of bad input, a usage error included.
 inline constexpr int kExitBadInput = 2;
 
-// Parses the command line. On --help (printed) it returns 0, on a usage error (printed with a
+// Parses the command line. On --help or --version (printed) it returns 0, on a usage error (printed with a
 // hint) kExitBadInput: the status to exit with. Nothing when the program should go on.
 inline std::optional<int> parse(CLI::App& app, int argc, char** argv) {
   try {

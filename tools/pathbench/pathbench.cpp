@@ -359,6 +359,7 @@ int run(const Options& options) {
 int main(int argc, char** argv) {
   aloft::Options options;
   CLI::App app{"aloft's PathPlanner against OMPL's PRM on the same random worlds"};
+  aloft::cli::add_version_flag(app, "aloft-pathbench");
   app.add_option("--worlds", options.worlds, "random worlds")->check(CLI::PositiveNumber);
   app.add_option("--pairs", options.pairs, "free query pairs per world")->check(CLI::PositiveNumber);
   app.add_option("--first-seed", options.first_seed, "seed of the first world");

@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
   CLI::App app{"aloft-plot: pictures of aloft's worlds, replans, episodes and aloft-bench's "
                "sweeps. The format follows the output file's extension: .png, .svg or .pdf."};
   app.set_help_flag("-h,--help", "Print this help and exit");
+  aloft::cli::add_version_flag(app, "aloft-plot");
   app.require_subcommand(1);
   std::string out;  // default: the subcommand's name, .png
   int width = 900, height = 640;

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
       "aloft-sim: the UAV's world and vehicle for aloft.\n"
       "Scenario files are YAML (see config/scenarios/README.md)."};
   app.set_help_flag("-h,--help", "Print this help and exit");
+  aloft::cli::add_version_flag(app, "aloft-sim");
 
   std::vector<std::string> check_files;
   auto* check = app.add_option(

@@ -206,6 +206,7 @@ int main(int argc, char** argv) {
       "and the loop's health — and GET /state (JSON) and GET /events (Server-Sent Events) for "
       "scripts. With --log it replays an lcm-logger file instead, with play, pause and seek."};
   app.set_help_flag("-h,--help", "Print this help and exit");
+  aloft::cli::add_version_flag(app, "aloft-view");
   std::string http = "127.0.0.1:8080";
   app.add_option("--http", http,
                  "Serve on ADDR:PORT (default 127.0.0.1:8080, this machine only; any other "

@@ -1,0 +1,26 @@
+# Runs `PROGRAM ARGS...` (ARGS a ;-list, default --version) and requires exit status 0, nothing on
+# stderr, and a stdout of exactly one line: EXPECTED when given (the whole line, without its
+# newline), else a line matching the regular expression EXPECTED_REGEX. The --version ctests.
+if(NOT DEFINED ARGS)
+  set(ARGS --version)
+endif()
+execute_process(COMMAND ${PROGRAM} ${ARGS}
+  RESULT_VARIABLE exit_status OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+if(NOT exit_status STREQUAL "0")
+  message(FATAL_ERROR "expected exit 0, got '${exit_status}'\nstdout: ${out}\nstderr: ${err}")
+endif()
+if(NOT err STREQUAL "")
+  message(FATAL_ERROR "expected nothing on stderr, got:\n${err}")
+endif()
+if(NOT out MATCHES "^[^\n]*\n$")
+  message(FATAL_ERROR "expected one line on stdout, got:\n${out}")
+endif()
+string(REGEX REPLACE "\n$" "" line "${out}")
+if(DEFINED EXPECTED)
+  if(NOT line STREQUAL "${EXPECTED}")
+    message(FATAL_ERROR "expected '${EXPECTED}', got '${line}'")
+  endif()
+elseif(NOT line MATCHES "${EXPECTED_REGEX}")
+  message(FATAL_ERROR "'${line}' does not match '${EXPECTED_REGEX}'")
+endif()
+message(STATUS "${line}")
