@@ -2,6 +2,7 @@
 // changes nothing.
 #include "view_state.hpp"
 
+#include "aloft/core/random.hpp"
 #include "aloft/mission_t.hpp"
 #include "aloft/plan_t.hpp"
 #include "aloft/score_t.hpp"
@@ -204,6 +205,43 @@ TEST(ViewState, RenamedChannelsAreTheOnesListenedTo) {
   ViewState state{names};
   EXPECT_FALSE(apply(state, "ALOFT_VEHICLE_STATE", vehicle_at(1.0, 1.0, 1.0), 1));
   EXPECT_TRUE(apply(state, "UAV2_STATE", vehicle_at(1.0, 1.0, 1.0), 1));
+}
+
+// Mutated and truncated copies of valid messages (a fixed seed): each is refused or shown, never
+// a crash, and what is refused is counted. Under AddressSanitizer (tools/aloft test --asan) this
+// also checks that no decode reads or writes out of bounds.
+TEST(ViewState, MutatedMessagesAreRefusedOrShownNeverACrash) {
+  ViewState state{ChannelNames{}};
+  plan_t plan{};
+  plan.num_nodes = 1;
+  plan.node_x_m = {1.0};
+  plan.node_y_m = {2.0};
+  const std::vector<std::pair<std::string, std::vector<std::uint8_t>>> originals{
+      {"ALOFT_MISSION", encoded(small_mission("m"))},
+      {"ALOFT_VEHICLE_STATE", encoded(vehicle_at(1.0, 2.0, 3.0))},
+      {"ALOFT_PLAN", encoded(plan)},
+      {"ALOFT_SCORE", encoded(score_t{})},
+  };
+  Rng rng(20261217);
+  std::uint64_t refused = 0, truncated = 0, truncated_refused = 0;
+  for (int round = 0; round < 4000; ++round) {
+    const auto& [channel, original] = originals[rng.below(originals.size())];
+    std::vector<std::uint8_t> bytes = original;
+    const std::uint64_t flips = 1 + rng.below(8);
+    for (std::uint64_t f = 0; f < flips; ++f) {
+      bytes[rng.below(bytes.size())] = static_cast<std::uint8_t>(rng.below(256));
+    }
+    const bool cut = rng.below(4) == 0;
+    if (cut) bytes.resize(rng.below(bytes.size()));
+    const bool shown = state.apply(channel, bytes.data(), bytes.size(), round);
+    refused += shown ? 0 : 1;
+    truncated += cut ? 1 : 0;
+    truncated_refused += cut && !shown ? 1 : 0;
+  }
+  EXPECT_EQ(truncated_refused, truncated);  // a message cut short never decodes
+  EXPECT_GT(refused, truncated);            // and flips in fingerprints and counts break others
+  EXPECT_EQ(state.state(4000)["health"]["invalid_messages"].get<std::uint64_t>(), refused);
+  EXPECT_NO_THROW(static_cast<void>(state.state(4000).dump()));
 }
 
 }  // namespace
