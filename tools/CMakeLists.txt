@@ -10,10 +10,9 @@ endif()
 add_subdirectory(pathbench)
 
 # --version of every program (aloftd's too: daemon/ comes first) prints "NAME 0.1.0 (git ...)",
-# exactly what this configure wrote to generated/aloft/version.hpp, and exits 0. aloft-microbench
-# is Google Benchmark's own main (benchmark_main), which has no --version.
+# exactly what this configure wrote to generated/aloft/version.hpp, and exits 0.
 foreach(program IN ITEMS aloftd aloft-sim aloft-bench aloft-plot aloft-view aloft-monitor
-                        aloft-pathbench)
+                        aloft-microbench aloft-pathbench)
   if(TARGET ${program})
     add_test(NAME aloft_version_${program}
       COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${program}>

@@ -37,11 +37,17 @@ std::int64_t udp_receive_buffer_drops() {
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& output_prefix)
     : out_file_(output_prefix + ".out"), err_file_(output_prefix + ".err") {
+  // Emptied here, before the fork: were the child to do it, the parent could read a previous
+  // run's output in between (a test waiting for a line would find the old one).
+  for (const std::string& file : {out_file_, err_file_}) {
+    const int fd = open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) close(fd);
+  }
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
   if (pid_ == 0) {
-    const int out = open(out_file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = open(err_file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int out = open(out_file_.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    const int err = open(err_file_.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     if (out >= 0) dup2(out, STDOUT_FILENO);
     if (err >= 0) dup2(err, STDERR_FILENO);
     std::vector<char*> args;

@@ -217,6 +217,17 @@ def chromium(url, work, name, dump_dom=False):
     return Picture(out), console
 
 
+def probe_page(url, work, want_updates):
+    """The page's probe once `want_updates` updates have reached it. Chromium's virtual time
+    sometimes runs out before the event stream's first data arrives when the stream is quiet (a
+    paused replay), so up to three loads are made; the first that got its updates is returned."""
+    for _ in range(3):
+        probe, console = chromium(url, work, "", dump_dom=True)
+        if console or probe["errors"] or probe["updates"] >= want_updates:
+            break
+    return probe, console
+
+
 def check_page(probe, console, want_updates, what):
     if console:
         fail(f"{what}: the browser's console logged:\n" + "\n".join(console))
@@ -290,10 +301,19 @@ def main():
 
         # ---- live ----
         page = f"http://127.0.0.1:{port}/?updates=15"
-        probe, console = chromium(page, a.work, "", dump_dom=True)
+        probe, console = probe_page(page, a.work, 15)
         check_page(probe, console, 15, "live")
-        picture, console = chromium(page, a.work, "view-live.png")
-        check_page({"errors": [], "updates": 15}, console, 15, "live screenshot")
+        # The chosen action is drawn only for a fly, and the plan changes several times a
+        # second at 10x: one of up to five screenshots must show its green (its exact place is
+        # checked on the replay below).
+        t = transform(state["mission"])
+        for attempt in range(5):
+            picture, console = chromium(page, a.work, "view-live.png")
+            check_page({"errors": [], "updates": 15}, console, 15, "live screenshot")
+            green = (picture.pixels(COLOURS["chosen"], map_box(t)) +
+                     picture.pixels(UNDER_CAMERA["chosen"], map_box(t)))
+            if len(green) >= 20:
+                break
         t = transform(state["mission"])
         if (picture.width, picture.height) != WINDOW:
             fail(f"the screenshot is {picture.width}x{picture.height}, not {WINDOW}")
@@ -307,12 +327,11 @@ def main():
         nearest = min(((p[0] - where[0]) ** 2 + (p[1] - where[1]) ** 2) ** 0.5 for p in track)
         if nearest > 6.0:
             fail(f"live: the vehicle is drawn at {where}, {nearest:.1f} m from its track")
-        green = (picture.pixels(COLOURS["chosen"], map_box(t)) +
-                 picture.pixels(UNDER_CAMERA["chosen"], map_box(t)))
         if len(green) < 20:
-            fail(f"live: {len(green)} pixels of the chosen action's green, wanted at least 20")
+            fail(f"live: {len(green)} pixels of the chosen action's green in the last of "
+                 f"{attempt + 1} screenshots, wanted at least 20")
         print(f"live: {probe['updates']} updates, vehicle drawn {nearest:.1f} m from its track, "
-              f"{len(green)} px of chosen action")
+              f"{len(green)} px of chosen action (screenshot {attempt + 1})")
         for process in children[2:]:
             process.send_signal(signal.SIGINT)
         children[2].wait(10)  # the daemon
@@ -338,8 +357,14 @@ def main():
                 break
         if moment is None:
             fail("replay: no moment of the recorded flight has a fly action to look for")
-        probe, console = chromium(f"http://127.0.0.1:{port}/?updates=1", a.work, "", dump_dom=True)
-        check_page(probe, console, 1, "replay")
+        # Paused, the state does not change: what the page drew is what its GET /state brought
+        # (the event stream then has nothing new to say, and headless Chromium may not wait for
+        # its first message), so the check is that the page holds the state /state serves.
+        probe, console = probe_page(f"http://127.0.0.1:{port}/?updates=1", a.work, 0)
+        check_page(probe, console, 0, "replay")
+        if probe["sequence"] != state["sequence"]:
+            fail(f"replay: the page holds state {probe['sequence']}, /state serves "
+                 f"{state['sequence']}")
         picture, console = chromium(f"http://127.0.0.1:{port}/?updates=1", a.work,
                                     "view-replay.png")
         check_page({"errors": [], "updates": 1}, console, 1, "replay screenshot")

@@ -107,7 +107,7 @@ std::vector<json> read_events(int port, std::size_t count, double timeout_s) {
   std::string buffer;
   httplib::Client client("127.0.0.1", port);
   client.set_read_timeout(static_cast<time_t>(timeout_s), 0);
-  client.Get("/events", [&](const char* data, std::size_t size) {
+  const httplib::Result result = client.Get("/events", [&](const char* data, std::size_t size) {
     buffer.append(data, size);
     for (std::size_t end; (end = buffer.find("\n\n")) != std::string::npos;) {
       const std::string event = buffer.substr(0, end);
@@ -116,6 +116,10 @@ std::vector<json> read_events(int port, std::size_t count, double timeout_s) {
     }
     return updates.size() < count;
   });
+  if (updates.size() < count) {
+    std::fprintf(stderr, "GET /events on port %d: %zu updates of %zu (%s)\n", port,
+                 updates.size(), count, httplib::to_string(result.error()).c_str());
+  }
   return updates;
 }
 

@@ -104,17 +104,23 @@ std::optional<fs::path> find_web_root(const std::string& given) {
   return std::nullopt;
 }
 
-// Feeds the Hub from the bus until `stop`.
-void listen(lcm::LCM& bus, Hub& hub, const std::atomic<bool>& stop) {
-  struct Receiver {
-    Hub* hub;
-    void on_message(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
-      hub->feed(channel, buffer->data, buffer->data_size, wall_utime());
-    }
-  } receiver{&hub};
-  for (const std::string& channel : hub.channel_names()) {
+// Hands every message of the Hub's channels to it, stamped with the wall clock.
+struct Receiver {
+  Hub* hub;
+  void on_message(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
+    hub->feed(channel, buffer->data, buffer->data_size, wall_utime());
+  }
+};
+
+// Subscribes before the address is announced, so that nothing sent once the line is out is lost.
+void subscribe(lcm::LCM& bus, Receiver& receiver) {
+  for (const std::string& channel : receiver.hub->channel_names()) {
     bus.subscribe(channel, &Receiver::on_message, &receiver);
   }
+}
+
+// Feeds the Hub from the bus until `stop`.
+void listen(lcm::LCM& bus, const std::atomic<bool>& stop) {
   while (!stop.load()) bus.handleTimeout(100);
 }
 
@@ -325,7 +331,9 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::atomic<bool> stop{false};
-  std::thread feeder = bus ? std::thread([&] { listen(*bus, hub, stop); })
+  Receiver receiver{&hub};
+  if (bus) subscribe(*bus, receiver);
+  std::thread feeder = bus ? std::thread([&] { listen(*bus, stop); })
                            : std::thread([&] { replay(hub, stop); });
   std::thread watcher([&] {
     const auto start = std::chrono::steady_clock::now();
