@@ -289,15 +289,31 @@ def main():
                        "browser-logger")
         start([a.daemon, "--lcm-url", url, "--time-scale", "10", "--log-level", "warn"],
               "browser-daemon")
-        start([a.sim, "--scenario", a.scenario, "--rate", "10", "--lcm-url", url], "browser-sim")
-        deadline = time.time() + 30
-        while True:
-            state = get_json(port, "/state")
-            if state["plan"] and state["belief"] and state["vehicle"] and state["mission"]:
-                break
-            if time.time() > deadline:
-                fail("the live demo's plan, belief and vehicle did not reach aloft-view in 30 s")
-            time.sleep(0.2)
+        sim = [start([a.sim, "--scenario", a.scenario, "--rate", "10", "--lcm-url", url],
+                     "browser-sim")]
+
+        def flying():
+            """The state once a flight is under way with a plan, its sim starting a new flight
+            when the last one ended or is near its end (a mission lasts seconds at 10x)."""
+            deadline = time.time() + 30
+            while True:
+                state = get_json(port, "/state")
+                v = state["vehicle"]
+                late = v and v["sim_time_s"] > 0.7 * state["mission"]["duration_s"]
+                if sim[0].poll() is not None or late:
+                    sim[0].send_signal(signal.SIGINT)
+                    sim[0].wait(10)
+                    sim[0] = start([a.sim, "--scenario", a.scenario, "--rate", "10", "--lcm-url",
+                                    url], "browser-sim")
+                    time.sleep(1.0)
+                    continue
+                if state["plan"] and state["belief"] and v and not v["episode_over"]:
+                    return state
+                if time.time() > deadline:
+                    fail("the live demo's plan, belief and vehicle did not reach aloft-view in 30 s")
+                time.sleep(0.2)
+
+        state = flying()
 
         # ---- live ----
         page = f"http://127.0.0.1:{port}/?updates=15"
@@ -308,6 +324,7 @@ def main():
         # checked on the replay below).
         t = transform(state["mission"])
         for attempt in range(5):
+            flying()
             picture, console = chromium(page, a.work, "view-live.png")
             check_page({"errors": [], "updates": 15}, console, 15, "live screenshot")
             green = (picture.pixels(COLOURS["chosen"], map_box(t)) +
@@ -333,9 +350,10 @@ def main():
         print(f"live: {probe['updates']} updates, vehicle drawn {nearest:.1f} m from its track, "
               f"{len(green)} px of chosen action (screenshot {attempt + 1})")
         for process in children[2:]:
-            process.send_signal(signal.SIGINT)
-        children[2].wait(10)  # the daemon
-        children[3].wait(10)  # the sim
+            if process.poll() is None:
+                process.send_signal(signal.SIGINT)
+        for process in children[2:]:
+            process.wait(10)  # the daemon and the sims
         logger.send_signal(signal.SIGINT)
         logger.wait(10)
         view.send_signal(signal.SIGTERM)
