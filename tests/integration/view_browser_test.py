@@ -130,7 +130,8 @@ PANEL_PX, MARGIN_PX = 340, 12
 def transform(mission):
     width, height = WINDOW[0] - PANEL_PX, WINDOW[1]
     (min_x, min_y), (max_x, max_y) = mission["bounds"]["min"], mission["bounds"]["max"]
-    scale = min((width - 2 * MARGIN_PX) / (max_x - min_x), (height - 2 * MARGIN_PX) / (max_y - min_y))
+    scale = min((width - 2 * MARGIN_PX) / (max_x - min_x),
+                (height - 2 * MARGIN_PX) / (max_y - min_y))
     return {"width": width, "height": height, "scale": scale, "minX": min_x, "minY": min_y,
             "x0": MARGIN_PX + (width - 2 * MARGIN_PX - (max_x - min_x) * scale) / 2,
             "y0": height - MARGIN_PX - (height - 2 * MARGIN_PX - (max_y - min_y) * scale) / 2}
@@ -310,7 +311,8 @@ def main():
                 if state["plan"] and state["belief"] and v and not v["episode_over"]:
                     return state
                 if time.time() > deadline:
-                    fail("the live demo's plan, belief and vehicle did not reach aloft-view in 30 s")
+                    fail("the live demo's plan, belief and vehicle did not reach aloft-view "
+                         "in 30 s")
                 time.sleep(0.2)
 
         state = flying()
@@ -392,7 +394,8 @@ def main():
         if not picture.near(*vehicle, COLOURS["vehicle"], radius=3):
             fail(f"replay at {moment:.1f} s: no vehicle blue at {vehicle}")
         plan = state["plan"]
-        edge = next(e for e in plan["edges"] if e["from"] == 0 and e["to"] == plan["chosen"]["node"])
+        edge = next(e for e in plan["edges"]
+                    if e["from"] == 0 and e["to"] == plan["chosen"]["node"])
         path = edge["path"]
         checked = 0
         for (ax, ay), (bx, by) in zip(path, path[1:]):

@@ -57,7 +57,9 @@ std::vector<const LogEvent*> LogReplay::advance(double wall_dt_s) {
   }
   const std::int64_t head = head_utime();
   std::vector<const LogEvent*> passed;
-  while (next_ < events_.size() && events_[next_].utime <= head) passed.push_back(&events_[next_++]);
+  while (next_ < events_.size() && events_[next_].utime <= head) {
+    passed.push_back(&events_[next_++]);
+  }
   return passed;
 }
 

@@ -58,7 +58,8 @@ TEST(LogReplay, PausedTheHeadStaysAndASeekBackwardsStartsOver) {
 }
 
 std::string temporary(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / (name + "-" + std::to_string(getpid()))).string();
+  const std::string file = name + "-" + std::to_string(getpid());
+  return (std::filesystem::temp_directory_path() / file).string();
 }
 
 TEST(LoadLog, ReadsWhatLcmsLogWriterWrote) {

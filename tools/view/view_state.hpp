@@ -1,10 +1,10 @@
-// ViewState: what aloft-view knows of a bus — the latest message of each ALOFT_* channel, decoded,
-// the vehicle's track, and per channel how many messages came, how many could not be decoded and
-// when the last one arrived — as the JSON documents the page and scripts read (GET /state, the
-// updates of GET /events; tools/view/README.md lists their fields). Pure: it is fed raw message
-// bytes with the time they arrived (µs of whatever clock the caller keeps: the wall clock live,
-// the log's timestamps in a replay) and never reads a clock itself. Not synchronised: the caller
-// (aloft-view's Hub) serialises every call.
+// ViewState: what aloft-view knows of a bus — the latest message of each ALOFT_* channel,
+// decoded, the vehicle's track, and per channel how many messages came, how many could not be
+// decoded and when the last one arrived — as the JSON documents the page and scripts read
+// (GET /state, the updates of GET /events; tools/view/README.md lists their fields). Pure: it is
+// fed raw message bytes with the time they arrived (µs of whatever clock the caller keeps: the
+// wall clock live, the log's timestamps in a replay) and never reads a clock itself. Not
+// synchronised: the caller (aloft-view's Hub) serialises every call.
 #pragma once
 
 #include "aloft/config/config.hpp"
