@@ -350,6 +350,11 @@ int main(int argc, char** argv) {
   std::cout << "aloft-view: serving http://" << address->host << ':' << port << "/ ("
             << (bus ? "live, LCM '" + url + "'" : "replaying " + log_file) << ")" << std::endl;
   log->info("page from {}", root->string());
+  if (address->host != "127.0.0.1" && address->host != "localhost" && address->host != "::1") {
+    log->warn("--http {}: the page, /state and /events are open to every machine that can reach "
+              "this address (127.0.0.1 keeps them on this one)",
+              http);
+  }
   server.listen_after_bind();
   g_signalled.store(true);  // the server stopped on its own: end the watcher too
   watcher.join();
