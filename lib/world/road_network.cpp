@@ -1,6 +1,7 @@
 #include "aloft/world/road_network.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -46,10 +47,16 @@ RoadNetwork::Projection RoadNetwork::project(const Vec2& p) const {
     const Vec2& a = positions_[l.from];
     const Vec2 ab = positions_[l.to] - a;
     const double length_sq = ab.squaredNorm();
-    const double t = length_sq > 0.0 ? std::clamp((p - a).dot(ab) / length_sq, 0.0, 1.0) : 0.0;
+    // Written so that a NaN lands on the link's start (std::clamp passes a NaN through).
+    const double along = length_sq > 0.0 ? (p - a).dot(ab) / length_sq : 0.0;
+    const double t = along > 0.0 ? std::min(along, 1.0) : 0.0;
     const Vec2 point = a + t * ab;
-    const double offset = (point - p).norm();
-    if (offset < best.offset_m) best = {i, t * l.length_m, point, offset};
+    // A point 1e155 m away overflows norm() to infinity on every link: stableNorm() then tells
+    // them apart. The first link is taken when no offset compares (a NaN point), so a link is
+    // always found.
+    double offset = (point - p).norm();
+    if (!std::isfinite(offset)) offset = (point - p).stableNorm();
+    if (best.link < 0 || offset < best.offset_m) best = {i, t * l.length_m, point, offset};
   }
   return best;
 }

@@ -482,5 +482,19 @@ TEST(RoadMotion, ProjectsAFreeStateOntoTheRoads) {
   EXPECT_DOUBLE_EQ(state.speed_mps, 3.0);  // |v| = 4.03 clamped to v_max
 }
 
+// A prior σ of 1e155 once drew such a position: every offset overflowed, no link was chosen, and
+// project_onto_roads read links_[-1].
+TEST(RoadMotion, AnAbsurdlyFarOrNonFinitePositionStillProjectsOntoALink) {
+  const RoadNetwork roads = tee_network();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const Vec2& p : {Vec2(1e155, 1e155), Vec2(-1e300, 5.0), Vec2(nan, 0.0)}) {
+    const RoadState state = project_onto_roads(roads, p, {0.0, 0.0}, 3.0);
+    ASSERT_GE(state.link, 0);
+    ASSERT_LT(state.link, 3);
+    EXPECT_GE(state.distance_m, 0.0);
+    EXPECT_LE(state.distance_m, roads.link(state.link).length_m);
+  }
+}
+
 }  // namespace
 }  // namespace aloft

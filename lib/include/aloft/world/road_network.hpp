@@ -43,7 +43,8 @@ class RoadNetwork {
     Vec2 point{0.0, 0.0};
     double offset_m = 0.0;  // distance from the projected point to the original one
   };
-  // The nearest point of the network to p. Requires a non-empty network.
+  // The nearest point of the network to p. Requires a non-empty network; always names one of its
+  // links, even for a p too far for the distances to be told apart, or a non-finite p.
   Projection project(const Vec2& p) const;
 
  private:
