@@ -11,7 +11,6 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include <cstdlib>
 #include <iostream>
 #include <limits>
 #include <string>
@@ -19,12 +18,6 @@
 
 namespace {
 
-constexpr const char* kBuiltInLcmUrl = "udpm://239.255.76.67:7667?ttl=0";
-
-std::string default_lcm_url() {
-  const char* url = std::getenv("LCM_DEFAULT_URL");
-  return url != nullptr && *url != '\0' ? url : kBuiltInLcmUrl;
-}
 
 }  // namespace
 
@@ -48,7 +41,7 @@ int main(int argc, char** argv) {
   std::string lcm_url;
   app.add_option("--lcm-url", lcm_url,
                  "LCM URL (default: daemon.lcm_url, else $LCM_DEFAULT_URL, else " +
-                     std::string(kBuiltInLcmUrl) + ")")
+                     std::string(aloft::cli::kBuiltInLcmUrl) + ")")
       ->type_name("URL");
   std::string mission_file;
   app.add_option("--mission", mission_file,
@@ -103,7 +96,7 @@ int main(int argc, char** argv) {
   options.seed = seed;
   options.lcm_url = !lcm_url.empty()                     ? lcm_url
                     : !options.config.daemon.lcm_url.empty() ? options.config.daemon.lcm_url
-                                                             : default_lcm_url();
+                                                             : aloft::cli::default_lcm_url();
   if (!mission_file.empty()) {
     const aloft::ScenarioLoadResult loaded = aloft::load_scenario_file(mission_file);
     for (const aloft::ScenarioError& error : loaded.errors) std::cerr << error.to_string() << '\n';

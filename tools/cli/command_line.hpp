@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <optional>
 #include <string>
@@ -73,6 +74,15 @@ inline void add_version_flag(CLI::App& app, const std::string& program) {
 
 // The exit status of bad input, a usage error included.
 inline constexpr int kExitBadInput = 2;
+
+// LCM's built-in URL, which the programs' --lcm-url help names.
+inline constexpr const char* kBuiltInLcmUrl = "udpm://239.255.76.67:7667?ttl=0";
+
+// The URL LCM itself would use: $LCM_DEFAULT_URL when set and not empty, else kBuiltInLcmUrl.
+inline std::string default_lcm_url() {
+  const char* url = std::getenv("LCM_DEFAULT_URL");
+  return url != nullptr && *url != '\0' ? url : kBuiltInLcmUrl;
+}
 
 // Parses the command line. On --help or --version (printed) it returns 0, on a usage error (printed with a
 // hint) kExitBadInput: the status to exit with. Nothing when the program should go on.

@@ -8,20 +8,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
-
-namespace {
-
-// LCM's own default, as the daemon's --lcm-url documents it.
-std::string default_lcm_url() {
-  const char* url = std::getenv("LCM_DEFAULT_URL");
-  return url != nullptr ? url : "udpm://239.255.76.67:7667?ttl=0";
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -57,7 +46,7 @@ int main(int argc, char** argv) {
       ->type_name("R")
       ->check(aloft::cli::finite_in(0.01, 1000.0))
       ->needs(scenario);
-  live.lcm_url = default_lcm_url();
+  live.lcm_url = aloft::cli::default_lcm_url();
   app.add_option("--lcm-url", live.lcm_url,
                  "With --scenario: the LCM URL (default: $LCM_DEFAULT_URL, else "
                  "udpm://239.255.76.67:7667?ttl=0)")

@@ -41,7 +41,6 @@ namespace {
 namespace fs = std::filesystem;
 using aloft::view::Hub;
 
-constexpr const char* kBuiltInLcmUrl = "udpm://239.255.76.67:7667?ttl=0";
 // At most this many updates a second to each /events client: the page redraws at its own pace and
 // a replay at 50x would otherwise send hundreds.
 constexpr auto kUpdatePeriod = std::chrono::milliseconds(100);
@@ -59,11 +58,6 @@ std::int64_t wall_utime() {
   return std::chrono::duration_cast<std::chrono::microseconds>(
              std::chrono::system_clock::now().time_since_epoch())
       .count();
-}
-
-std::string default_lcm_url() {
-  const char* url = std::getenv("LCM_DEFAULT_URL");
-  return url != nullptr && *url != '\0' ? url : kBuiltInLcmUrl;
 }
 
 struct Address {
@@ -221,7 +215,7 @@ int main(int argc, char** argv) {
   std::string lcm_url;
   app.add_option("--lcm-url", lcm_url,
                  "LCM URL to listen on (default: daemon.lcm_url of --config, else "
-                 "$LCM_DEFAULT_URL, else " + std::string(kBuiltInLcmUrl) + ")")
+                 "$LCM_DEFAULT_URL, else " + std::string(aloft::cli::kBuiltInLcmUrl) + ")")
       ->type_name("URL");
   std::string log_file;
   app.add_option("--log", log_file, "Replay this lcm-logger file instead of listening to a bus")
@@ -283,7 +277,7 @@ int main(int argc, char** argv) {
   std::optional<lcm::LCM> bus;
   const std::string url = !lcm_url.empty()                   ? lcm_url
                           : !config.daemon.lcm_url.empty() ? config.daemon.lcm_url
-                                                           : default_lcm_url();
+                                                           : aloft::cli::default_lcm_url();
   if (!log_file.empty()) {
     aloft::view::LoadedLog loaded = aloft::view::load_log(log_file);
     if (!loaded.error.empty()) {

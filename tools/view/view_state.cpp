@@ -233,8 +233,6 @@ json status_json(const status_t& s) {
           {"invalid_messages", s.invalid_messages}};
 }
 
-json null_if_empty(const json& value) { return value.is_null() ? json() : value; }
-
 // Messages per second over the arrival times kept, 0 with fewer than two.
 double rate_hz(const std::vector<std::int64_t>& utimes) {
   if (utimes.size() < 2) return 0.0;
@@ -445,21 +443,21 @@ json ViewState::update(std::int64_t now_utime) const {
   for (const auto& p : track_) track.push_back({p[0], p[1]});
   return {{"sequence", sequence_},
           {"mission_id", mission_id_},
-          {"vehicle", null_if_empty(vehicle_)},
+          {"vehicle", vehicle_},
           {"track", track},
-          {"camera", null_if_empty(camera_)},
-          {"belief", null_if_empty(belief_)},
-          {"plan", null_if_empty(plan_)},
-          {"command", null_if_empty(command_)},
-          {"status", null_if_empty(status_)},
-          {"score", null_if_empty(score_)},
+          {"camera", camera_},
+          {"belief", belief_},
+          {"plan", plan_},
+          {"command", command_},
+          {"status", status_},
+          {"score", score_},
           {"classified", classified_},
           {"health", health(now_utime)}};
 }
 
 json ViewState::state(std::int64_t now_utime) const {
   json out = update(now_utime);
-  out["mission"] = null_if_empty(mission_);
+  out["mission"] = mission_;
   return out;
 }
 
