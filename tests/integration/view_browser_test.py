@@ -258,6 +258,19 @@ def check_world(picture, t, mission, what):
           "where the mission has them")
 
 
+def chosen_path_points(state, t):
+    """Screen points along the chosen fly action's path, clear of the vehicle's triangle."""
+    plan, vehicle = state["plan"], to_px(t, state["vehicle"]["position"])
+    edge = next(e for e in plan["edges"] if e["from"] == 0 and e["to"] == plan["chosen"]["node"])
+    points = []
+    for (ax, ay), (bx, by) in zip(edge["path"], edge["path"][1:]):
+        for f in (0.3, 0.5, 0.7):
+            p = to_px(t, (ax + f * (bx - ax), ay + f * (by - ay)))
+            if ((p[0] - vehicle[0]) ** 2 + (p[1] - vehicle[1]) ** 2) ** 0.5 >= 15:
+                points.append(p)
+    return points
+
+
 def map_box(t):
     return (0, 0, int(t["width"]), int(t["height"]))
 
@@ -369,10 +382,12 @@ def main():
         post(port, "action=pause")
         duration = get_json(port, "/state")["replay"]["duration_s"]
         moment = None
-        for fraction in (0.3, 0.4, 0.5, 0.6, 0.2, 0.7):  # a moment with a fly action chosen
+        # A moment whose chosen fly action reaches beyond the vehicle's triangle on the screen.
+        for fraction in (0.3, 0.4, 0.5, 0.6, 0.2, 0.7, 0.25, 0.35, 0.45, 0.55, 0.65, 0.15):
             post(port, f"action=seek&position_s={fraction * duration:.3f}")
             state = get_json(port, "/state")
-            if state["plan"] and state["plan"]["chosen"]["kind"] == "fly" and state["vehicle"]:
+            if (state["plan"] and state["plan"]["chosen"]["kind"] == "fly" and state["vehicle"]
+                    and chosen_path_points(state, transform(state["mission"]))):
                 moment = fraction * duration
                 break
         if moment is None:
@@ -393,23 +408,13 @@ def main():
         vehicle = to_px(t, state["vehicle"]["position"])
         if not picture.near(*vehicle, COLOURS["vehicle"], radius=3):
             fail(f"replay at {moment:.1f} s: no vehicle blue at {vehicle}")
-        plan = state["plan"]
-        edge = next(e for e in plan["edges"]
-                    if e["from"] == 0 and e["to"] == plan["chosen"]["node"])
-        path = edge["path"]
-        checked = 0
-        for (ax, ay), (bx, by) in zip(path, path[1:]):
-            for f in (0.3, 0.5, 0.7):
-                p = to_px(t, (ax + f * (bx - ax), ay + f * (by - ay)))
-                if ((p[0] - vehicle[0]) ** 2 + (p[1] - vehicle[1]) ** 2) ** 0.5 < 15:
-                    continue  # under the vehicle's triangle
-                checked += 1
-                # The camera's translucent footprint may lie over it.
-                if not (picture.near(*p, COLOURS["chosen"], radius=2) or
-                        picture.near(*p, UNDER_CAMERA["chosen"], radius=2)):
-                    fail(f"replay at {moment:.1f} s: the chosen path is not drawn at {p}")
-        if checked == 0:
-            fail("replay: the chosen path is too short to check")
+        points = chosen_path_points(state, t)
+        for p in points:
+            # The camera's translucent footprint may lie over it.
+            if not (picture.near(*p, COLOURS["chosen"], radius=2) or
+                    picture.near(*p, UNDER_CAMERA["chosen"], radius=2)):
+                fail(f"replay at {moment:.1f} s: the chosen path is not drawn at {p}")
+        checked = len(points)
         print(f"replay at {moment:.1f} s of {duration:.1f}: vehicle and {checked} points of the "
               "chosen path where /state has them")
         if a.keep:
