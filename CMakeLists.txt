@@ -16,6 +16,8 @@ option(ALOFT_SANITIZE_THREAD "Build with ThreadSanitizer (aloftd's threads; tool
 option(ALOFT_BUILD_BENCHMARKS "Build aloft-microbench (Google Benchmark)" ON)
 # The sanitizer build of CI needs only the library and its unit tests.
 option(ALOFT_BUILD_TOOLS "Build the programs in tools/ (aloft-sim, aloft-bench, ...)" ON)
+# The libFuzzer build (clang): every library instrumented, targets in tests/fuzz (cmake/AloftFuzz.cmake).
+option(ALOFT_FUZZ "Build the libFuzzer targets of tests/fuzz with every library instrumented" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -23,6 +25,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 include(cmake/AloftCompilerFlags.cmake)
+include(cmake/AloftFuzz.cmake)
 include(cmake/AloftDependencies.cmake)
 # The version --version prints: generated/aloft/version.hpp, target aloft_version.
 include(cmake/AloftVersion.cmake)
@@ -31,6 +34,8 @@ enable_testing()
 
 add_subdirectory(lcmtypes)
 add_subdirectory(lib)
+# Signed LCM (aloft_bus): every program on the bus signs and verifies through it.
+add_subdirectory(bus)
 # The programs' shared command-line checks and --version (tools/cli, header-only over CLI11).
 add_library(aloft_cli INTERFACE)
 target_include_directories(aloft_cli INTERFACE ${PROJECT_SOURCE_DIR}/tools/cli)

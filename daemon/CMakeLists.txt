@@ -16,7 +16,7 @@ target_link_libraries(aloftd_core PUBLIC aloft_bridge PRIVATE aloft_options)
 # aloftd itself: the threads and the LCM runtime over the core above.
 if(ALOFT_BUILD_TOOLS)
   add_executable(aloftd main.cpp daemon.cpp)
-  target_link_libraries(aloftd PRIVATE aloftd_core aloft_options aloft_cli spdlog::spdlog
+  target_link_libraries(aloftd PRIVATE aloftd_core aloft_bus aloft_options aloft_cli spdlog::spdlog
                                        PkgConfig::SYSTEMD Threads::Threads)
   set_target_properties(aloftd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/daemon)
   install(TARGETS aloftd RUNTIME DESTINATION bin)
@@ -37,6 +37,40 @@ if(ALOFT_BUILD_TOOLS)
   aloftd_refuses(unknown_key "--set bogus=1: unknown key 'bogus'" --set bogus=1)
   aloftd_refuses(bad_mission "bad_misspelt_key.yaml:9: agents\\[0\\].cost_radus: unknown key"
                  --mission ${PROJECT_SOURCE_DIR}/tests/data/scenarios/bad_misspelt_key.yaml)
+  # --bus-key: a key file others may read, or a FIFO, is refused up front (bus/bus_key.hpp).
+  set(key_work ${CMAKE_CURRENT_BINARY_DIR}/bus-key-test)
+  file(MAKE_DIRECTORY ${key_work})
+  file(WRITE ${key_work}/readable.key "0123456789abcdef0123456789abcdef")
+  file(CHMOD ${key_work}/readable.key PERMISSIONS OWNER_READ OWNER_WRITE GROUP_READ WORLD_READ)
+  aloftd_refuses(readable_bus_key
+    "aloftd: --bus-key [^\n]*readable.key: mode 0644 lets others read the bus key; it must be 0600"
+    --bus-key ${key_work}/readable.key)
+  aloftd_refuses(bus_key_directory
+    "aloftd: --bus-key [^\n]*: the bus key must be a regular file; this is a directory"
+    --bus-key ${key_work})
+  set_tests_properties(aloftd_refuses_readable_bus_key aloftd_refuses_bus_key_directory
+                       PROPERTIES LABELS tool)
+  # --mission and --config name regular files: a FIFO (which blocked aloftd for ever), a device or
+  # a directory is refused before it is opened (issue 15), each run under a 10 s timeout.
+  set(daemon_fifo ${CMAKE_CURRENT_BINARY_DIR}/input.fifo)
+  if(NOT EXISTS ${daemon_fifo})
+    execute_process(COMMAND mkfifo ${daemon_fifo})
+  endif()
+  foreach(flag IN ITEMS mission config)
+    foreach(refused IN ITEMS "fifo|${daemon_fifo}|input.fifo: cannot read: is a FIFO"
+                             "dev_zero|/dev/zero|/dev/zero: cannot read: is a character device"
+                             "directory|${CMAKE_CURRENT_SOURCE_DIR}|daemon: cannot read: is a directory")
+      string(REPLACE "|" ";" refused "${refused}")
+      list(GET refused 0 name)
+      list(GET refused 1 file)
+      list(GET refused 2 message)
+      add_test(NAME aloftd_refuses_${flag}_${name}
+        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloftd> "-DARGS=--${flag};${file}"
+                -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=${message}" -DTIMEOUT=10
+                -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
+      set_tests_properties(aloftd_refuses_${flag}_${name} PROPERTIES LABELS tool)
+    endforeach()
+  endforeach()
   set_tests_properties(aloftd_help aloftd_refuses_unknown_option aloftd_refuses_bad_time_scale
                        aloftd_refuses_nan_time_scale aloftd_refuses_missing_config
                        aloftd_refuses_unknown_key aloftd_refuses_bad_mission

@@ -13,6 +13,7 @@
 #include "core/inputs.hpp"
 #include "core/loop_timing.hpp"
 #include "core/status_report.hpp"
+#include "signed_bus.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 #include <pthread.h>
@@ -109,18 +110,21 @@ constexpr double kEstimatorPriority = 10;  // SCHED_FIFO, where the system allow
 
 class Runtime {
  public:
-  Runtime(const DaemonOptions& options, std::shared_ptr<spdlog::logger> log, lcm::LCM& bus)
+  Runtime(const DaemonOptions& options, std::shared_ptr<spdlog::logger> log, lcm::LCM& lcm,
+          bus::SignedBus& bus)
       : config_(options.config),
         seed_(options.seed),
         channels_(options.config.daemon.channels),
         log_(std::move(log)),
+        lcm_(lcm),
         bus_(bus),
         clock_(options.time_scale),
         inputs_(channels_) {
     if (options.mission) inputs_.fix_mission(*options.mission, clock_.now_s());
     for (const std::string& channel : {channels_.mission, channels_.vehicle_state,
                                        channels_.detections, channels_.classification}) {
-      bus_.subscribe(channel, &Runtime::on_message, this);
+      bus_.subscribe(channel, [this](const std::string& name, const std::uint8_t* data,
+                                     std::size_t size) { on_message(name, data, size); });
     }
   }
 
@@ -163,12 +167,12 @@ class Runtime {
  private:
   template <typename Message>
   void publish(const std::string& channel, const Message& message) {
-    const std::lock_guard lock(publish_mutex_);
-    bus_.publish(channel, &message);
+    bus_.publish(channel, message);  // SignedBus serialises the publishers
   }
 
-  void on_message(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
-    inputs_.file(channel, buffer->data, static_cast<int>(buffer->data_size), clock_.now_s());
+  // What SignedBus let through: the payload, its signature trailer cut off.
+  void on_message(const std::string& channel, const std::uint8_t* data, std::size_t size) {
+    inputs_.file(channel, data, static_cast<int>(size), clock_.now_s());
     messages_.fetch_add(1);
   }
 
@@ -214,7 +218,7 @@ class Runtime {
   void io_loop() {
     while (!g_stop.load()) {
       io_beat_.store(clock_.now_s());
-      bus_.handleTimeout(50);
+      lcm_.handleTimeout(50);
     }
   }
 
@@ -303,6 +307,9 @@ class Runtime {
         if (!context || generation != mission->generation) {
           context = std::make_unique<PlanningContext>(mission->mission, config_.planner);
           generation = mission->generation;
+          // The roadmap is built once per mission (≤ 0.6 s for the largest valid one,
+          // docs/limits.md): a beat between it and the replan's deadline.
+          planner_beat_.store(clock_.now_s());
         }
         const MissionProgress progress = inputs_.progress();
         if (progress.classified.size() != mission->mission.agents.size()) continue;
@@ -502,7 +509,17 @@ class Runtime {
     const InputCounters counters = inputs_.counters();
     report.inbox_drops = counters.frame_drops;
     report.invalid_messages = counters.invalid;
+    report.oversized_messages = counters.oversized;
+    report.input_failures = counters.input_failures;
+    report.implausible_vehicle_states = counters.implausible_vehicle_states;
+    report.missions_held_off = counters.missions_held_off;
+    report.missions_installed = counters.missions_installed;
     report.planner_replans_skipped = replans_skipped_.load();
+    const bus::BusCounts bus_counts = bus_.counts();
+    report.bus_verified = bus_.signing();
+    report.bus_unsigned = bus_counts.total.unsigned_messages;
+    report.bus_bad_signature = bus_counts.total.bad_signature;
+    report.bus_replayed = bus_counts.total.replayed;
     report.failsafe = failsafe.state;
     report.failsafe_reason = failsafe.reason;
     report.uptime_s = now;
@@ -513,21 +530,51 @@ class Runtime {
                  counters.invalid - invalid_reported, elapsed_s, counters.last_invalid);
       invalid_reported = counters.invalid;
     }
+    // Dropped bus messages likewise: one line a status period, by channel, however many come.
+    if (bus_counts.total.dropped() > bus_reported_.total.dropped()) {
+      log_->warn("bus: {} message(s) dropped in the last {:.1f} s: {}",
+                 bus_counts.total.dropped() - bus_reported_.total.dropped(), elapsed_s,
+                 bus::describe_drops(bus_reported_, bus_counts));
+      bus_reported_ = bus_counts;
+    }
     if (counters.vehicle_restarts > restarts_reported) {
       log_->warn("the vehicle restarted ({}): its mission begins again as a new run, belief, "
                  "plan and progress afresh", counters.last_restart);
       restarts_reported = counters.vehicle_restarts;
     }
+    log_input_refusals(counters, elapsed_s);
+  }
+
+  // Refusals on top of decoding (core/inputs.hpp), once a status period at most.
+  void log_input_refusals(const InputCounters& counters, double elapsed_s) {
+    InputCounters& logged = inputs_reported_;
+    if (counters.missions_installed > logged.missions_installed) {
+      log_->info("mission {} installed ({} install(s) in the last {:.1f} s)",
+                 counters.last_install, counters.missions_installed - logged.missions_installed,
+                 elapsed_s);
+    }
+    if (counters.implausible_vehicle_states > logged.implausible_vehicle_states) {
+      log_->warn("{} implausible vehicle state(s) refused in the last {:.1f} s; the last: {}",
+                 counters.implausible_vehicle_states - logged.implausible_vehicle_states,
+                 elapsed_s, counters.last_implausible);
+    }
+    if (counters.missions_held_off > logged.missions_held_off) {
+      log_->warn("{} new mission(s) held off in the last {:.1f} s: a mission is installed at "
+                 "most once in {:.0f} s of daemon time",
+                 counters.missions_held_off - logged.missions_held_off, elapsed_s,
+                 kMissionHoldOff_s);
+    }
+    logged = counters;
   }
 
   const AloftConfig& config_;
   const std::uint64_t seed_;
   const ChannelNames channels_;
   std::shared_ptr<spdlog::logger> log_;
-  lcm::LCM& bus_;
+  lcm::LCM& lcm_;
+  bus::SignedBus& bus_;
   DaemonClock clock_;
   DaemonInputs inputs_;
-  std::mutex publish_mutex_;
 
   Latest<BeliefHandoff> belief_;
   Latest<PlanHandoff> plans_;
@@ -541,6 +588,8 @@ class Runtime {
   std::atomic<std::int64_t> messages_{0};
   std::atomic<std::int64_t> plans_made_{0};
   double last_status_s_ = 0.0;  // executor thread only
+  bus::BusCounts bus_reported_;  // executor thread only: the counts last logged
+  InputCounters inputs_reported_;  // executor thread only: the input counters last logged
   std::mutex replan_mutex_;
   std::condition_variable replan_cv_;
   std::atomic<double> io_beat_{0.0}, estimator_beat_{0.0}, planner_beat_{0.0},
@@ -552,14 +601,22 @@ class Runtime {
 
 int run_daemon(const DaemonOptions& options, const std::shared_ptr<spdlog::logger>& log,
                double max_runtime_s) {
-  lcm::LCM bus(options.lcm_url);
-  if (!bus.good()) {
+  lcm::LCM lcm(options.lcm_url);
+  if (!lcm.good()) {
     log->critical("cannot start LCM on '{}'", options.lcm_url);
     return 1;
   }
+  bus::SignedBus bus(lcm, options.bus_key, options.bus_link_id);
+  if (bus.signing()) {
+    log->info("bus signed (link id {}): unsigned, wrongly signed and replayed messages are "
+              "dropped and counted", options.bus_link_id);
+  } else {
+    log->warn("NO --bus-key: the LCM bus is OPEN, anyone on it can steer or end the mission "
+              "(give --bus-key FILE to sign and verify; docs/bus-signing.md)");
+  }
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
-  Runtime runtime(options, log, bus);
+  Runtime runtime(options, log, lcm, bus);
   runtime.start();
   log->info("aloftd up on LCM '{}' (time scale {}), {}", options.lcm_url, options.time_scale,
             options.mission ? "mission from file" : "waiting for a mission on " +

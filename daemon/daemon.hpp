@@ -2,8 +2,8 @@
 // handleTimeout), the estimator at a fixed rate, the anytime planner, the executor at a fixed
 // rate, and the calling thread as the supervisor (systemd readiness and watchdog). The logic is
 // libaloft's; this adds threads, clocks and I/O. Threads share only DaemonInputs, Latest<T>
-// snapshots and atomics; every publish goes through one mutex (LCM publishing is not
-// thread-safe).
+// snapshots and atomics; every publish goes through bus::SignedBus, whose mutex serialises
+// signing and sending (LCM publishing is not thread-safe).
 //
 // The daemon's clock is steady_clock scaled by time_scale (--time-scale R: R daemon seconds per
 // wall second, to fly with a sim running R x real time); rates, deadlines and staleness are in
@@ -13,6 +13,7 @@
 
 #include "aloft/config/config.hpp"
 #include "aloft/world/scenario.hpp"
+#include "bus_key.hpp"
 
 #include <spdlog/logger.h>
 
@@ -29,6 +30,10 @@ struct DaemonOptions {
   double time_scale = 1.0;
   std::uint64_t seed = 0;  // the estimator's and the planner's engines derive from it
   std::string lcm_url;  // resolved: never empty
+  // --bus-key: sign what it publishes, take only what is validly signed and fresh
+  // (docs/bus-signing.md); none: the bus is open, which aloftd says loudly.
+  std::optional<bus::BusKey> bus_key;
+  std::uint8_t bus_link_id = 1;  // bus::kLinkAloftd unless --bus-link-id
 };
 
 // Runs until SIGINT or SIGTERM (or `max_runtime_s` of daemon time, for tests; infinite: none).

@@ -4,6 +4,8 @@
 
 #include "aloft/config/config.hpp"
 #include "aloft/world/scenario_loader.hpp"
+#include "bus_options.hpp"
+#include "signed_bus.hpp"
 
 #include "command_line.hpp"
 
@@ -66,14 +68,19 @@ int main(int argc, char** argv) {
                  "signalled)")
       ->type_name("S")
       ->check(aloft::cli::finite_positive());
+  aloft::bus::BusOptions bus_options{"", aloft::bus::kLinkAloftd};
+  aloft::bus::add_bus_options(app, bus_options, true);
   app.footer(
       "Exit status: 0 after SIGINT/SIGTERM (or --max-runtime), 2 bad usage, configuration or "
       "mission, "
       "1 LCM could not start.\n"
-      "Examples: aloftd --config /etc/aloft/aloftd.yaml\n"
+      "Examples: aloftd --config /etc/aloft/aloftd.yaml --bus-key /etc/aloft/bus.key\n"
       "          aloftd --mission config/scenarios/harbour.yaml --time-scale 10 \\\n"
       "                 --lcm-url 'udpm://239.255.76.67:7701?ttl=0'");
   if (const std::optional<int> status = aloft::cli::parse(app, argc, argv)) return *status;
+
+  std::optional<aloft::bus::BusKey> bus_key;
+  if (!aloft::bus::load_key_option(bus_options, "aloftd", bus_key, std::cerr)) return 2;
 
   auto log = spdlog::stderr_color_mt("aloftd");
   log->set_level(spdlog::level::from_str(log_level));
@@ -94,6 +101,8 @@ int main(int argc, char** argv) {
   options.config = *overridden.config;
   options.time_scale = time_scale;
   options.seed = seed;
+  options.bus_key = std::move(bus_key);
+  options.bus_link_id = static_cast<std::uint8_t>(bus_options.link_id);
   options.lcm_url = !lcm_url.empty()                     ? lcm_url
                     : !options.config.daemon.lcm_url.empty() ? options.config.daemon.lcm_url
                                                              : aloft::cli::default_lcm_url();

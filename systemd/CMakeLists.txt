@@ -26,4 +26,21 @@ if(SYSTEMD_ANALYZE)
     COMMAND ${SYSTEMD_ANALYZE} verify ${CMAKE_CURRENT_BINARY_DIR}/verify/aloftd.service
             ${CMAKE_CURRENT_BINARY_DIR}/verify/aloft-sim.service)
   set_tests_properties(systemd_units_verify PROPERTIES LABELS tool)
+  # The installed units' sandboxes: `systemd-analyze security` must rate each at most 2.0 of 10
+  # (--threshold counts tenths; it exits non-zero above). systemd/README.md justifies what is left.
+  add_test(NAME systemd_units_security
+    COMMAND ${CMAKE_COMMAND} -DSYSTEMD_ANALYZE=${SYSTEMD_ANALYZE} -DTHRESHOLD=20
+            "-DUNITS=${CMAKE_CURRENT_BINARY_DIR}/aloftd.service;${CMAKE_CURRENT_BINARY_DIR}/aloft-sim.service"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/security_check.cmake)
+  set_tests_properties(systemd_units_security PROPERTIES LABELS tool)
+endif()
+# The units run, sandbox and all, under a systemd booted in namespaces of its own (try-units.sh:
+# root only, skipped elsewhere): a signed episode flown, aloftd's seccomp filter, empty capability
+# set and memory cap in force, the watchdog fed, exit 0 on stop.
+if(EXISTS /lib/systemd/systemd)
+  add_test(NAME systemd_units_run_sandboxed
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/try-units.sh ${CMAKE_BINARY_DIR} large-town
+            ${CMAKE_CURRENT_BINARY_DIR}/try-units)
+  set_tests_properties(systemd_units_run_sandboxed PROPERTIES LABELS tool RUN_SERIAL TRUE
+                       TIMEOUT 360 SKIP_RETURN_CODE 77)
 endif()

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <exception>
+#include <new>
 #include <utility>
 
 namespace aloft::bridge {
@@ -69,6 +70,8 @@ std::optional<RoadNetwork> decode_roads(const road_network_t& roads, Structure& 
   for (const road_link_t& link : roads.links) links.emplace_back(link.from_node, link.to_node);
   try {
     return RoadNetwork(roads.node_names, std::move(positions), std::move(links));
+  } catch (const std::bad_alloc&) {
+    throw;  // not the message's fault: the caller drops it as a failure to file
   } catch (const std::exception& error) {
     check.fail("roads.links", error.what());
     return std::nullopt;
@@ -195,6 +198,12 @@ MissionDecodeResult from_message(const mission_t& message) {
   mission.sensor = {message.sensor.rate_hz, message.sensor.p_max, message.sensor.alpha_per_m,
                     message.sensor.epsilon, message.sensor.beta, message.sensor.gamma};
   if (check.count("obstacles", message.num_obstacles, message.obstacles, kMaxObstacles)) {
+    std::size_t vertices_in_all = 0;
+    for (const obstacle_t& o : message.obstacles) vertices_in_all += o.x_m.size();
+    if (vertices_in_all > static_cast<std::size_t>(kMaxVertices)) {
+      check.fail("obstacles", std::to_string(vertices_in_all) + " vertices in all, more than " +
+                                  std::to_string(kMaxVertices));
+    }
     for (std::size_t i = 0; i < message.obstacles.size(); ++i) {
       const obstacle_t& o = message.obstacles[i];
       const std::string path = indexed("obstacles", i) + ".polygon";

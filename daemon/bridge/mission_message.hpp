@@ -5,6 +5,7 @@
 #pragma once
 
 #include "aloft/mission_t.hpp"
+#include "aloft/world/limits.hpp"
 #include "aloft/world/scenario.hpp"
 
 #include <cstdint>
@@ -14,15 +15,18 @@
 
 namespace aloft::bridge {
 
-// Larger counts are refused as absurd before anything is built: no mission of this domain comes
-// near them, and a corrupted count must not make the daemon allocate gigabytes.
-inline constexpr int kMaxObstacles = 10000;
-inline constexpr int kMaxPolygonVertices = 10000;
-inline constexpr int kMaxFinishAreas = 1000;
-inline constexpr int kMaxRoadNodes = 100000;
-inline constexpr int kMaxRoadLinks = 100000;
-inline constexpr int kMaxAgents = 1000;
-inline constexpr std::size_t kMaxNameLength = 256;
+// Larger counts are refused as absurd before anything is built: the count bounds of every
+// mission (aloft/world/limits.hpp), checked here on the message's own arrays (and, before
+// decoding, on its bytes: message_budget.hpp) so that a corrupted count cannot make the daemon
+// allocate gigabytes.
+inline constexpr int kMaxObstacles = static_cast<int>(limits::kMaxObstacles);
+inline constexpr int kMaxPolygonVertices = static_cast<int>(limits::kMaxPolygonVertices);
+inline constexpr int kMaxVertices = static_cast<int>(limits::kMaxTotalVertices);  // all obstacles
+inline constexpr int kMaxFinishAreas = static_cast<int>(limits::kMaxFinishAreas);
+inline constexpr int kMaxRoadNodes = static_cast<int>(limits::kMaxRoadNodes);
+inline constexpr int kMaxRoadLinks = static_cast<int>(limits::kMaxRoadLinks);
+inline constexpr int kMaxAgents = static_cast<int>(limits::kMaxAgents);
+inline constexpr std::size_t kMaxNameLength = limits::kMaxNameLength;
 
 mission_t to_message(const Mission& mission, std::int64_t utime);
 

@@ -183,6 +183,9 @@ Decoded<ScoreReport> from_message(const score_t& message) {
   report.time_s = message.sim_time_s;
   report.score = {message.time_cost, message.danger_cost, message.classification_reward,
                   message.finish_reward};
+  // Finite terms can still sum past the largest double (found by tests/fuzz's score target).
+  if (!std::isfinite(report.score.value()))
+    return Result::fail("score: the terms' sum is not finite");
   report.classified_targets = message.classified_targets;
   report.finished = message.finished != 0;
   report.refused_commands = message.refused_commands;

@@ -48,6 +48,15 @@ status_t to_message(const StatusReport& report, std::int64_t utime) {
   // Numbered alike (tests/unit/lcmtypes_roundtrip_test.cpp checks).
   out.planner_growth_stop = static_cast<std::int32_t>(report.planner_growth_stop);
   out.planner_replans_skipped = report.planner_replans_skipped;
+  out.bus_verified = report.bus_verified;
+  out.bus_unsigned = report.bus_unsigned;
+  out.bus_bad_signature = report.bus_bad_signature;
+  out.bus_replayed = report.bus_replayed;
+  out.oversized_messages = report.oversized_messages;
+  out.input_failures = report.input_failures;
+  out.implausible_vehicle_states = report.implausible_vehicle_states;
+  out.missions_held_off = report.missions_held_off;
+  out.missions_installed = report.missions_installed;
   return out;
 }
 

@@ -32,6 +32,17 @@ struct StatusReport {
   std::int64_t planner_replans_skipped = 0;  // T_r ticks let pass without replanning, since start
   std::int64_t inbox_drops = 0;       // since start
   std::int64_t invalid_messages = 0;  // since start
+  // Signed LCM: whether the bus is verified, and what bus::SignedBus dropped, since start.
+  bool bus_verified = false;
+  std::int64_t bus_unsigned = 0;
+  std::int64_t bus_bad_signature = 0;
+  std::int64_t bus_replayed = 0;
+  // Refused on top of decoding (core/inputs.hpp's InputCounters), since start.
+  std::int64_t oversized_messages = 0;
+  std::int64_t input_failures = 0;
+  std::int64_t implausible_vehicle_states = 0;
+  std::int64_t missions_held_off = 0;
+  std::int64_t missions_installed = 0;
   FailsafeState failsafe = FailsafeState::no_mission;
   std::string failsafe_reason;  // FailsafeReport::reason
   double uptime_s = 0.0;

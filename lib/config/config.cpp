@@ -99,8 +99,8 @@ struct Range {
     return true;
   }
 };
-Range at_least(double low) { return {Bound{low, true}, std::nullopt}; }
-Range above(double low) { return {Bound{low, false}, std::nullopt}; }
+Range above_to(double low, double high) { return {Bound{low, false}, Bound{high, true}}; }
+Range between(double low, double high) { return {Bound{low, true}, Bound{high, true}}; }
 
 Reason check_real(double value, const Range& range) {
   if (!std::isfinite(value)) return "must be finite, got " + real_text(value);
@@ -230,9 +230,21 @@ KeySpec token_key(std::string path, Access access, bool may_be_empty) {
   return key;
 }
 
-// Sanity limits on counts: each is far beyond any useful value, and keeps a typo from asking for
-// a search or an allocation that never ends.
-constexpr std::int64_t kMaxCount = 1'000'000;
+// The configuration's limits (docs/limits.md): each is far beyond any useful value, and keeps a
+// typo, or a hostile --set, from asking for a search, an allocation or a loop that never ends.
+// A finite number is not enough: estimator_rate_hz = 1e20 made the estimator's SCHED_FIFO loop
+// spin for ever, deaf to SIGTERM.
+constexpr std::int64_t kMaxParticles = 5000;    // per agent: × limits::kMaxAgents at a mission's start
+constexpr std::int64_t kMaxPlannerParticles = 10000;  // N_pfs, N_pps per simulation step
+constexpr double kMinLoopRate_hz = 0.1;
+constexpr double kMaxLoopRate_hz = 1000.0;
+// A replanning holds the planner thread for its deadline, and aloftd's watchdog wants a beat of
+// every thread within half its 5 s interval.
+constexpr double kMaxPlannerDeadline_s = 2.0;
+constexpr double kMaxPeriod_s = 3600.0;     // every other duration: periods, budgets, staleness
+constexpr double kMaxDistance_m = 1e5;      // the largest world's span (limits::kMaxWorldSpan_m)
+constexpr double kMaxFactor = 1e6;          // prices, penalties, scales
+constexpr double kMaxUnitCost_s = 1e3;      // a counted operation's modelled cost
 
 std::vector<KeySpec> build_key_table() {
   std::vector<KeySpec> keys;
@@ -241,42 +253,42 @@ std::vector<KeySpec> build_key_table() {
   keys.push_back(integer_key("planner.n_pg", ALOFT_FIELD(planner.n_pg), 1, 1000));
   keys.push_back(integer_key("planner.depth", ALOFT_FIELD(planner.depth), 1, 20));
   keys.push_back(integer_key("planner.n_obs", ALOFT_FIELD(planner.n_obs), 1, 10000));
-  keys.push_back(real_key("planner.replan_period_s", ALOFT_FIELD(planner.replan_period_s), above(0)));
-  keys.push_back(integer_key("planner.n_pfs", ALOFT_FIELD(planner.n_pfs), 1, kMaxCount));
-  keys.push_back(integer_key("planner.n_pps", ALOFT_FIELD(planner.n_pps), 1, kMaxCount));
-  keys.push_back(real_key("planner.tau_plan_s", ALOFT_FIELD(planner.tau_plan_s), above(0)));
+  keys.push_back(real_key("planner.replan_period_s", ALOFT_FIELD(planner.replan_period_s), above_to(0, kMaxPeriod_s)));
+  keys.push_back(integer_key("planner.n_pfs", ALOFT_FIELD(planner.n_pfs), 1, kMaxPlannerParticles));
+  keys.push_back(integer_key("planner.n_pps", ALOFT_FIELD(planner.n_pps), 1, kMaxPlannerParticles));
+  keys.push_back(real_key("planner.tau_plan_s", ALOFT_FIELD(planner.tau_plan_s), above_to(0, kMaxPeriod_s)));
   keys.push_back(integer_key("planner.hill_climb_restarts", ALOFT_FIELD(planner.hill_climb_restarts), 1, 10000));
-  keys.push_back(real_key("planner.diversity_penalty", ALOFT_FIELD(planner.diversity_penalty), at_least(0)));
-  keys.push_back(real_key("planner.diversity_radius_m", ALOFT_FIELD(planner.diversity_radius_m), above(0)));
-  keys.push_back(real_key("planner.prune_alpha", ALOFT_FIELD(planner.prune_alpha), at_least(0)));
+  keys.push_back(real_key("planner.diversity_penalty", ALOFT_FIELD(planner.diversity_penalty), between(0, kMaxFactor)));
+  keys.push_back(real_key("planner.diversity_radius_m", ALOFT_FIELD(planner.diversity_radius_m), above_to(0, kMaxDistance_m)));
+  keys.push_back(real_key("planner.prune_alpha", ALOFT_FIELD(planner.prune_alpha), between(0, kMaxFactor)));
   keys.push_back(choice_key<PruneRule>("planner.prune_rule", ALOFT_FIELD(planner.prune_rule),
                                        {{PruneRule::shorter_detours, "shorter_detours"},
                                         {PruneRule::literal, "literal"}}));
-  keys.push_back(real_key("planner.safety_margin_m", ALOFT_FIELD(planner.safety_margin_m), at_least(0)));
-  keys.push_back(real_key("planner.classify_duration_s", ALOFT_FIELD(planner.classify_duration_s), above(0)));
+  keys.push_back(real_key("planner.safety_margin_m", ALOFT_FIELD(planner.safety_margin_m), between(0, kMaxDistance_m)));
+  keys.push_back(real_key("planner.classify_duration_s", ALOFT_FIELD(planner.classify_duration_s), above_to(0, kMaxPeriod_s)));
   keys.push_back(bool_key("planner.anticipate_deliberation",
                           ALOFT_FIELD(planner.anticipate_deliberation)));
   keys.push_back(bool_key("planner.compute_aware", ALOFT_FIELD(planner.compute_aware)));
   keys.push_back(integer_key("planner.max_depth", ALOFT_FIELD(planner.max_depth), 1, 20));
   keys.push_back(integer_key("planner.max_n_obs", ALOFT_FIELD(planner.max_n_obs), 1, 10000));
-  keys.push_back(integer_key("planner.max_n_pfs", ALOFT_FIELD(planner.max_n_pfs), 1, kMaxCount));
+  keys.push_back(integer_key("planner.max_n_pfs", ALOFT_FIELD(planner.max_n_pfs), 1, kMaxPlannerParticles));
   keys.push_back(integer_key("planner.min_n_pg", ALOFT_FIELD(planner.min_n_pg), 1, 1000));
   keys.push_back(real_key("planner.deliberation_budget_s",
-                          ALOFT_FIELD(planner.deliberation_budget_s), above(0)));
+                          ALOFT_FIELD(planner.deliberation_budget_s), above_to(0, kMaxPeriod_s)));
   keys.push_back(real_key("planner.hover_price_per_s", ALOFT_FIELD(planner.hover_price_per_s),
-                          at_least(0)));
+                          between(0, kMaxFactor)));
   keys.push_back(real_key("planner.flying_price_per_s", ALOFT_FIELD(planner.flying_price_per_s),
-                          at_least(0)));
+                          between(0, kMaxFactor)));
   keys.push_back(real_key("planner.value_change_prior", ALOFT_FIELD(planner.value_change_prior),
-                          at_least(0)));
-  keys.push_back(real_key("planner.replan_worth", ALOFT_FIELD(planner.replan_worth), above(0)));
+                          between(0, kMaxFactor)));
+  keys.push_back(real_key("planner.replan_worth", ALOFT_FIELD(planner.replan_worth), above_to(0, kMaxFactor)));
   keys.push_back(integer_key("planner.max_skipped_replans",
                              ALOFT_FIELD(planner.max_skipped_replans), 0, 1000));
   keys.push_back(bool_key("planner.reuse_plan", ALOFT_FIELD(planner.reuse_plan)));
   keys.push_back(bool_key("planner.one_point_per_finish_area",
                           ALOFT_FIELD(planner.one_point_per_finish_area)));
   // filter: FilterOptions (docs/model.md §4).
-  keys.push_back(integer_key("filter.particles", ALOFT_FIELD(filter.particles), 1, kMaxCount));
+  keys.push_back(integer_key("filter.particles", ALOFT_FIELD(filter.particles), 1, kMaxParticles));
   keys.push_back(real_key("filter.resample_fraction", ALOFT_FIELD(filter.resample_fraction),
                           Range{Bound{0, false}, Bound{1, true}}));
   keys.push_back(integer_key("filter.max_prior_redraws", ALOFT_FIELD(filter.max_prior_redraws), 0, 10000));
@@ -288,27 +300,30 @@ std::vector<KeySpec> build_key_table() {
        {SimulatedDynamicsMode::counted, "counted"},
        {SimulatedDynamicsMode::measured, "measured"}}));
   keys.push_back(real_key("simulated_dynamics.utility_evaluation_cost_s",
-                          ALOFT_FIELD(simulated_dynamics.utility_evaluation_cost_s), at_least(0)));
+                          ALOFT_FIELD(simulated_dynamics.utility_evaluation_cost_s), between(0, kMaxUnitCost_s)));
   keys.push_back(real_key("simulated_dynamics.utility_particle_cost_s",
-                          ALOFT_FIELD(simulated_dynamics.utility_particle_cost_s), at_least(0)));
+                          ALOFT_FIELD(simulated_dynamics.utility_particle_cost_s), between(0, kMaxUnitCost_s)));
   keys.push_back(real_key("simulated_dynamics.simulation_step_cost_s",
-                          ALOFT_FIELD(simulated_dynamics.simulation_step_cost_s), at_least(0)));
+                          ALOFT_FIELD(simulated_dynamics.simulation_step_cost_s), between(0, kMaxUnitCost_s)));
   keys.push_back(real_key("simulated_dynamics.simulation_particle_cost_s",
-                          ALOFT_FIELD(simulated_dynamics.simulation_particle_cost_s), at_least(0)));
+                          ALOFT_FIELD(simulated_dynamics.simulation_particle_cost_s), between(0, kMaxUnitCost_s)));
   keys.push_back(real_key("simulated_dynamics.cost_scale",
-                          ALOFT_FIELD(simulated_dynamics.cost_scale), at_least(0)));
+                          ALOFT_FIELD(simulated_dynamics.cost_scale), between(0, kMaxFactor)));
   keys.push_back(bool_key("simulated_dynamics.plan_while_flying",
                           ALOFT_FIELD(simulated_dynamics.plan_while_flying)));
   // execution (docs/model.md §8).
-  keys.push_back(real_key("execution.arrival_tolerance_m", ALOFT_FIELD(execution.arrival_tolerance_m), above(0)));
+  keys.push_back(real_key("execution.arrival_tolerance_m", ALOFT_FIELD(execution.arrival_tolerance_m), above_to(0, kMaxDistance_m)));
   keys.push_back(integer_key("execution.camera_directions", ALOFT_FIELD(execution.camera_directions), 1, 3600));
   keys.push_back(bool_key("execution.continue_sequence", ALOFT_FIELD(execution.continue_sequence)));
   // daemon (daemon/README.md, Threads).
-  keys.push_back(real_key("daemon.estimator_rate_hz", ALOFT_FIELD(daemon.estimator_rate_hz), above(0)));
-  keys.push_back(real_key("daemon.executor_rate_hz", ALOFT_FIELD(daemon.executor_rate_hz), above(0)));
-  keys.push_back(real_key("daemon.planner_deadline_s", ALOFT_FIELD(daemon.planner_deadline_s), above(0)));
-  keys.push_back(real_key("daemon.vehicle_stale_s", ALOFT_FIELD(daemon.vehicle_stale_s), above(0)));
-  keys.push_back(real_key("daemon.plan_stale_s", ALOFT_FIELD(daemon.plan_stale_s), above(0)));
+  keys.push_back(real_key("daemon.estimator_rate_hz", ALOFT_FIELD(daemon.estimator_rate_hz),
+                          between(kMinLoopRate_hz, kMaxLoopRate_hz)));
+  keys.push_back(real_key("daemon.executor_rate_hz", ALOFT_FIELD(daemon.executor_rate_hz),
+                          between(kMinLoopRate_hz, kMaxLoopRate_hz)));
+  keys.push_back(real_key("daemon.planner_deadline_s", ALOFT_FIELD(daemon.planner_deadline_s),
+                          above_to(0, kMaxPlannerDeadline_s)));
+  keys.push_back(real_key("daemon.vehicle_stale_s", ALOFT_FIELD(daemon.vehicle_stale_s), above_to(0, kMaxPeriod_s)));
+  keys.push_back(real_key("daemon.plan_stale_s", ALOFT_FIELD(daemon.plan_stale_s), above_to(0, kMaxPeriod_s)));
   keys.push_back(bool_key("daemon.hover_while_planning", ALOFT_FIELD(daemon.hover_while_planning)));
   keys.push_back(token_key("daemon.lcm_url", ALOFT_FIELD(daemon.lcm_url), true));
   keys.push_back(token_key("daemon.channels.mission", ALOFT_FIELD(daemon.channels.mission), false));

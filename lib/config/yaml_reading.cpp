@@ -1,14 +1,14 @@
 // The shared toolkit of the scenario loader and the configuration parser (yaml_reading.hpp).
 #include "aloft/config/yaml_reading.hpp"
 
+#include "aloft/config/file_checks.hpp"
+
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <system_error>
@@ -79,26 +79,17 @@ std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
 
 FileText read_capped_file(const std::string& path, std::string_view what_it_holds) {
   FileText file;
-  std::error_code code;
-  const auto status = std::filesystem::status(path, code);
-  if (code || !std::filesystem::exists(status)) {
-    file.problem = "cannot open: no such file";
+  // Refused before a byte is read: a FIFO would block the reader for ever, /dev/zero never ends.
+  files::RegularFile in(path);
+  if (!in.ok()) {
+    file.problem = in.problem();
     return file;
   }
-  if (std::filesystem::is_directory(status)) {
-    file.problem = "cannot read: is a directory";
-    return file;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    file.problem = "cannot open: permission denied or unreadable";
-    return file;
-  }
-  // One byte past the cap tells a file that is too large, and /dev/zero costs 1 MiB, not forever.
+  // One byte past the cap tells a file that is too large.
   file.text.assign(kMaxFileBytes + 1, '\0');
-  in.read(file.text.data(), static_cast<std::streamsize>(file.text.size()));
-  file.text.resize(static_cast<std::size_t>(in.gcount()));
-  if (in.bad()) {
+  const std::optional<std::size_t> got = in.read(file.text);
+  file.text.resize(got.value_or(0));
+  if (!got) {
     file.problem = "cannot read: I/O error";
   } else if (file.text.size() > kMaxFileBytes) {
     file.problem = "the file is larger than " + std::to_string(kMaxFileBytes >> 20) + " MiB; " +

@@ -4,6 +4,7 @@
 #include "aloft/world/scenario_loader.hpp"
 
 #include "aloft/config/yaml_reading.hpp"
+#include "aloft/world/limits.hpp"
 #include "aloft/world/random_world.hpp"
 
 #include <yaml-cpp/depthguard.h>
@@ -29,10 +30,11 @@ namespace {
 
 using yaml_reading::line_of;
 
-// A scenario is a few kilobytes; the limits (and read_capped_file's) keep a hostile file from
-// costing minutes.
-constexpr std::size_t kMaxPolygonVertices = 1000;
-constexpr std::size_t kMaxTotalVertices = 20000;
+// A scenario is a few kilobytes; the vertex limits (docs/limits.md, checked here before the
+// vertices are read, and again by validate_scenario) and read_capped_file's keep a hostile file
+// from costing minutes.
+using limits::kMaxPolygonVertices;
+using limits::kMaxTotalVertices;
 
 using Keys = std::span<const std::string_view>;
 

@@ -4,6 +4,7 @@
 #include "aloft/world/scenario_loader.hpp"
 
 #include "aloft/config/yaml_reading.hpp"
+#include "aloft/world/limits.hpp"
 
 #include <cmath>
 #include <initializer_list>
@@ -47,14 +48,19 @@ class Checker {
       : mission_(mission), truth_(truth) {}
 
   std::vector<ScenarioError> run() {
+    // The counts first: past them the per-item checks (a polygon's are quadratic in its
+    // vertices) are skipped, so a hostile mission costs no more to refuse than a valid one.
+    const bool counts_ok = check_counts();
     check_top_level();
     check_world();
-    check_vehicle();
+    check_vehicle(counts_ok);
     check_sensor();
-    check_obstacles();
-    check_finish_areas();
-    check_roads();
-    check_agents();
+    if (counts_ok) {
+      check_obstacles();
+      check_finish_areas();
+      check_roads();
+      check_agents();
+    }
     return std::move(errors_);
   }
 
@@ -71,6 +77,40 @@ class Checker {
     }
     if (value <= 0.0) {
       fail(key_path, "must be > 0, got " + format_number(value));
+      return false;
+    }
+    return true;
+  }
+
+  // A finite number in (0, high]: positive's checks, then the bound of docs/limits.md.
+  bool positive_at_most(const std::string& key_path, double value, double high) {
+    if (!positive(key_path, value)) return false;
+    if (value > high) {
+      fail(key_path, format_number(value) + " is outside (0, " + format_number(high) + "]");
+      return false;
+    }
+    return true;
+  }
+
+  // A count no larger than its bound.
+  bool count_at_most(const std::string& key_path, std::size_t count, std::size_t high,
+                     const char* what) {
+    if (count <= high) return true;
+    fail(key_path, std::to_string(count) + " " + what + " is more than the limit of " +
+                       std::to_string(high));
+    return false;
+  }
+
+  bool name_length(const std::string& key_path, const std::string& name) {
+    if (name.size() > limits::kMaxNameLength) {
+      fail(key_path, "longer than " + std::to_string(limits::kMaxNameLength) + " characters (" +
+                         std::to_string(name.size()) + ")");
+      return false;
+    }
+    // LCM sends a string up to its first NUL: a name holding one would not cross the bus as it is
+    // (found by tests/fuzz's mission target).
+    if (name.find('\0') != std::string::npos) {
+      fail(key_path, "contains a NUL character");
       return false;
     }
     return true;
@@ -115,19 +155,66 @@ class Checker {
     return true;
   }
 
-  void check_top_level() {
-    if (mission_.name.empty()) fail("name", "must not be empty");
-    positive("duration_s", mission_.duration_s);
-    if (!std::isfinite(mission_.time_cost_per_s) || mission_.time_cost_per_s < 0.0)
-      fail("costs.time_per_s", "must be a finite number >= 0, got " +
-                                   format_number(mission_.time_cost_per_s));
+  bool check_counts() {
+    bool ok = count_at_most("obstacles", mission_.obstacles.size(), limits::kMaxObstacles,
+                            "obstacles");
+    std::size_t total_vertices = 0;
+    for (std::size_t i = 0; i < mission_.obstacles.size(); ++i) {
+      const std::size_t size = mission_.obstacles[i].polygon.size();
+      total_vertices += size;
+      ok = count_at_most(indexed("obstacles", i) + ".polygon", size, limits::kMaxPolygonVertices,
+                         "vertices") && ok;
+    }
+    ok = count_at_most("obstacles", total_vertices, limits::kMaxTotalVertices,
+                       "vertices in all the obstacles") && ok;
+    ok = count_at_most("finish_areas", mission_.finish_areas.size(), limits::kMaxFinishAreas,
+                       "finish areas") && ok;
+    ok = count_at_most("roads.nodes", mission_.roads.node_count(), limits::kMaxRoadNodes,
+                       "road nodes") && ok;
+    ok = count_at_most("roads.links", mission_.roads.link_count(), limits::kMaxRoadLinks,
+                       "road links") && ok;
+    ok = count_at_most("agents", mission_.agents.size(), limits::kMaxAgents, "agents") && ok;
+    return ok;
   }
 
-  void check_world() { world_valid_ = ordered_box("world", mission_.bounds); }
+  void check_top_level() {
+    if (mission_.name.empty()) fail("name", "must not be empty");
+    name_length("name", mission_.name);
+    positive_at_most("duration_s", mission_.duration_s, limits::kMaxDuration_s);
+    const double cost = mission_.time_cost_per_s;
+    if (!std::isfinite(cost) || cost < 0.0)
+      fail("costs.time_per_s", "must be a finite number >= 0, got " + format_number(cost));
+    else if (cost > limits::kMaxTimeCost_per_s)
+      fail("costs.time_per_s", format_number(cost) + " is outside [0, " +
+                                   format_number(limits::kMaxTimeCost_per_s) + "]");
+  }
 
-  void check_vehicle() {
+  // Ordered, within ±kMaxCoordinate_m, and no wider or taller than kMaxWorldSpan_m.
+  void check_world() {
+    const Box& world = mission_.bounds;
+    world_valid_ = ordered_box("world", world);
+    if (!world_valid_) return;
+    for (const Vec2* corner : {&world.min, &world.max}) {
+      if (std::abs(corner->x()) > limits::kMaxCoordinate_m ||
+          std::abs(corner->y()) > limits::kMaxCoordinate_m) {
+        fail(corner == &world.min ? "world.min" : "world.max",
+             format_point(*corner) + " is outside ±" + format_number(limits::kMaxCoordinate_m) +
+                 " m on an axis");
+        world_valid_ = false;
+      }
+    }
+    const Vec2 span = world.max - world.min;
+    if (span.x() > limits::kMaxWorldSpan_m || span.y() > limits::kMaxWorldSpan_m) {
+      fail("world", "the world is " + format_number(span.x()) + " m × " + format_number(span.y()) +
+                        " m, more than the limit of " + format_number(limits::kMaxWorldSpan_m) +
+                        " m on a side");
+      world_valid_ = false;
+    }
+  }
+
+  void check_vehicle(bool counts_ok) {
     const VehicleSpec& vehicle = mission_.vehicle;
-    if (inside_world("agent.start", vehicle.start)) {
+    if (inside_world("agent.start", vehicle.start) && counts_ok) {
       for (std::size_t i = 0; i < mission_.obstacles.size(); ++i) {
         const Obstacle& obstacle = mission_.obstacles[i];
         if (!obstacle.no_fly || Polygon::validate(obstacle.polygon.vertices())) continue;
@@ -136,8 +223,8 @@ class Checker {
                                   " is inside the no-fly obstacle " + indexed("obstacles", i));
       }
     }
-    positive("agent.speed", vehicle.speed_mps);
-    positive("agent.camera_range", vehicle.camera_range_m);
+    positive_at_most("agent.speed", vehicle.speed_mps, limits::kMaxSpeed_mps);
+    positive_at_most("agent.camera_range", vehicle.camera_range_m, limits::kMaxCameraRange_m);
     const double fov_deg = vehicle.camera_fov_rad * 180.0 / std::numbers::pi;
     if (!std::isfinite(fov_deg) || fov_deg <= 0.0 || fov_deg > 360.0)
       fail("agent.camera_fov_deg", "must be in (0, 360] degrees, got " + format_number(fov_deg));
@@ -145,9 +232,9 @@ class Checker {
 
   void check_sensor() {
     const SensorSpec& sensor = mission_.sensor;
-    positive("sensor.rate_hz", sensor.rate_hz);
+    positive_at_most("sensor.rate_hz", sensor.rate_hz, limits::kMaxSensorRate_hz);
     probability("sensor.p_max", sensor.p_max, true);
-    positive("sensor.alpha", sensor.alpha_per_m);
+    positive_at_most("sensor.alpha", sensor.alpha_per_m, limits::kMaxAlpha_per_m);
     probability("sensor.epsilon", sensor.epsilon, false);
     const bool beta_ok = probability("sensor.beta", sensor.beta, false);
     const bool gamma_ok = probability("sensor.gamma", sensor.gamma, false);
@@ -177,7 +264,7 @@ class Checker {
         inside_world(path + ".min", finish.area.min);
         inside_world(path + ".max", finish.area.max);
       }
-      positive(path + ".reward", finish.reward);
+      positive_at_most(path + ".reward", finish.reward, limits::kMaxReward);
     }
   }
 
@@ -188,6 +275,7 @@ class Checker {
       const std::string& name = roads.node_name(static_cast<int>(n));
       const std::string path = "roads.nodes." + name;
       if (name.empty()) fail(indexed("roads.nodes", n), "a road node name must not be empty");
+      else if (!name_length(indexed("roads.nodes", n), name)) continue;
       if (!names.insert(name).second) fail(path, "duplicate road node name '" + name + "'");
       inside_world(path, roads.node_position(static_cast<int>(n)));
     }
@@ -217,15 +305,16 @@ class Checker {
       const AgentSpec& agent = mission_.agents[i];
       const std::string path = indexed("agents", i);
       if (agent.id.empty()) fail(path + ".id", "must not be empty");
-      else if (!ids.insert(agent.id).second) fail(path + ".id", "duplicate agent id '" + agent.id + "'");
+      else if (name_length(path + ".id", agent.id) && !ids.insert(agent.id).second)
+        fail(path + ".id", "duplicate agent id '" + agent.id + "'");
       if (agent.motion == MotionKind::road && mission_.roads.empty())
         fail(path + ".motion", "a road agent needs a world with roads (roads.links is empty)");
-      positive(path + ".max_speed", agent.max_speed_mps);
-      positive(path + ".accel_sigma", agent.accel_sigma);
+      positive_at_most(path + ".max_speed", agent.max_speed_mps, limits::kMaxSpeed_mps);
+      positive_at_most(path + ".accel_sigma", agent.accel_sigma, limits::kMaxAccelSigma_mps2);
       if (agent.kind == AgentKind::danger) check_danger(path, agent);
       else check_target(path, agent);
       inside_world(path + ".prior.mean", agent.prior.mean);
-      positive(path + ".prior.sigma", agent.prior.sigma_m);
+      positive_at_most(path + ".prior.sigma", agent.prior.sigma_m, limits::kMaxSigma_m);
     }
     if (truth_ != nullptr) check_truth();
   }
@@ -235,13 +324,18 @@ class Checker {
     if (!std::isfinite(agent.c_max_per_s) || agent.c_max_per_s == 0.0)
       fail(path + ".c_max", "must be a finite non-zero number, got " +
                                 format_number(agent.c_max_per_s));
-    positive(path + ".cost_radius", agent.cost_radius_m);
+    else if (std::abs(agent.c_max_per_s) > limits::kMaxRate_per_s)
+      fail(path + ".c_max", format_number(agent.c_max_per_s) + " is outside [-" +
+                                format_number(limits::kMaxRate_per_s) + ", " +
+                                format_number(limits::kMaxRate_per_s) + "]");
+    positive_at_most(path + ".cost_radius", agent.cost_radius_m, limits::kMaxRadius_m);
   }
 
   void check_target(const std::string& path, const AgentSpec& agent) {
-    positive(path + ".reward", agent.reward);
-    positive(path + ".classification_radius", agent.classification_radius_m);
-    positive(path + ".lambda_max", agent.lambda_max_per_s);
+    positive_at_most(path + ".reward", agent.reward, limits::kMaxReward);
+    positive_at_most(path + ".classification_radius", agent.classification_radius_m,
+                     limits::kMaxRadius_m);
+    positive_at_most(path + ".lambda_max", agent.lambda_max_per_s, limits::kMaxRate_per_s);
   }
 
   void check_truth() {
@@ -256,6 +350,10 @@ class Checker {
       inside_world(path + ".position", truth[i].position);
       if (!is_finite(truth[i].velocity))
         fail(path + ".velocity", "must be a finite vector, got " + format_point(truth[i].velocity));
+      else if (truth[i].velocity.norm() > limits::kMaxSpeed_mps)
+        fail(path + ".velocity", "speed " + format_number(truth[i].velocity.norm()) +
+                                     " m/s is outside [0, " +
+                                     format_number(limits::kMaxSpeed_mps) + "]");
     }
   }
 

@@ -2,7 +2,8 @@
 # over real LCM. Each test has its own UDP multicast port (ttl=0); they run one at a time, so the
 # jitter test measures the daemon and not its neighbours.
 add_executable(hil_test hil_test.cpp hil_support.cpp)
-target_link_libraries(hil_test PRIVATE aloft_lcmtypes aloft_options GTest::gtest_main Threads::Threads)
+target_link_libraries(hil_test PRIVATE aloft_lcmtypes aloft_bus aloft_options GTest::gtest_main
+                               Threads::Threads)
 add_dependencies(hil_test aloftd aloft-sim aloft-bench)
 set(hil_work ${CMAKE_CURRENT_BINARY_DIR}/hil-output)
 file(MAKE_DIRECTORY ${hil_work})
@@ -19,6 +20,8 @@ foreach(test_name IN ITEMS
     DaemonRestartedMidFlightLearnsTheTargetsAlreadyClassified
     GarbageOnEveryInputChannelIsCountedAndTheDaemonKeepsFlying
     GarbageCommandsAreRefusedAndCountedByTheSim
+    OnASignedBusForgedAndReplayedMessagesAreDroppedAndCountedAndTheMissionFinishes
+    WithoutABusKeyTheDaemonSaysLoudlyThatTheBusIsOpen
     EstimatorJitterWhileThePlannerIsBusyIsReportedAndWithinTwoMilliseconds
     SixteenAgentsOfAThousandParticlesKeepTheEstimatorWithinAMillisecondAndThePlannerInsideItsDeadline)
   add_test(NAME hil_${test_name} COMMAND hil_test --gtest_filter=Hil.${test_name})
@@ -28,7 +31,7 @@ endforeach()
 # aloft-view over real LCM and HTTP (label `integration`): values, garbage, clients that leave,
 # restarts of aloftd and aloft-sim, log replay, bad input.
 add_executable(view_test view_test.cpp hil_support.cpp)
-target_link_libraries(view_test PRIVATE aloft_lcmtypes aloft_options GTest::gtest_main
+target_link_libraries(view_test PRIVATE aloft_lcmtypes aloft_bus aloft_options GTest::gtest_main
                                 Threads::Threads PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 add_dependencies(view_test aloft-view aloftd aloft-sim)
 set(view_work ${CMAKE_CURRENT_BINARY_DIR}/view-output)

@@ -104,6 +104,7 @@ BusProbe::BusProbe(const std::string& url) : bus_(url) {
   bus_.subscribe("ALOFT_BELIEF", &BusProbe::on_belief, this);
   bus_.subscribe("ALOFT_COMMAND", &BusProbe::on_command, this);
   bus_.subscribe("ALOFT_PLAN", &BusProbe::on_plan, this);
+  bus_.subscribe("ALOFT_VEHICLE_STATE", &BusProbe::on_vehicle_bytes, this);
   thread_ = std::thread([this] {
     while (!stop_.load()) bus_.handleTimeout(20);
   });
@@ -170,6 +171,17 @@ std::optional<double> BusProbe::last_command_wall_s() const {
   return last_command_s_;
 }
 
+void BusProbe::on_vehicle_bytes(const lcm::ReceiveBuffer* buffer, const std::string&) {
+  const auto* data = static_cast<const std::uint8_t*>(buffer->data);
+  const std::lock_guard lock(mutex_);
+  vehicle_bytes_.emplace(data, data + buffer->data_size);
+}
+
+std::optional<std::vector<std::uint8_t>> BusProbe::last_vehicle_bytes() const {
+  const std::lock_guard lock(mutex_);
+  return vehicle_bytes_;
+}
+
 std::vector<TimedPlan> BusProbe::plans() const {
   const std::lock_guard lock(mutex_);
   return plans_;
@@ -178,6 +190,16 @@ std::vector<TimedPlan> BusProbe::plans() const {
 void BusProbe::publish_raw(const std::string& channel, const std::vector<std::uint8_t>& bytes) {
   const std::lock_guard lock(publish_mutex_);
   bus_.publish(channel, bytes.data(), static_cast<unsigned int>(bytes.size()));
+}
+
+void BusProbe::publish_signed(const std::string& channel, const std::vector<std::uint8_t>& bytes,
+                              const bus::BusKey& key, std::uint8_t link_id) {
+  const std::lock_guard lock(publish_mutex_);
+  std::vector<std::uint8_t> message = bytes;
+  const bus::SignatureFields fields{
+      link_id, sender_clock_.next(bus::timestamp_of_unix_us(bus::system_unix_us()))};
+  bus::append_signature(message, channel, key, fields);
+  bus_.publish(channel, message.data(), static_cast<unsigned int>(message.size()));
 }
 
 bool BusProbe::wait_for(const std::function<bool()>& condition, double timeout_s) {

@@ -10,6 +10,8 @@
 #include "aloft/status_t.hpp"
 #include "aloft/vehicle_state_t.hpp"
 
+#include "signed_bus.hpp"
+
 #include <lcm/lcm-cpp.hpp>
 
 #include <atomic>
@@ -75,7 +77,15 @@ class BusProbe {
   std::optional<TimedBelief> last_belief() const;
   std::optional<double> last_command_wall_s() const;
   std::vector<TimedPlan> plans() const;
+  // The bytes of the last ALOFT_VEHICLE_STATE as they came, a signature trailer included (to
+  // replay them).
+  std::optional<std::vector<std::uint8_t>> last_vehicle_bytes() const;
+  // Sends `bytes` as they are: unsigned, or a capture replayed.
   void publish_raw(const std::string& channel, const std::vector<std::uint8_t>& bytes);
+  // Sends `bytes` signed with `key` (the bus's, or another for an attack) as link `link_id`,
+  // timestamped now (bus/signature.hpp).
+  void publish_signed(const std::string& channel, const std::vector<std::uint8_t>& bytes,
+                      const bus::BusKey& key, std::uint8_t link_id = bus::kLinkTestProbe);
 
   // Polls `condition` every 10 ms until it holds or timeout_s passes; returns whether it held.
   static bool wait_for(const std::function<bool()>& condition, double timeout_s);
@@ -87,6 +97,7 @@ class BusProbe {
   void on_belief(const lcm::ReceiveBuffer*, const std::string&, const belief_t* message);
   void on_command(const lcm::ReceiveBuffer*, const std::string&, const command_t* message);
   void on_plan(const lcm::ReceiveBuffer*, const std::string&, const plan_t* message);
+  void on_vehicle_bytes(const lcm::ReceiveBuffer* buffer, const std::string&);
 
   lcm::LCM bus_;
   std::atomic<bool> stop_{false};
@@ -97,7 +108,9 @@ class BusProbe {
   std::optional<TimedBelief> belief_;
   std::optional<double> last_command_s_;
   std::vector<TimedPlan> plans_;
+  std::optional<std::vector<std::uint8_t>> vehicle_bytes_;
   std::mutex publish_mutex_;
+  bus::SenderClock sender_clock_;  // publish_mutex_
   std::thread thread_;
 };
 

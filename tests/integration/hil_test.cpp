@@ -11,8 +11,13 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <csignal>
 #include <fstream>
 #include <iostream>
@@ -48,11 +53,13 @@ std::unique_ptr<ChildProcess> start_daemon(int port, double scale, int seed,
 }
 
 std::unique_ptr<ChildProcess> start_sim(int port, double rate, const std::string& file,
-                                        const std::string& tag) {
-  return std::make_unique<ChildProcess>(
-      std::vector<std::string>{ALOFT_SIM_PATH, "--scenario", file, "--rate", std::to_string(rate),
-                               "--lcm-url", url_of(port)},
-      kWork + "/" + tag + "-sim");
+                                        const std::string& tag,
+                                        const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> argv{ALOFT_SIM_PATH, "--scenario", file,
+                                "--rate",       std::to_string(rate),
+                                "--lcm-url",    url_of(port)};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return std::make_unique<ChildProcess>(argv, kWork + "/" + tag + "-sim");
 }
 
 // The "value" of the sim's final JSON line.
@@ -408,6 +415,117 @@ std::optional<JitterReading> read_jitter(int attempt) {
     reading.max_ms = t.jitter_max_ms;
   }
   return reading;
+}
+
+// A bus key of 32 bytes from a fixed seed, mode 0600, at `path`; the key itself for the probe.
+bus::BusKey write_bus_key(const std::string& path, unsigned seed) {
+  std::mt19937 engine(seed);
+  std::array<std::uint8_t, bus::kKeySize_bytes> bytes{};
+  for (std::uint8_t& byte : bytes) byte = static_cast<std::uint8_t>(engine());
+  std::remove(path.c_str());
+  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  EXPECT_GE(fd, 0) << path;
+  EXPECT_EQ(write(fd, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
+  close(fd);
+  return bus::BusKey(bytes);
+}
+
+TEST(Hil, OnASignedBusForgedAndReplayedMessagesAreDroppedAndCountedAndTheMissionFinishes) {
+  // Issue 15's first attack: one well-formed ALOFT_VEHICLE_STATE "mode FINISHED at t = 0" made
+  // an open bus's aloftd stop commanding (the vehicle hovered over a danger to the end, -110).
+  // Here daemon and sim share a key; the same state comes unsigned, signed with another key, and
+  // as a replay of a genuine signed state, as do forged hover commands to the sim: all dropped,
+  // counted by kind, and the episode flies on to its finish.
+  const int port = 7751;
+  const double scale = 5.0;
+  const std::string key_file = kWork + "/signed.key";
+  const bus::BusKey key = write_bus_key(key_file, 15);
+  const bus::BusKey wrong = write_bus_key(kWork + "/wrong.key", 16);
+  BusProbe probe(url_of(port));
+  auto daemon = start_daemon(port, scale, 4, "signed", {"--bus-key", key_file});
+  auto sim = start_sim(port, scale, scenario("default"), "signed", {"--bus-key", key_file});
+  ASSERT_TRUE(BusProbe::wait_for([&] { return nominal_and_flying(probe, 2.0); }, 30.0))
+      << daemon->stderr_text();
+  const auto status = last_status(probe);
+  ASSERT_TRUE(status->status.bus_verified);
+  // A genuine signed state, replayed below once newer ones have come.
+  const std::optional<std::vector<std::uint8_t>> captured = probe.last_vehicle_bytes();
+  ASSERT_TRUE(captured);
+  ASSERT_TRUE(BusProbe::wait_for(
+      [&] { return probe.last_vehicle_bytes() != captured; }, 5.0));
+
+  vehicle_state_t finished{};
+  finished.mode = vehicle_state_t::MODE_FINISHED;
+  finished.sim_time_s = 0.0;
+  finished.episode_over = true;
+  command_t hover{};
+  hover.sequence = std::int64_t{1} << 40;
+  hover.action = command_t::ACTION_HOVER;
+  const std::vector<std::uint8_t> state_bytes = bytes_of(finished);
+  const std::vector<std::uint8_t> command_bytes = bytes_of(hover);
+  constexpr int kEach = 200;
+  const std::int64_t drops_before = udp_receive_buffer_drops();
+  const double attack_s = wall_now_s();
+  for (int k = 0; k < kEach; ++k) {
+    probe.publish_raw("ALOFT_VEHICLE_STATE", state_bytes);
+    probe.publish_signed("ALOFT_VEHICLE_STATE", state_bytes, wrong);
+    probe.publish_raw("ALOFT_VEHICLE_STATE", *captured);
+    probe.publish_raw("ALOFT_COMMAND", command_bytes);
+    probe.publish_signed("ALOFT_COMMAND", command_bytes, wrong);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  const auto counted = [&](const status_t& s) {
+    return s.bus_unsigned + s.bus_bad_signature + s.bus_replayed;
+  };
+  BusProbe::wait_for([&] {
+    const auto s = last_status(probe);
+    return s && counted(s->status) >= 3 * kEach;
+  }, 10.0);
+  const status_t after = last_status(probe)->status;
+  const std::int64_t lost = udp_receive_buffer_drops() - drops_before;
+  EXPECT_LE(after.bus_unsigned, kEach);
+  EXPECT_GE(after.bus_unsigned, kEach - lost) << "the kernel dropped " << lost;
+  EXPECT_LE(after.bus_bad_signature, kEach);
+  EXPECT_GE(after.bus_bad_signature, kEach - lost);
+  EXPECT_LE(after.bus_replayed, kEach);
+  EXPECT_GE(after.bus_replayed, kEach - lost);
+  // Not obeyed: the daemon never took the mission for finished while the vehicle flew on.
+  const double attacked_s = wall_now_s();
+  for (const TimedStatus& seen : probe.statuses()) {
+    if (seen.wall_s < attack_s || seen.wall_s > attacked_s) continue;
+    EXPECT_NE(seen.status.failsafe_code, status_t::FAILSAFE_FINISHED)
+        << seen.status.failsafe_state;
+  }
+
+  ASSERT_EQ(sim->wait(120.0), 0) << sim->stderr_text();
+  const std::string summary = sim->stdout_text();
+  ASSERT_TRUE(final_value(summary)) << summary;
+  EXPECT_NE(summary.find("\"finished\": true"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"refused_commands\": 0,"), std::string::npos) << summary;
+  EXPECT_NE(daemon->stderr_text().find("bus signed (link id 1)"), std::string::npos);
+  EXPECT_NE(daemon->stderr_text().find("message(s) dropped in the last"), std::string::npos)
+      << daemon->stderr_text();
+  EXPECT_NE(daemon->stderr_text().find("ALOFT_VEHICLE_STATE: "), std::string::npos);
+  const std::string sim_log = sim->stderr_text();
+  EXPECT_NE(sim_log.find("dropped from the bus by"), std::string::npos) << sim_log;
+  EXPECT_NE(sim_log.find("ALOFT_COMMAND: "), std::string::npos) << sim_log;
+  daemon->send(SIGTERM);
+  EXPECT_EQ(daemon->wait(10.0), 0);
+}
+
+TEST(Hil, WithoutABusKeyTheDaemonSaysLoudlyThatTheBusIsOpen) {
+  const int port = 7752;
+  BusProbe probe(url_of(port));
+  auto daemon = start_daemon(port, 5.0, 1, "open-bus");
+  ASSERT_TRUE(BusProbe::wait_for([&] { return last_status(probe).has_value(); }, 10.0));
+  EXPECT_FALSE(last_status(probe)->status.bus_verified);
+  daemon->send(SIGTERM);
+  EXPECT_EQ(daemon->wait(10.0), 0);
+  EXPECT_NE(daemon->stderr_text().find(
+                "warning NO --bus-key: the LCM bus is OPEN, anyone on it can steer or end the "
+                "mission"),
+            std::string::npos)
+      << daemon->stderr_text();
 }
 
 TEST(Hil, EstimatorJitterWhileThePlannerIsBusyIsReportedAndWithinTwoMilliseconds) {

@@ -119,7 +119,8 @@ TEST(BridgeMissionMessage, RefusesWhatTheMissionCannotHoldWithItsPath) {
 
   m = valid_message();
   m.num_obstacles = 1 << 30;  // a corrupted count: refused before anything is allocated
-  EXPECT_TRUE(has_error(from_message(m), "obstacles: count 1073741824 outside 0..10000"));
+  EXPECT_TRUE(has_error(from_message(m),
+                        "obstacles: count 1073741824 outside 0.." + std::to_string(kMaxObstacles)));
 
   m = valid_message();
   ASSERT_FALSE(m.obstacles.empty());

@@ -197,12 +197,12 @@ TEST(ConfigErrors, NonFiniteAndOutOfRange) {
   EXPECT_EQ(only_error("planner:\n  replan_period_s: .nan\n").reason, "must be finite, got .nan");
   EXPECT_EQ(only_error("planner:\n  replan_period_s: 1e999\n").reason,
             "out of the range of a double, got '1e999'");
-  EXPECT_EQ(only_error("planner:\n  replan_period_s: 0\n").reason, "must be > 0, got 0");
+  EXPECT_EQ(only_error("planner:\n  replan_period_s: 0\n").reason, "must be > 0 and <= 3600, got 0");
   EXPECT_EQ(only_error("planner:\n  n_pg: 0\n").reason, "must be 1 to 1000, got 0");
   EXPECT_EQ(only_error("planner:\n  depth: 0\n").reason, "must be 1 to 20, got 0");
   EXPECT_EQ(only_error("planner:\n  n_obs: -1\n").reason, "must be 1 to 10000, got -1");
-  EXPECT_EQ(only_error("planner:\n  n_pfs: 0\n").reason, "must be 1 to 1000000, got 0");
-  EXPECT_EQ(only_error("planner:\n  n_pps: 0\n").reason, "must be 1 to 1000000, got 0");
+  EXPECT_EQ(only_error("planner:\n  n_pfs: 0\n").reason, "must be 1 to 10000, got 0");
+  EXPECT_EQ(only_error("planner:\n  n_pps: 0\n").reason, "must be 1 to 10000, got 0");
   EXPECT_EQ(only_error("filter:\n  resample_fraction: 0\n").reason, "must be > 0 and <= 1, got 0");
   EXPECT_EQ(only_error("filter:\n  resample_fraction: 1.01\n").reason,
             "must be > 0 and <= 1, got 1.01");
@@ -217,6 +217,39 @@ TEST(ConfigErrors, NonFiniteAndOutOfRange) {
   ASSERT_TRUE(edge.config.has_value());
   EXPECT_EQ(edge.config->filter.resample_fraction, 1.0);
   EXPECT_EQ(edge.config->filter.max_prior_redraws, 0);
+}
+
+TEST(ConfigErrors, AbsurdFiniteValuesAreRefusedWithTheirLimit) {
+  // estimator_rate_hz = 1e20 was finite and > 0, and spun aloftd's SCHED_FIFO estimator for ever
+  // (issue 15): every number has an upper bound now (docs/limits.md).
+  EXPECT_EQ(only_error("daemon:\n  estimator_rate_hz: 1e20\n").to_string(),
+            "t.yaml:2: daemon.estimator_rate_hz: must be >= 0.1 and <= 1000, got 1e+20");
+  EXPECT_EQ(only_error("daemon:\n  executor_rate_hz: 0.01\n").reason,
+            "must be >= 0.1 and <= 1000, got 0.01");
+  EXPECT_EQ(only_error("daemon:\n  planner_deadline_s: 1e300\n").reason,
+            "must be > 0 and <= 2, got 1e+300");
+  EXPECT_EQ(only_error("daemon:\n  plan_stale_s: 1e6\n").reason,
+            "must be > 0 and <= 3600, got 1e+06");
+  EXPECT_EQ(only_error("filter:\n  particles: 5001\n").reason, "must be 1 to 5000, got 5001");
+  EXPECT_EQ(only_error("simulated_dynamics:\n  cost_scale: 1e300\n").reason,
+            "must be >= 0 and <= 1e+06, got 1e+300");
+  EXPECT_EQ(only_error("planner:\n  safety_margin_m: 1e12\n").reason,
+            "must be >= 0 and <= 1e+05, got 1e+12");
+  // The limits themselves are allowed.
+  const ConfigResult edge =
+      parse_config("daemon:\n  estimator_rate_hz: 1000\n  executor_rate_hz: 0.1\n"
+                   "  planner_deadline_s: 2\nfilter:\n  particles: 5000\n", "t");
+  ASSERT_TRUE(edge.config.has_value());
+  EXPECT_EQ(edge.config->daemon.estimator_rate_hz, 1000.0);
+}
+
+TEST(ConfigOverrides, AbsurdFiniteValuesAreRefusedWithTheirLimit) {
+  const ConfigResult result = apply_overrides(AloftConfig{}, {"estimator_rate_hz=1e20"});
+  ASSERT_EQ(result.errors.size(), 1u);
+  EXPECT_EQ(result.errors[0].to_string(),
+            "--set estimator_rate_hz=1e20: daemon.estimator_rate_hz: must be >= 0.1 and <= 1000, "
+            "got 1e+20");
+  EXPECT_FALSE(result.config.has_value());
 }
 
 TEST(ConfigErrors, DuplicateKey) {
@@ -243,7 +276,7 @@ TEST(ConfigErrors, AllErrorsReportedInLineOrder) {
             (std::vector<std::string>{
                 "all.yaml:2: planner.depth: must be 1 to 20, got 0",
                 "all.yaml:3: planner.n_obs: expected an integer, got 'x'",
-                "all.yaml:5: filter.particles: must be 1 to 1000000, got 0",
+                "all.yaml:5: filter.particles: must be 1 to 5000, got 0",
                 "all.yaml:6: filter.regularize: unknown key 'regularize' (did you mean 'regularise'?)",
                 "all.yaml:9: daemon.channels.bogus: unknown key 'bogus'; known here: mission, "
                 "vehicle_state, detections, classification, command, belief, plan, status, score"}));
@@ -378,7 +411,7 @@ TEST(ConfigRoundTrip, ToYamlParsesBackToTheSameConfig) {
   config.planner.replan_period_s = 0.1 + 0.2;  // not a short decimal
   config.planner.diversity_penalty = 1e-300;
   config.planner.prune_rule = PruneRule::literal;
-  config.filter.particles = 1000000;
+  config.filter.particles = 5000;
   config.filter.regularise = false;
   config.simulated_dynamics.sd = SimulatedDynamicsMode::off;
   config.simulated_dynamics.simulation_step_cost_s = 3.0e-7;

@@ -257,9 +257,10 @@ TEST(YamlReadingMessages, LeavesOutEmptyParts) {
 TEST(YamlReadingFiles, ReadsAFileOrSaysWhyNot) {
   EXPECT_EQ(read_capped_file("/nonexistent/x.yaml", "a scenario").problem, "cannot open: no such file");
   EXPECT_EQ(read_capped_file("/tmp", "a scenario").problem, "cannot read: is a directory");
+  // Not a regular file: refused before a byte is read (issue 15: a FIFO blocked aloftd for ever).
   const FileText endless = read_capped_file("/dev/zero", "a config file");
-  EXPECT_EQ(endless.problem, "the file is larger than 1 MiB; a config file is a few kilobytes");
-  EXPECT_EQ(endless.text.size(), kMaxFileBytes + 1);  // one byte past the cap, no more
+  EXPECT_EQ(endless.problem, "cannot read: is a character device, not a regular file");
+  EXPECT_TRUE(endless.text.empty());
 
   const std::filesystem::path path =
       std::filesystem::temp_directory_path() /
@@ -273,6 +274,15 @@ TEST(YamlReadingFiles, ReadsAFileOrSaysWhyNot) {
   std::filesystem::remove(path);
   EXPECT_EQ(file.problem, "");
   EXPECT_EQ(file.text, bytes);
+
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << std::string(kMaxFileBytes + 100, '#');
+  }
+  const FileText large = read_capped_file(path.string(), "a config file");
+  std::filesystem::remove(path);
+  EXPECT_EQ(large.problem, "the file is larger than 1 MiB; a config file is a few kilobytes");
+  EXPECT_EQ(large.text.size(), kMaxFileBytes + 1);  // one byte past the cap, no more
 }
 
 }  // namespace

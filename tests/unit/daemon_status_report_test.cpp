@@ -36,6 +36,15 @@ TEST(StatusReport, EveryFieldSurvivesTheWire) {
   report.planner_plan_kept = true;
   report.planner_growth_stop = GrowthStop::value;
   report.planner_replans_skipped = 0x100000005LL;  // needs more than 32 bits
+  report.bus_verified = true;
+  report.bus_unsigned = 11;
+  report.bus_bad_signature = 12;
+  report.bus_replayed = 13;
+  report.oversized_messages = 21;
+  report.input_failures = 22;
+  report.implausible_vehicle_states = 23;
+  report.missions_held_off = 24;
+  report.missions_installed = 25;
   const status_t message = to_message(report, 99);
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
   message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
@@ -64,6 +73,15 @@ TEST(StatusReport, EveryFieldSurvivesTheWire) {
   EXPECT_TRUE(back.planner_plan_kept);
   EXPECT_EQ(back.planner_growth_stop, plan_t::GROWTH_VALUE);
   EXPECT_EQ(back.planner_replans_skipped, 0x100000005LL);
+  EXPECT_TRUE(back.bus_verified);
+  EXPECT_EQ(back.bus_unsigned, 11);
+  EXPECT_EQ(back.bus_bad_signature, 12);
+  EXPECT_EQ(back.bus_replayed, 13);
+  EXPECT_EQ(back.oversized_messages, 21);
+  EXPECT_EQ(back.input_failures, 22);
+  EXPECT_EQ(back.implausible_vehicle_states, 23);
+  EXPECT_EQ(back.missions_held_off, 24);
+  EXPECT_EQ(back.missions_installed, 25);
 }
 
 TEST(StatusReport, BeforeAnyReplanThePlannersChoicesAreZero) {

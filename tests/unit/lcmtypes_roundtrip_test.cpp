@@ -339,6 +339,11 @@ status_t sample_status(Distinct& d) {
   m.planner_plan_kept = true;
   m.planner_growth_stop = plan_t::GROWTH_BUDGET;
   m.planner_replans_skipped = d.int64();
+  m.oversized_messages = d.int64();
+  m.input_failures = d.int64();
+  m.implausible_vehicle_states = d.int64();
+  m.missions_held_off = d.int64();
+  m.missions_installed = d.int64();
   return m;
 }
 
@@ -630,6 +635,11 @@ void expect_same(const status_t& expected, const status_t& actual) {
   ALOFT_EXPECT_FIELD(planner_plan_kept);
   ALOFT_EXPECT_FIELD(planner_growth_stop);
   ALOFT_EXPECT_FIELD(planner_replans_skipped);
+  ALOFT_EXPECT_FIELD(oversized_messages);
+  ALOFT_EXPECT_FIELD(input_failures);
+  ALOFT_EXPECT_FIELD(implausible_vehicle_states);
+  ALOFT_EXPECT_FIELD(missions_held_off);
+  ALOFT_EXPECT_FIELD(missions_installed);
 }
 
 void expect_same(const score_t& expected, const score_t& actual) {

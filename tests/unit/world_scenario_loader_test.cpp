@@ -2,6 +2,7 @@
 // expected Scenario, and each kind of bad input is reported with its exact line and key path.
 #include "aloft/world/scenario_loader.hpp"
 
+#include "aloft/world/limits.hpp"
 #include "aloft/world/random_world.hpp"
 
 #include <gtest/gtest.h>
@@ -9,12 +10,15 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <unistd.h>
 
 namespace aloft {
 namespace {
@@ -293,12 +297,26 @@ TEST(LoadScenarioFile, ReportsADirectory) {
   EXPECT_NE(result.errors[0].reason.find("is a directory"), std::string::npos);
 }
 
-TEST(LoadScenarioFile, RejectsHugeAndEndlessFilesAfterReadingOneMebibyte) {
+TEST(LoadScenarioFile, RefusesDevicesAndFilesOverOneMebibyte) {
+  // Not regular files: refused before a byte is read (a FIFO blocked aloft-sim --check for ever).
   const auto endless = load_scenario_file("/dev/zero");
   ASSERT_EQ(endless.errors.size(), 1u) << all_messages(endless.errors);
   EXPECT_EQ(endless.errors[0].to_string(),
-            "/dev/zero: the file is larger than 1 MiB; a scenario is a few kilobytes");
-  const auto empty = load_scenario_file("/dev/null");
+            "/dev/zero: cannot read: is a character device, not a regular file");
+  EXPECT_EQ(load_scenario_file("/dev/null").errors.at(0).to_string(),
+            "/dev/null: cannot read: is a character device, not a regular file");
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("aloft_huge_scenario_" + std::to_string(::getpid()));
+  std::ofstream(path) << std::string((std::size_t{1} << 20) + 1, '#');
+  const auto huge = load_scenario_file(path.string());
+  std::filesystem::remove(path);
+  ASSERT_EQ(huge.errors.size(), 1u) << all_messages(huge.errors);
+  EXPECT_EQ(huge.errors[0].reason, "the file is larger than 1 MiB; a scenario is a few kilobytes");
+  const std::filesystem::path empty_path =
+      std::filesystem::temp_directory_path() / ("aloft_empty_scenario_" + std::to_string(::getpid()));
+  std::ofstream{empty_path};
+  const auto empty = load_scenario_file(empty_path.string());
+  std::filesystem::remove(empty_path);
   ASSERT_EQ(empty.errors.size(), 1u);
   EXPECT_EQ(empty.errors[0].line, 1);
   EXPECT_NE(empty.errors[0].reason.find("the file is empty"), std::string::npos);
@@ -613,18 +631,23 @@ std::string circle_polygon(int n) {
 }
 
 TEST(ParseScenario, LimitsPolygonSizesSoHostileFilesStayCheap) {
-  expect_only_error(edited({{"[[100, 150], [130, 150], [130, 170]]", circle_polygon(1001)}}), 11,
-                    "obstacles[1].polygon", "at most 1000 vertices, got 1001");
-  // 4 + 1000 vertices before the aliases; the 19th alias, obstacles[20], passes 20000. Said once.
-  std::string text = edited({{"[[100, 150], [130, 150], [130, 170]]", "&big " + circle_polygon(1000)}});
+  const int most = static_cast<int>(limits::kMaxPolygonVertices);
+  expect_only_error(edited({{"[[100, 150], [130, 150], [130, 170]]", circle_polygon(most + 1)}}), 11,
+                    "obstacles[1].polygon",
+                    "at most " + std::to_string(most) + " vertices, got " + std::to_string(most + 1));
+  // 4 + `most` vertices before the aliases; the alias that passes the total is reported, once.
+  std::string text = edited({{"[[100, 150], [130, 150], [130, 170]]", "&big " + circle_polygon(most)}});
   const std::string more_obstacles = "finish_areas:";
   std::string aliases;
   for (int i = 0; i < 25; ++i) aliases += "  - {polygon: *big, no_fly: false}\n";
   text.replace(text.find(more_obstacles), 0, aliases);
   const auto errors = errors_of(text);
   ASSERT_EQ(errors.size(), 1u) << all_messages(errors);
-  EXPECT_EQ(errors[0].key_path, "obstacles[20].polygon");
-  EXPECT_NE(errors[0].reason.find("more than 20000 vertices in all"), std::string::npos);
+  const std::size_t first_past = (limits::kMaxTotalVertices - 4) / limits::kMaxPolygonVertices + 1;
+  EXPECT_EQ(errors[0].key_path, "obstacles[" + std::to_string(first_past) + "].polygon");
+  EXPECT_NE(errors[0].reason.find("more than " + std::to_string(limits::kMaxTotalVertices) +
+                                  " vertices in all"),
+            std::string::npos);
 }
 
 TEST(ParseScenario, ReportsAllErrorsOfAFileInLineOrder) {

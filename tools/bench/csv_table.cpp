@@ -1,9 +1,11 @@
 #include "csv_table.hpp"
 
+#include "aloft/config/file_checks.hpp"
+
 #include <charconv>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <system_error>
 
@@ -80,9 +82,9 @@ bool write_csv(const std::string& path, const CsvTable& table, std::string& erro
 }
 
 std::optional<CsvTable> read_csv(const std::string& path, std::string& error) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    error = path + ": cannot read: is a directory";
+  // A FIFO would block the open, /dev/zero would be read for ever (files::not_regular_file).
+  if (const std::optional<std::string> problem = files::not_regular_file(path)) {
+    error = path + ": " + *problem;
     return std::nullopt;
   }
   std::ifstream in(path, std::ios::binary);

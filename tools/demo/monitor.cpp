@@ -17,7 +17,9 @@
 #include "aloft/status_t.hpp"
 #include "aloft/vehicle_state_t.hpp"
 
+#include "bus_options.hpp"
 #include "command_line.hpp"
+#include "signed_bus.hpp"
 
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
@@ -27,6 +29,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <iostream>
 #include <optional>
 #include <string>
 
@@ -53,28 +56,28 @@ struct View {
   std::optional<double> score_at_s;  // sim time of the last score
   bool score_finished = false;       // the last score's: the episode ended with a finish
 
-  void on_mission(const lcm::ReceiveBuffer*, const std::string&, const aloft::mission_t* m) {
-    duration_s = m->duration_s;
+  void on_mission(const aloft::mission_t& message) {
+    duration_s = message.duration_s;
   }
 
-  void on_vehicle(const lcm::ReceiveBuffer*, const std::string&, const aloft::vehicle_state_t* m) {
-    sim_time_s = m->sim_time_s;
-    if (m->episode_over && !over_at_s) over_at_s = m->sim_time_s;
+  void on_vehicle(const aloft::vehicle_state_t& message) {
+    sim_time_s = message.sim_time_s;
+    if (message.episode_over && !over_at_s) over_at_s = message.sim_time_s;
   }
-  void on_score(const lcm::ReceiveBuffer*, const std::string&, const aloft::score_t* m) {
-    value = m->value;
-    classified = m->classified_targets;
-    score_at_s = m->sim_time_s;
-    score_finished = m->finished != 0;
+  void on_score(const aloft::score_t& message) {
+    value = message.value;
+    classified = message.classified_targets;
+    score_at_s = message.sim_time_s;
+    score_finished = message.finished != 0;
   }
-  void on_plan(const lcm::ReceiveBuffer*, const std::string&, const aloft::plan_t* m) {
-    depth = m->depth_reached;
-    n_obs = m->n_obs;
-    kept = m->kept != 0;
+  void on_plan(const aloft::plan_t& message) {
+    depth = message.depth_reached;
+    n_obs = message.n_obs;
+    kept = message.kept != 0;
     ++plans;
   }
-  void on_status(const lcm::ReceiveBuffer*, const std::string&, const aloft::status_t* m) {
-    failsafe = m->failsafe_state;
+  void on_status(const aloft::status_t& message) {
+    failsafe = message.failsafe_state;
   }
 
   bool over() const { return over_at_s.has_value(); }
@@ -103,18 +106,31 @@ int main(int argc, char** argv) {
   aloft::cli::add_version_flag(app, "aloft-monitor");
   std::string url;
   app.add_option("--lcm-url", url, "LCM URL (default: LCM's)")->type_name("URL");
+  aloft::bus::BusOptions bus_options{"", aloft::bus::kLinkAloftMonitor};
+  aloft::bus::add_bus_options(app, bus_options, false);
   if (const std::optional<int> status = aloft::cli::parse(app, argc, argv)) return *status;
-  lcm::LCM bus(url);
-  if (!bus.good()) {
+  std::optional<aloft::bus::BusKey> key;
+  if (!aloft::bus::load_key_option(bus_options, "aloft-monitor", key, std::cerr)) return 2;
+  lcm::LCM lcm(url);
+  if (!lcm.good()) {
     std::fprintf(stderr, "aloft-monitor: cannot start LCM on '%s'\n", url.c_str());
     return 1;
   }
+  // With a key, only what is validly signed moves the line; without, a signed bus still reads.
+  aloft::bus::SignedBus bus(lcm, std::move(key), aloft::bus::kLinkAloftMonitor);
   View view;
-  bus.subscribe("ALOFT_MISSION", &View::on_mission, &view);
-  bus.subscribe("ALOFT_VEHICLE_STATE", &View::on_vehicle, &view);
-  bus.subscribe("ALOFT_SCORE", &View::on_score, &view);
-  bus.subscribe("ALOFT_PLAN", &View::on_plan, &view);
-  bus.subscribe("ALOFT_STATUS", &View::on_status, &view);
+  bus.subscribe_decoded<aloft::mission_t>(
+      "ALOFT_MISSION",
+      [&](const std::string&, const aloft::mission_t& m) { view.on_mission(m); });
+  bus.subscribe_decoded<aloft::vehicle_state_t>(
+      "ALOFT_VEHICLE_STATE",
+      [&](const std::string&, const aloft::vehicle_state_t& m) { view.on_vehicle(m); });
+  bus.subscribe_decoded<aloft::score_t>(
+      "ALOFT_SCORE", [&](const std::string&, const aloft::score_t& m) { view.on_score(m); });
+  bus.subscribe_decoded<aloft::plan_t>(
+      "ALOFT_PLAN", [&](const std::string&, const aloft::plan_t& m) { view.on_plan(m); });
+  bus.subscribe_decoded<aloft::status_t>(
+      "ALOFT_STATUS", [&](const std::string&, const aloft::status_t& m) { view.on_status(m); });
   std::signal(SIGINT, on_stop);
   std::signal(SIGTERM, on_stop);
   const bool tty = isatty(STDERR_FILENO) != 0;
@@ -122,7 +138,7 @@ int main(int argc, char** argv) {
   auto next_line = Clock::now();
   std::optional<Clock::time_point> over_seen;
   while (!g_stop.load() && !view.complete()) {
-    bus.handleTimeout(100);
+    lcm.handleTimeout(100);
     const auto now = Clock::now();
     if (view.over()) {
       // Only the final score is still to come: no more progress lines until it has.

@@ -3,7 +3,8 @@
 file(GLOB ALOFT_MICROBENCH_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/bm_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 add_executable(aloft-microbench main.cpp ${ALOFT_MICROBENCH_SOURCES})
-target_link_libraries(aloft-microbench PRIVATE aloft aloft_options aloft_cli benchmark::benchmark)
+target_link_libraries(aloft-microbench PRIVATE aloft aloft_bus aloft_options aloft_cli
+                                               benchmark::benchmark)
 target_include_directories(aloft-microbench PRIVATE ${PROJECT_SOURCE_DIR}/tools/common)
 set_target_properties(aloft-microbench PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/microbench)

@@ -4,7 +4,8 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_library(aloft_plot_core STATIC canvas.cpp episode_picture.cpp log_reading.cpp problem_picture.cpp
                                    sweep_picture.cpp world_picture.cpp)
 target_include_directories(aloft_plot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(aloft_plot_core PUBLIC aloft aloft_bench_core aloft_bridge PkgConfig::CAIRO
+target_link_libraries(aloft_plot_core PUBLIC aloft aloft_bench_core aloft_bridge aloft_bus
+                                             PkgConfig::CAIRO
                                       PRIVATE aloft_options)
 
 add_executable(aloft-plot main.cpp)
@@ -44,7 +45,25 @@ aloft_plot_cli(bad_format 2 "x.gif: the picture's format comes from its extensio
 aloft_plot_cli(problem_after_the_end 2 "--at 400: a replan's time is from 0 to before the mission's end \\(300 s\\)"
                problem ${SCENARIOS}/default.yaml --at 400 -o ${PLOT_OUT}/late.svg)
 aloft_plot_cli(missing_scenario 2 "nonexistent.yaml: cannot open" world /nonexistent.yaml)
-aloft_plot_cli(missing_log 2 "none.lcmlog: cannot open as an LCM log" episode --log ${PLOT_OUT}/none.lcmlog)
+aloft_plot_cli(missing_log 2 "none.lcmlog: cannot open: no such file" episode --log ${PLOT_OUT}/none.lcmlog)
+# Logs that are not regular files are refused before liblcm opens them (a FIFO blocked it for
+# ever, /dev/zero was scanned for ever), and an event claiming 2 GiB of data is reported by file
+# and event, not handed to liblcm's reader (which crashed on it): issue 15.
+set(PLOT_FIFO ${PLOT_OUT}/log.fifo)
+if(NOT EXISTS ${PLOT_FIFO})
+  execute_process(COMMAND mkfifo ${PLOT_FIFO})
+endif()
+# sync EDA1DA01, event 0, utime 0, an 11-byte channel, 0x7fffffff bytes of data; then the channel
+# and 64 bytes.
+execute_process(COMMAND printf "\\355\\241\\332\\001\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\0\\013\\177\\377\\377\\377ALOFT_SCORE%064d" 0
+                OUTPUT_FILE ${PLOT_OUT}/two-gib.lcmlog)
+aloft_plot_cli(fifo_log 2 "log.fifo: cannot read: is a FIFO" episode --log ${PLOT_FIFO})
+aloft_plot_cli(dev_zero_log 2 "/dev/zero: cannot read: is a character device" episode --log /dev/zero)
+aloft_plot_cli(directory_log 2 "test-output: cannot read: is a directory" episode --log ${PLOT_OUT})
+aloft_plot_cli(two_gib_event 2
+               "two-gib.lcmlog: no valid ALOFT_MISSION.*its event 1 claims 11 \\+ 2147483647 bytes"
+               episode --log ${PLOT_OUT}/two-gib.lcmlog)
+aloft_plot_cli(fifo_scenario 2 "log.fifo: cannot read: is a FIFO" world ${PLOT_FIFO})
 aloft_plot_cli(missing_csv 2 "none.csv" sweep ${PLOT_OUT}/none.csv)
 aloft_plot_cli(tiny_picture 2 "--width: Value 10 not in range" world ${SCENARIOS}/default.yaml --width 10
                -o ${PLOT_OUT}/tiny.png)

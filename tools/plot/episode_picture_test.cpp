@@ -3,6 +3,7 @@
 // buildings in their colour where they are (over the camera footprints); the SVG has the asked
 // size; a daemon run is read back from its LCM log.
 #include "episode_picture.hpp"
+#include "log_reading.hpp"
 #include "picture_test_support.hpp"
 #include "world_picture.hpp"
 
@@ -15,10 +16,13 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <sys/stat.h>
 
 namespace aloft::plot {
 namespace {
@@ -117,7 +121,8 @@ TEST(PlotEpisode, ADaemonRunIsReadBackFromItsLcmLog) {
   EXPECT_EQ(scene.notes[2],
             "the log cannot be read on from byte " + std::to_string(whole) + " of " +
                 std::to_string(whole + 10) +
-                " (a truncated or corrupt event); drawn: the 48 event(s) before it");
+                ": its event 49 has a truncated header (10 byte(s) left); drawn: the 48 event(s) "
+                "before it");
   EXPECT_EQ(scene.scenario.mission.name, loaded.scenario->mission.name);
   ASSERT_EQ(scene.failsafes.size(), 1u);
   EXPECT_DOUBLE_EQ(scene.failsafes[0].begin_s, 1.0);
@@ -130,6 +135,76 @@ TEST(PlotEpisode, ADaemonRunIsReadBackFromItsLcmLog) {
   EXPECT_DOUBLE_EQ(scene.result.value, 49.6);
   EXPECT_EQ(scene.result.classified, 1);
   EXPECT_THROW(episode_scene_from_log(kWork + "/none.lcmlog"), std::invalid_argument);
+}
+
+// An event header as lcm-logger writes one (big-endian): sync, event number, utime, lengths.
+std::string event_header(std::int64_t number, std::int32_t channel_bytes, std::int32_t data_bytes) {
+  std::string bytes;
+  const auto put = [&](std::uint64_t value, int size) {
+    for (int shift = 8 * (size - 1); shift >= 0; shift -= 8)
+      bytes.push_back(static_cast<char>((value >> shift) & 0xff));
+  };
+  put(0xEDA1DA01, 4);
+  put(static_cast<std::uint64_t>(number), 8);
+  put(0, 8);
+  put(static_cast<std::uint32_t>(channel_bytes), 4);
+  put(static_cast<std::uint32_t>(data_bytes), 4);
+  return bytes;
+}
+
+TEST(PlotLog, AnEventClaimingTwoGibibytesIsReportedNotRead) {
+  // liblcm's reader crashed on this event (issue 15): it is checked against the file first.
+  const ScenarioLoadResult loaded = load_scenario_file(kScenarios + "default.yaml");
+  ASSERT_TRUE(loaded.scenario);
+  const std::string file = kWork + "/two-gib.lcmlog";
+  {
+    lcm::LogFile log(file, "w");
+    ASSERT_TRUE(log.good());
+    testing::write_event(log, "ALOFT_MISSION", bridge::to_message(loaded.scenario->mission, 1));
+  }
+  const std::size_t whole = testing::read_all(file).size();
+  std::ofstream(file, std::ios::binary | std::ios::app)
+      << event_header(1, 11, 0x7fffffff) << "ALOFT_SCORE" << std::string(64, '\0');
+  std::vector<std::string> notes;
+  long events = 0;
+  read_log(file, [&](const lcm::LogEvent&) { ++events; }, notes);
+  EXPECT_EQ(events, 1);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_EQ(notes[0], "the log cannot be read on from byte " + std::to_string(whole) + " of " +
+                          std::to_string(whole + 28 + 11 + 64) +
+                          ": its event 2 claims 11 + 2147483647 bytes of channel and data, but 75 "
+                          "are left in the file; drawn: the 1 event(s) before it");
+  // With nothing before it, the picture's own refusal says why as well.
+  const std::string first = kWork + "/two-gib-first.lcmlog";
+  std::ofstream(first, std::ios::binary) << event_header(0, 11, 0x7fffffff) << "ALOFT_SCORE";
+  try {
+    episode_scene_from_log(first);
+    ADD_FAILURE() << "an unreadable log was drawn";
+  } catch (const std::invalid_argument& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find(first + ": no valid ALOFT_MISSION"), std::string::npos) << message;
+    EXPECT_NE(message.find("its event 1 claims 11 + 2147483647 bytes"), std::string::npos) << message;
+  }
+}
+
+TEST(PlotLog, AFifoADeviceAndADirectoryAreRefusedWithoutBlocking) {
+  const std::string fifo = kWork + "/log.fifo";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto refusal = [](const std::string& path) {
+    std::vector<std::string> notes;
+    try {
+      read_log(path, [](const lcm::LogEvent&) {}, notes);
+    } catch (const std::invalid_argument& error) {
+      return std::string(error.what());
+    }
+    return std::string("read");
+  };
+  // Before the fix, the FIFO blocked in fopen and /dev/zero was scanned for ever.
+  EXPECT_EQ(refusal(fifo), fifo + ": cannot read: is a FIFO (named pipe), not a regular file");
+  EXPECT_EQ(refusal("/dev/zero"), "/dev/zero: cannot read: is a character device, not a regular file");
+  EXPECT_EQ(refusal(kWork), kWork + ": cannot read: is a directory");
+  std::remove(fifo.c_str());
 }
 
 }  // namespace

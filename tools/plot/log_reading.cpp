@@ -1,8 +1,11 @@
 #include "log_reading.hpp"
 
+#include "aloft/config/file_checks.hpp"
 #include "aloft/mission_t.hpp"
 #include "bridge/mission_message.hpp"
+#include "signature.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -33,23 +36,37 @@ std::optional<Mission> mission_of(const lcm::LogEvent& event, SkipCounts& skippe
 void read_log(const std::string& log_file,
               const std::function<void(const lcm::LogEvent&)>& on_event,
               std::vector<std::string>& notes) {
+  // Before liblcm opens it: a FIFO would block fopen, /dev/zero would be scanned for ever.
+  const files::RegularFile regular(log_file);
+  if (!regular.ok()) throw std::invalid_argument(log_file + ": " + regular.problem());
   lcm::LogFile log(log_file, "r");
   if (!log.good()) throw std::invalid_argument(log_file + ": cannot open as an LCM log");
   FILE* file = log.getFilePtr();
+  const std::uint64_t size = regular.size_bytes();
   long events = 0;
-  off_t event_start = ftello(file);
-  for (const lcm::LogEvent* event = log.readNextEvent(); event != nullptr;
-       event_start = ftello(file), event = log.readNextEvent()) {
+  std::string stopped;  // why the reading stopped before the end of the file
+  for (off_t event_start = ftello(file);
+       event_start >= 0 && static_cast<std::uint64_t>(event_start) < size;
+       event_start = ftello(file)) {
+    // liblcm trusts an event's lengths: one claiming 2 GiB made it crash. Checked first.
+    const files::LogEventCheck check = files::check_next_log_event(file, size);
+    const lcm::LogEvent* event = check.header ? log.readNextEvent() : nullptr;
+    if (event == nullptr) {
+      stopped = "the log cannot be read on from byte " + std::to_string(event_start) + " of " +
+                std::to_string(size) + ": its event " + std::to_string(events + 1) + " " +
+                (check.header ? "does not read as an event" : check.problem) + "; drawn: the " +
+                std::to_string(events) + " event(s) before it";
+      break;
+    }
     ++events;
-    on_event(*event);
+    // A signed bus's record (bus/signature.hpp): each event without its signature trailer.
+    lcm::LogEvent payload = *event;
+    payload.datalen = static_cast<std::int32_t>(bus::payload_size_bytes(
+        {static_cast<const std::uint8_t*>(event->data),
+         static_cast<std::size_t>(std::max<std::int32_t>(0, event->datalen))}));
+    on_event(payload);
   }
-  fseeko(file, 0, SEEK_END);
-  const off_t size = ftello(file);
-  if (event_start >= 0 && event_start < size) {
-    notes.push_back("the log cannot be read on from byte " + std::to_string(event_start) + " of " +
-                    std::to_string(size) + " (a truncated or corrupt event); drawn: the " +
-                    std::to_string(events) + " event(s) before it");
-  }
+  if (!stopped.empty()) notes.push_back(std::move(stopped));
 }
 
 }  // namespace aloft::plot

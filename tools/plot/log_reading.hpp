@@ -11,6 +11,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -50,22 +51,34 @@ class SkipCounts {
 // The event as a checked ALOFT_MISSION; nothing, counted in `skipped`, when it is not one.
 std::optional<Mission> mission_of(const lcm::LogEvent& event, SkipCounts& skipped);
 
-// Hands every event of `log_file` to `on_event`, in order. The LCM reader stops at the first event it cannot frame (a log cut off mid-event, or corrupt): a
-// line in `notes` then says from which byte on nothing was read. Throws std::invalid_argument,
-// naming the file, when it does not open.
+// Hands every event of `log_file` to `on_event`, in order. Each event's header is checked
+// against what is left of the file before liblcm reads it (files::check_next_log_event), and the
+// reading stops at the first event that does not fit (a log cut off mid-event, or corrupt): a
+// line in `notes` then says from which byte and event on nothing was read, and why. Throws
+// std::invalid_argument, naming the file, when it is not a regular file (a FIFO, /dev/zero, a
+// directory) or does not open.
 void read_log(const std::string& log_file,
               const std::function<void(const lcm::LogEvent&)>& on_event,
               std::vector<std::string>& notes);
 
 // The scene a Reader builds from the whole log: its read(event) for each event, then
 // finish(log_file), with read_log's notes after the reader's own.
+// When finish finds nothing to draw, its std::invalid_argument carries read_log's notes too: a log
+// whose first event is corrupt says so.
 template <typename Reader>
 auto scene_from_log(const std::string& log_file, Reader& reader) {
   std::vector<std::string> tail;
   read_log(log_file, [&](const lcm::LogEvent& event) { reader.read(event); }, tail);
-  auto scene = reader.finish(log_file);
-  scene.notes.insert(scene.notes.end(), tail.begin(), tail.end());
-  return scene;
+  try {
+    auto scene = reader.finish(log_file);
+    scene.notes.insert(scene.notes.end(), tail.begin(), tail.end());
+    return scene;
+  } catch (const std::invalid_argument& error) {
+    if (tail.empty()) throw;
+    std::string message = error.what();
+    for (const std::string& note : tail) message += "; " + note;
+    throw std::invalid_argument(message);
+  }
 }
 
 }  // namespace aloft::plot

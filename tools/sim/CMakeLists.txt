@@ -1,6 +1,6 @@
 # aloft-sim: the simulator process. main.cpp picks a mode; each mode is a source of its own.
 add_executable(aloft-sim main.cpp check_command.cpp live_command.cpp scripted_demo_command.cpp)
-target_link_libraries(aloft-sim PRIVATE aloft aloft_bridge aloft_options aloft_cli PkgConfig::SYSTEMD)
+target_link_libraries(aloft-sim PRIVATE aloft aloft_bridge aloft_bus aloft_options aloft_cli PkgConfig::SYSTEMD)
 install(TARGETS aloft-sim RUNTIME DESTINATION bin)
 set_target_properties(aloft-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/sim)
 
@@ -26,10 +26,24 @@ add_test(NAME aloft_sim_check_directory
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> "-DARGS=--check;${PROJECT_SOURCE_DIR}/config"
           -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=config: cannot read: is a directory"
           -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
-add_test(NAME aloft_sim_check_dev_null
-  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> "-DARGS=--check;/dev/null"
-          -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=/dev/null:1: the file is empty"
-          -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
+# Files that are not regular ones are refused before they are opened (issue 15: a FIFO blocked
+# --check for ever); each run under a 10 s timeout, so a hang fails rather than waits.
+set(sim_fifo ${CMAKE_CURRENT_BINARY_DIR}/scenario.fifo)
+if(NOT EXISTS ${sim_fifo})
+  execute_process(COMMAND mkfifo ${sim_fifo})
+endif()
+foreach(refused IN ITEMS "dev_null|/dev/null|is a character device, not a regular file"
+                         "dev_zero|/dev/zero|is a character device, not a regular file"
+                         "fifo|${sim_fifo}|scenario.fifo: cannot read: is a FIFO")
+  string(REPLACE "|" ";" refused "${refused}")
+  list(GET refused 0 name)
+  list(GET refused 1 file)
+  list(GET refused 2 message)
+  add_test(NAME aloft_sim_check_${name}
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> "-DARGS=--check;${file}"
+            -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=${message}" -DTIMEOUT=10
+            -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
+endforeach()
 add_test(NAME aloft_sim_check_binary_file
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> "-DARGS=--check;$<TARGET_FILE:aloft-sim>"
           -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=aloft-sim"
@@ -37,7 +51,8 @@ add_test(NAME aloft_sim_check_binary_file
 add_test(NAME aloft_sim_help COMMAND aloft-sim --help)
 set_tests_properties(aloft_sim_help PROPERTIES PASS_REGULAR_EXPRESSION "--check FILE")
 set_tests_properties(aloft_sim_check_bad_file aloft_sim_check_missing_file
-  aloft_sim_check_directory aloft_sim_check_dev_null aloft_sim_check_binary_file aloft_sim_help
+  aloft_sim_check_directory aloft_sim_check_dev_null aloft_sim_check_dev_zero aloft_sim_check_fifo
+  aloft_sim_check_binary_file aloft_sim_help
   PROPERTIES LABELS tool)
 
 # The scripted demo flies the default scenario to its end and prints a parsable score line.

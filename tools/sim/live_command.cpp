@@ -6,6 +6,7 @@
 #include "bridge/command_message.hpp"
 #include "bridge/mission_message.hpp"
 #include "bridge/sim_messages.hpp"
+#include "signed_bus.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 #include <systemd/sd-daemon.h>
@@ -56,9 +57,10 @@ class CommandInbox {
  public:
   explicit CommandInbox(const Mission& mission) : mission_(mission) {}
 
-  void on_message(const lcm::ReceiveBuffer* buffer, const std::string&) {
+  // A payload SignedBus let through (its signature trailer cut off).
+  void on_message(const std::string&, const std::uint8_t* data, std::size_t size) {
     command_t message;
-    if (message.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) < 0) {
+    if (message.decode(data, 0, static_cast<int>(size)) < 0) {
       ++invalid_;
       return;
     }
@@ -96,8 +98,8 @@ int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
   std::optional<Scenario> scenario = load(options.scenario, err);
   if (!scenario) return 2;
   const ChannelNames channels;
-  lcm::LCM bus(options.lcm_url);
-  if (!bus.good()) {
+  lcm::LCM lcm(options.lcm_url);
+  if (!lcm.good()) {
     err << "aloft-sim: cannot start LCM on '" << options.lcm_url << "'\n";
     return 1;
   }
@@ -109,14 +111,18 @@ int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
     return 2;
   }
   const Mission& mission = sim->mission();
+  bus::SignedBus bus(lcm, options.bus_key, options.bus_link_id);
   CommandInbox commands(mission);
-  bus.subscribe(channels.command, &CommandInbox::on_message, &commands);
+  bus.subscribe(channels.command, [&commands](const std::string& channel,
+                                              const std::uint8_t* data, std::size_t size) {
+    commands.on_message(channel, data, size);
+  });
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
 
   const auto publish_mission = [&] {
     const mission_t message = bridge::to_message(mission, utime_now());
-    bus.publish(channels.mission, &message);
+    bus.publish(channels.mission, message);
   };
   const auto publish_score = [&] {
     // Refused: commands the bus delivered but that did not decode or check, and those the
@@ -125,10 +131,12 @@ int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
                                sim->episode_end() == EpisodeEnd::finished,
                                sim->refused_commands() + commands.invalid()};
     const score_t message = bridge::to_message(report, utime_now());
-    bus.publish(channels.score, &message);
+    bus.publish(channels.score, message);
   };
   err << "aloft-sim: flying '" << mission.name << "' at " << options.rate
-      << "x real time on LCM '" << options.lcm_url << "'\n";
+      << "x real time on LCM '" << options.lcm_url << "'"
+      << (bus.signing() ? ", signed" : " (no --bus-key: an open bus, any command obeyed)")
+      << "\n";
   publish_mission();
   sd_notify(0, "READY=1\nSTATUS=flying the mission");  // a no-op outside systemd
 
@@ -143,13 +151,14 @@ int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
   own_hover.sequence = kOwnHoverSequence;
   own_hover.action = Action::hover;
   long last_invalid_reported = 0;
+  bus::BusCounts drops_reported;
   std::vector<ClassificationEvent> classified;  // every classification so far, in order
 
   while (!sim->ended() && !g_stop.load()) {
     // Serve the bus until this step is due.
     for (auto now = Clock::now(); now < next_step && !g_stop.load(); now = Clock::now()) {
       const auto wait_ms = std::chrono::duration_cast<std::chrono::milliseconds>(next_step - now);
-      bus.handleTimeout(static_cast<int>(std::max<long long>(1, wait_ms.count())));
+      lcm.handleTimeout(static_cast<int>(std::max<long long>(1, wait_ms.count())));
     }
     next_step += wall_step;
     if (commands.take_fresh()) {
@@ -182,14 +191,14 @@ int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
     state.mode = mode_of(*sim, commanded);
     state.episode_over = sim->ended();
     const vehicle_state_t vehicle = bridge::to_message(state, utime);
-    bus.publish(channels.vehicle_state, &vehicle);
+    bus.publish(channels.vehicle_state, vehicle);
     for (const SensorFrame& frame : step.frames) {
       const detections_t detections = bridge::to_message(frame, mission, utime);
-      bus.publish(channels.detections, &detections);
+      bus.publish(channels.detections, detections);
     }
     for (const ClassificationEvent& event : step.classifications) {
       const classification_t classification = bridge::to_message(event, mission, utime);
-      bus.publish(channels.classification, &classification);
+      bus.publish(channels.classification, classification);
       classified.push_back(event);
     }
     if (sim->time_s() >= next_mission_s) {
@@ -198,10 +207,17 @@ int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
       publish_mission();
       for (const ClassificationEvent& event : classified) {
         const classification_t again = bridge::to_message(event, mission, utime);
-        bus.publish(channels.classification, &again);
+        bus.publish(channels.classification, again);
       }
       publish_score();
       next_mission_s += kMissionPeriod_s;
+      // What the signed bus dropped, once a period at most, by channel.
+      const bus::BusCounts counts = bus.counts();
+      if (counts.total.dropped() > drops_reported.total.dropped()) {
+        err << "aloft-sim: dropped from the bus by " << sim->time_s()
+            << " s: " << bus::describe_drops(drops_reported, counts) << '\n';
+        drops_reported = counts;
+      }
     }
   }
   publish_score();
@@ -214,7 +230,13 @@ int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
   summary.finished = sim->episode_end() == EpisodeEnd::finished;
   err << "aloft-sim: " << (sim->ended() ? "episode over" : "stopped") << " at " << sim->time_s()
       << " s" << (summary.finished ? ", finished" : "") << "; " << commands.invalid()
-      << " invalid command(s)\n";
+      << " invalid command(s)";
+  if (bus.signing()) {
+    const bus::ChannelCounts dropped = bus.counts().total;
+    err << "; dropped from the bus: " << dropped.unsigned_messages << " unsigned, "
+        << dropped.bad_signature << " wrongly signed, " << dropped.replayed << " replayed";
+  }
+  err << '\n';
   write_summary_json(summary, out);
   return 0;
 }

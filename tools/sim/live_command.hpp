@@ -3,6 +3,10 @@
 // simulator; one thread.
 #pragma once
 
+#include "bus_key.hpp"
+
+#include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -15,6 +19,10 @@ struct LiveOptions {
   // Sim seconds without a valid command after which the vehicle hovers on its own (PX4's offboard
   // loss), until commands come again.
   double command_timeout_s = 0.5;
+  // --bus-key: sign what it publishes, obey only validly signed fresh commands
+  // (docs/bus-signing.md); none: an open bus.
+  std::optional<bus::BusKey> bus_key;
+  std::uint8_t bus_link_id = 2;  // bus::kLinkAloftSim unless --bus-link-id
 };
 
 // Flies the episode to its end, then prints the score as one JSON line on `out` (the scripted

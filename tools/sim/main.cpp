@@ -4,7 +4,9 @@
 #include "live_command.hpp"
 #include "scripted_demo_command.hpp"
 
+#include "bus_options.hpp"
 #include "command_line.hpp"
+#include "signed_bus.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -58,6 +60,8 @@ int main(int argc, char** argv) {
       ->type_name("S")
       ->check(aloft::cli::finite_positive())
       ->needs(scenario);
+  aloft::bus::BusOptions bus_options{"", aloft::bus::kLinkAloftSim};
+  aloft::bus::add_bus_options(app, bus_options, true);
   app.footer(
       "Exit status: 0 success, 2 bad usage or an invalid scenario, 1 LCM could not start.\n"
       "Examples: aloft-sim --check config/scenarios/*.yaml\n"
@@ -73,5 +77,7 @@ int main(int argc, char** argv) {
 
   if (!check_files.empty()) return aloft::sim_tool::run_check(check_files, std::cout, std::cerr);
   if (!demo_file.empty()) return aloft::sim_tool::run_scripted_demo(demo_file, std::cout, std::cerr);
+  if (!aloft::bus::load_key_option(bus_options, "aloft-sim", live.bus_key, std::cerr)) return 2;
+  live.bus_link_id = static_cast<std::uint8_t>(bus_options.link_id);
   return aloft::sim_tool::run_live(live, std::cout, std::cerr);
 }

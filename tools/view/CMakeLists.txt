@@ -10,7 +10,7 @@ target_link_libraries(aloft_view_core PUBLIC aloft aloft_lcmtypes nlohmann_json:
                                       PRIVATE aloft_options)
 
 add_executable(aloft-view main.cpp)
-target_link_libraries(aloft-view PRIVATE aloft_view_core aloft_options aloft_cli
+target_link_libraries(aloft-view PRIVATE aloft_view_core aloft_bus aloft_options aloft_cli
                                  PkgConfig::HTTPLIB spdlog::spdlog Threads::Threads)
 target_compile_definitions(aloft-view PRIVATE
   ALOFT_VIEW_SOURCE_WEB="${CMAKE_CURRENT_SOURCE_DIR}/web"

@@ -98,7 +98,7 @@ std::string Hub::state_text() const {
   std::lock_guard lock(mutex_);
   nlohmann::json state = state_.state(clock_utime());
   state["replay"] = replay_json();
-  return state.dump();
+  return serialised(state);
 }
 
 std::optional<std::string> Hub::next_update(std::uint64_t& seen,
@@ -109,7 +109,7 @@ std::optional<std::string> Hub::next_update(std::uint64_t& seen,
   seen = version_;
   nlohmann::json update = state_.update(clock_utime());
   update["replay"] = replay_json();
-  return update.dump();
+  return serialised(update);
 }
 
 void Hub::stop() {

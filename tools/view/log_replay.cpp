@@ -1,5 +1,7 @@
 #include "log_replay.hpp"
 
+#include "aloft/config/file_checks.hpp"
+
 #include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
@@ -10,11 +12,10 @@ namespace aloft::view {
 
 LoadedLog load_log(const std::string& path) {
   LoadedLog loaded;
-  // LogFile reports an unreadable file only as !good(); fopen says why.
-  if (FILE* probe = std::fopen(path.c_str(), "rb")) {
-    std::fclose(probe);
-  } else {
-    loaded.error = path + ": cannot open it for reading";
+  // Before liblcm opens it: a FIFO would block fopen, /dev/zero would be scanned for ever.
+  const files::RegularFile regular(path);
+  if (!regular.ok()) {
+    loaded.error = path + ": " + regular.problem();
     return loaded;
   }
   lcm::LogFile log(path, "r");
@@ -22,13 +23,32 @@ LoadedLog load_log(const std::string& path) {
     loaded.error = path + ": not an LCM log file";
     return loaded;
   }
-  while (const lcm::LogEvent* event = log.readNextEvent()) {
+  FILE* file = log.getFilePtr();
+  const std::uint64_t size = regular.size_bytes();
+  std::string stopped;
+  for (off_t at = ftello(file); at >= 0 && static_cast<std::uint64_t>(at) < size;
+       at = ftello(file)) {
+    // liblcm trusts an event's lengths: one claiming 2 GiB made it crash. Checked first.
+    const files::LogEventCheck check = files::check_next_log_event(file, size);
+    const lcm::LogEvent* event = check.header ? log.readNextEvent() : nullptr;
+    if (event == nullptr) {
+      stopped = "event " + std::to_string(loaded.events.size() + 1) + " at byte " +
+                std::to_string(at) + " of " + std::to_string(size) + " " +
+                (check.header ? "does not read as an event" : check.problem);
+      break;
+    }
     const auto* bytes = static_cast<const std::uint8_t*>(event->data);
     loaded.events.push_back(
         {event->timestamp, event->channel,
          std::vector<std::uint8_t>(bytes, bytes + std::max<std::int32_t>(0, event->datalen))});
   }
-  if (loaded.events.empty()) loaded.error = path + ": holds no LCM event (empty, or not a log)";
+  if (loaded.events.empty()) {
+    loaded.error = path + ": holds no LCM event (" +
+                   (stopped.empty() ? std::string("empty") : stopped) + ")";
+  } else if (!stopped.empty()) {
+    loaded.notes.push_back(path + ": " + stopped + "; replayed: the " +
+                           std::to_string(loaded.events.size()) + " event(s) before it");
+  }
   return loaded;
 }
 

@@ -20,10 +20,16 @@ struct LogEvent {
 struct LoadedLog {
   std::vector<LogEvent> events;  // in the file's order, which lcm-logger writes by utime
   std::string error;             // empty when loaded
+  // What was left out of a loaded log: the event the reading stopped at (cut off or corrupt),
+  // and why, naming the path. For the operator's log.
+  std::vector<std::string> notes;
 };
 
-// Every event of the file at `path`. An unreadable or empty file, or one that is not an LCM log,
-// gives an error naming the path.
+// Every event of the file at `path`, each event's header checked against what is left of the
+// file before liblcm reads it; the reading stops at the first that does not fit (a note says
+// which and why). A file that is not a regular one (a FIFO, /dev/zero, a directory) is refused
+// before it is opened; an unreadable or empty file, or one that is not an LCM log, gives an error
+// naming the path.
 LoadedLog load_log(const std::string& path);
 
 class LogReplay {

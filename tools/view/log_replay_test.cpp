@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace aloft::view {
@@ -96,6 +97,53 @@ TEST(LoadLog, AMissingOrForeignFileIsAnErrorNamingIt) {
   EXPECT_TRUE(loaded.events.empty());
   EXPECT_NE(loaded.error.find(path), std::string::npos);
   std::remove(path.c_str());
+}
+
+TEST(LoadLog, AnEventClaimingTwoGibibytesStopsTheReadingWithANote) {
+  // liblcm's reader crashed on this event (issue 15): it is checked against the file first.
+  const std::string path = temporary("view-two-gib.lcmlog");
+  {
+    lcm::LogFile out(path, "w");
+    ASSERT_TRUE(out.good());
+    std::uint8_t bytes[2] = {1, 2};
+    lcm::LogEvent event;
+    event.eventnum = 0;
+    event.timestamp = 100;
+    event.channel = "C";
+    event.datalen = 2;
+    event.data = bytes;
+    ASSERT_EQ(out.writeEvent(&event), 0);
+  }
+  const auto first_size = std::filesystem::file_size(path);
+  {
+    // sync, event 1, utime 0, channel 1 byte, data 0x7fffffff bytes; then "C" and 3 bytes.
+    const unsigned char header[] = {0xED, 0xA1, 0xDA, 0x01, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0,
+                                    0,    0,    0,    0,    0, 0, 0, 1, 0x7f, 0xff, 0xff, 0xff,
+                                    'C',  1,    2,    3};
+    std::ofstream(path, std::ios::binary | std::ios::app)
+        .write(reinterpret_cast<const char*>(header), sizeof header);
+  }
+  const LoadedLog loaded = load_log(path);
+  EXPECT_TRUE(loaded.error.empty()) << loaded.error;
+  EXPECT_EQ(loaded.events.size(), 1u);
+  ASSERT_EQ(loaded.notes.size(), 1u);
+  EXPECT_EQ(loaded.notes[0], path + ": event 2 at byte " + std::to_string(first_size) + " of " +
+                                 std::to_string(first_size + 32) +
+                                 " claims 1 + 2147483647 bytes of channel and data, but 4 are "
+                                 "left in the file; replayed: the 1 event(s) before it");
+  std::remove(path.c_str());
+}
+
+TEST(LoadLog, AFifoADeviceAndADirectoryAreRefusedWithoutBlocking) {
+  const std::string fifo = temporary("view-log.fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // Before the fix the FIFO blocked in fopen, and /dev/zero was scanned for ever.
+  EXPECT_EQ(load_log(fifo).error, fifo + ": cannot read: is a FIFO (named pipe), not a regular file");
+  EXPECT_EQ(load_log("/dev/zero").error,
+            "/dev/zero: cannot read: is a character device, not a regular file");
+  const std::string directory = std::filesystem::temp_directory_path().string();
+  EXPECT_EQ(load_log(directory).error, directory + ": cannot read: is a directory");
+  std::remove(fifo.c_str());
 }
 
 }  // namespace

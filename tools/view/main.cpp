@@ -8,7 +8,9 @@
 
 #include "aloft/config/config.hpp"
 
+#include "bus_options.hpp"
 #include "command_line.hpp"
+#include "signed_bus.hpp"
 
 #include <CLI/CLI.hpp>
 #include <httplib.h>
@@ -98,24 +100,36 @@ std::optional<fs::path> find_web_root(const std::string& given) {
   return std::nullopt;
 }
 
-// Hands every message of the Hub's channels to it, stamped with the wall clock.
-struct Receiver {
-  Hub* hub;
-  void on_message(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
-    hub->feed(channel, buffer->data, buffer->data_size, wall_utime());
-  }
-};
-
+// Hands every message of the Hub's channels that the bus lets through (signature.hpp: with a key
+// what is validly signed and fresh; the trailer cut off) to it, stamped with the wall clock.
 // Subscribes before the address is announced, so that nothing sent once the line is out is lost.
-void subscribe(lcm::LCM& bus, Receiver& receiver) {
-  for (const std::string& channel : receiver.hub->channel_names()) {
-    bus.subscribe(channel, &Receiver::on_message, &receiver);
+void subscribe(aloft::bus::SignedBus& bus, Hub& hub) {
+  for (const std::string& channel : hub.channel_names()) {
+    bus.subscribe(channel, [&hub](const std::string& name, const std::uint8_t* data,
+                                  std::size_t size) { hub.feed(name, data, size, wall_utime()); });
   }
 }
 
-// Feeds the Hub from the bus until `stop`.
-void listen(lcm::LCM& bus, const std::atomic<bool>& stop) {
-  while (!stop.load()) bus.handleTimeout(100);
+// How often at most the bus's drops are logged.
+constexpr auto kDropLogPeriod = std::chrono::seconds(10);
+
+// Feeds the Hub from the bus until `stop`, logging what the bus dropped now and then.
+void listen(lcm::LCM& lcm, const aloft::bus::SignedBus& bus, const std::atomic<bool>& stop,
+            spdlog::logger& log) {
+  aloft::bus::BusCounts reported;
+  auto next_report = std::chrono::steady_clock::now() + kDropLogPeriod;
+  while (!stop.load()) {
+    lcm.handleTimeout(100);
+    if (std::chrono::steady_clock::now() < next_report) continue;
+    next_report += kDropLogPeriod;
+    const aloft::bus::BusCounts counts = bus.counts();
+    if (counts.total.dropped() > reported.total.dropped()) {
+      log.warn("bus: dropped {} message(s) not validly signed or replayed: {}",
+               counts.total.dropped() - reported.total.dropped(),
+               aloft::bus::describe_drops(reported, counts));
+      reported = counts;
+    }
+  }
 }
 
 // Moves the replay's head at the wall clock's pace until `stop`.
@@ -237,6 +251,8 @@ int main(int argc, char** argv) {
   std::string log_level = "info";
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
+  aloft::bus::BusOptions bus_options{"", aloft::bus::kLinkAloftView};
+  aloft::bus::add_bus_options(app, bus_options, false);
   app.footer(
       "Exit status: 0 after SIGINT/SIGTERM (or --max-runtime), 2 bad usage, configuration, log "
       "file or page folder, 1 LCM could not start or the address could not be bound.\n"
@@ -251,6 +267,10 @@ int main(int argc, char** argv) {
   log->set_level(spdlog::level::from_str(log_level));
   log->set_pattern("%Y-%m-%d %H:%M:%S.%e %^%l%$ %v");
 
+  std::optional<aloft::bus::BusKey> bus_key;
+  if (!aloft::bus::load_key_option(bus_options, "aloft-view", bus_key, std::cerr)) {
+    return aloft::cli::kExitBadInput;
+  }
   const std::optional<Address> address = parse_address(http);
   if (!address) {
     std::cerr << "aloft-view: --http '" << http << "' is not ADDR:PORT (PORT 0-65535)\n";
@@ -274,7 +294,8 @@ int main(int argc, char** argv) {
   }
 
   Hub hub(config.daemon.channels, wall_utime);
-  std::optional<lcm::LCM> bus;
+  std::optional<lcm::LCM> lcm;
+  std::optional<aloft::bus::SignedBus> bus;
   const std::string url = !lcm_url.empty()                   ? lcm_url
                           : !config.daemon.lcm_url.empty() ? config.daemon.lcm_url
                                                            : aloft::cli::default_lcm_url();
@@ -284,13 +305,27 @@ int main(int argc, char** argv) {
       std::cerr << "aloft-view: " << loaded.error << '\n';
       return aloft::cli::kExitBadInput;
     }
+    // A recorded signed bus: its trailers cut off, unverified (a log's timestamps are all old,
+    // and a record is read, not obeyed).
+    for (aloft::view::LogEvent& event : loaded.events) {
+      event.data.resize(aloft::bus::payload_size_bytes(event.data));
+    }
     log->info("replaying {}: {} events", log_file, loaded.events.size());
+    for (const std::string& note : loaded.notes) log->warn("{}", note);
     hub.start_replay(std::move(loaded.events));
   } else {
-    bus.emplace(url);
-    if (!bus->good()) {
+    lcm.emplace(url);
+    if (!lcm->good()) {
       std::cerr << "aloft-view: cannot start LCM on '" << url << "'\n";
       return 1;
+    }
+    const bool verifying = bus_key.has_value();
+    bus.emplace(*lcm, std::move(bus_key), aloft::bus::kLinkAloftView);
+    if (verifying) {
+      log->info("verifying the bus: only validly signed, fresh messages are shown");
+    } else {
+      log->warn("no --bus-key: NOT verifying the bus; anything on it is shown as if true (a "
+                "signed bus is read, its signatures unchecked)");
     }
   }
 
@@ -325,9 +360,8 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::atomic<bool> stop{false};
-  Receiver receiver{&hub};
-  if (bus) subscribe(*bus, receiver);
-  std::thread feeder = bus ? std::thread([&] { listen(*bus, stop); })
+  if (bus) subscribe(*bus, hub);
+  std::thread feeder = bus ? std::thread([&] { listen(*lcm, *bus, stop, *log); })
                            : std::thread([&] { replay(hub, stop); });
   std::thread watcher([&] {
     const auto start = std::chrono::steady_clock::now();

@@ -461,4 +461,8 @@ json ViewState::state(std::int64_t now_utime) const {
   return out;
 }
 
+std::string serialised(const nlohmann::json& document) {
+  return document.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 }  // namespace aloft::view

@@ -77,4 +77,9 @@ class ViewState {
   std::vector<std::array<double, 2>> track_;
 };
 
+// A state document's text as aloft-view serves it. A string off the bus is any bytes, not always
+// UTF-8; invalid sequences come out as U+FFFD, where a plain dump() would throw (found by
+// tests/fuzz's view_state target: one mission name cost every later GET /state).
+std::string serialised(const nlohmann::json& document);
+
 }  // namespace aloft::view

@@ -26,8 +26,8 @@ namespace aloft::yaml_reading {
 
 // ---- files ----
 
-// Both kinds of file are a few kilobytes; the cap keeps /dev/zero or a giant file from costing
-// minutes or memory.
+// Both kinds of file are a few kilobytes; the cap keeps a giant file from costing minutes or
+// memory.
 inline constexpr std::size_t kMaxFileBytes = std::size_t{1} << 20;
 
 struct FileText {
@@ -35,10 +35,12 @@ struct FileText {
   std::string problem;  // empty when the file was read whole; then text is its bytes
 };
 
-// The bytes of the file at `path`, or the problem: "cannot open: no such file", "cannot read: is
-// a directory", "cannot open: permission denied or unreadable", "cannot read: I/O error", or
-// "the file is larger than 1 MiB; <what_it_holds> is a few kilobytes" (e.g. "a scenario").
-// At most one byte past the cap is read.
+// The bytes of the file at `path`, or the problem: a file that is not a regular one (a FIFO,
+// /dev/zero, a directory) is refused before a byte is read, with files::not_regular_file's
+// reasons ("cannot open: no such file", "cannot read: is a directory", "cannot read: is a FIFO
+// (named pipe), not a regular file", ...); then "cannot read: I/O error", or "the file is larger
+// than 1 MiB; <what_it_holds> is a few kilobytes" (e.g. "a scenario"). At most one byte past the
+// cap is read.
 FileText read_capped_file(const std::string& path, std::string_view what_it_holds);
 
 // ---- documents ----

@@ -1,0 +1,25 @@
+// ALOFT_CLASSIFICATION as aloftd decodes it against a mission (daemon/bridge/sim_messages).
+#include "fuzz_support.hpp"
+
+#include "bridge/sim_messages.hpp"
+
+#include <cstddef>
+#include <cstdint>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace aloft;
+  classification_t message;
+  if (!fuzz::decode_all(message, data, size)) return 0;
+  const Mission& mission = fuzz::mission();
+  const bridge::Decoded<ClassificationEvent> decoded = bridge::from_message(message, mission);
+  fuzz::require(decoded.value.has_value() == decoded.error.empty(), "a value exactly without error");
+  if (!decoded.value) return 0;
+  const int target = decoded.value->target;
+  fuzz::require(target >= 0 && target < static_cast<int>(mission.agents.size()) &&
+                    mission.agents[static_cast<std::size_t>(target)].kind == AgentKind::target,
+                "a classification names an observation target");
+  const auto again = bridge::from_message(
+      fuzz::over_the_wire(bridge::to_message(*decoded.value, mission, message.utime)), mission);
+  fuzz::require(again.value.has_value(), "a decoded classification re-encodes: " + again.error);
+  return 0;
+}

@@ -1,0 +1,20 @@
+// ALOFT_VEHICLE_STATE as aloftd decodes it against a mission (daemon/bridge/sim_messages).
+#include "fuzz_support.hpp"
+
+#include "bridge/sim_messages.hpp"
+
+#include <cstddef>
+#include <cstdint>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace aloft;
+  vehicle_state_t message;
+  if (!fuzz::decode_all(message, data, size)) return 0;
+  const bridge::Decoded<bridge::VehicleState> decoded = bridge::from_message(message, fuzz::mission());
+  fuzz::require(decoded.value.has_value() == decoded.error.empty(), "a value exactly without error");
+  if (!decoded.value) return 0;
+  const auto again = bridge::from_message(
+      fuzz::over_the_wire(bridge::to_message(*decoded.value, message.utime)), fuzz::mission());
+  fuzz::require(again.value.has_value(), "a decoded vehicle state re-encodes: " + again.error);
+  return 0;
+}
