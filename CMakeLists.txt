@@ -16,7 +16,7 @@ option(ALOFT_SANITIZE_THREAD "Build with ThreadSanitizer (aloftd's threads; tool
 option(ALOFT_BUILD_BENCHMARKS "Build aloft-microbench (Google Benchmark)" ON)
 # The sanitizer build of CI needs only the library and its unit tests.
 option(ALOFT_BUILD_TOOLS "Build the programs in tools/ (aloft-sim, aloft-bench, ...)" ON)
-# The libFuzzer build (clang): every library instrumented, targets in tests/fuzz (cmake/AloftFuzz.cmake).
+# The libFuzzer build (clang; tools/aloft fuzz): libraries instrumented, see cmake/AloftFuzz.cmake.
 option(ALOFT_FUZZ "Build the libFuzzer targets of tests/fuzz with every library instrumented" OFF)
 
 find_program(CCACHE_PROGRAM ccache)

@@ -91,15 +91,15 @@ Filtered SignedBus::filter(const std::string& channel, const std::uint8_t* data,
 
 void SignedBus::subscribe(const std::string& channel, Handler handler) {
   Subscriber& subscriber = subscribers_.emplace_back(Subscriber{this, std::move(handler)});
-  lcm_.subscribe(channel, &Subscriber::on_message, &subscriber);
+  lcm_.subscribeFunction(channel, &Subscriber::on_message, &subscriber);
 }
 
 void SignedBus::Subscriber::on_message(const lcm::ReceiveBuffer* buffer,
-                                       const std::string& channel) {
+                                       const std::string& channel, Subscriber* self) {
   const auto* data = static_cast<const std::uint8_t*>(buffer->data);
-  const Filtered filtered = bus->filter(channel, data, buffer->data_size);
+  const Filtered filtered = self->bus->filter(channel, data, buffer->data_size);
   if (filtered.verdict == Filtered::Verdict::accepted) {
-    handler(channel, data, filtered.payload_size_bytes);
+    self->handler(channel, data, filtered.payload_size_bytes);
   }
 }
 

@@ -110,7 +110,10 @@ class SignedBus {
   struct Subscriber {
     SignedBus* bus;
     Handler handler;
-    void on_message(const lcm::ReceiveBuffer* buffer, const std::string& channel);
+    // A plain function for LCM's subscribeFunction: its member-function subscribe calls through a
+    // pointer to member that UndefinedBehaviorSanitizer reports as a misaligned access.
+    static void on_message(const lcm::ReceiveBuffer* buffer, const std::string& channel,
+                           Subscriber* self);
   };
 
   lcm::LCM& lcm_;

@@ -39,7 +39,7 @@ endif()
 # set and memory cap in force, the watchdog fed, exit 0 on stop.
 if(EXISTS /lib/systemd/systemd)
   add_test(NAME systemd_units_run_sandboxed
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/try-units.sh ${CMAKE_BINARY_DIR} large-town
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/try-units.sh ${CMAKE_BINARY_DIR} default
             ${CMAKE_CURRENT_BINARY_DIR}/try-units)
   set_tests_properties(systemd_units_run_sandboxed PROPERTIES LABELS tool RUN_SERIAL TRUE
                        TIMEOUT 360 SKIP_RETURN_CODE 77)

@@ -35,8 +35,9 @@ void write(const std::string& target, const std::string& name,
            const std::vector<std::uint8_t>& bytes) {
   const fs::path dir = out_dir / target;
   fs::create_directories(dir);
-  std::ofstream(dir / name, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream out(dir / name, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
   ++written;
 }
 

@@ -37,9 +37,10 @@ struct Loop {
   std::vector<std::vector<std::uint8_t>> wire;      // every message as sent
   std::vector<std::vector<std::uint8_t>> payloads;  // what SignedBus's subscriber got
 
-  void on_raw(const lcm::ReceiveBuffer* buffer, const std::string&) {
+  // A plain function (subscribeFunction), as SignedBus's own, for UBSan (signed_bus.hpp).
+  static void on_raw(const lcm::ReceiveBuffer* buffer, const std::string&, Loop* self) {
     const auto* data = static_cast<const std::uint8_t*>(buffer->data);
-    wire.emplace_back(data, data + buffer->data_size);
+    self->wire.emplace_back(data, data + buffer->data_size);
   }
   void deliver() {
     while (lcm.handleTimeout(0) > 0) {
@@ -62,7 +63,7 @@ TEST(SignedBus, WithAKeyWhatIsPublishedIsSignedAndItsSubscribersGetThePayload) {
   Loop loop;
   ASSERT_TRUE(loop.lcm.good());
   SignedBus bus = bus_on(loop, key_of(1), 5);
-  loop.lcm.subscribe(kChannel, &Loop::on_raw, &loop);
+  loop.lcm.subscribeFunction(kChannel, &Loop::on_raw, &loop);
   bus.subscribe(kChannel, [&](const std::string&, const std::uint8_t* data, std::size_t size) {
     loop.payloads.emplace_back(data, data + size);
   });
@@ -151,7 +152,7 @@ TEST(SignedBus, WithoutAKeyItPublishesUnsignedAndStillReadsASignedBus) {
   Loop loop;
   SignedBus open_bus = bus_on(loop, std::nullopt, kLinkAloftView);
   EXPECT_FALSE(open_bus.signing());
-  loop.lcm.subscribe(kChannel, &Loop::on_raw, &loop);
+  loop.lcm.subscribeFunction(kChannel, &Loop::on_raw, &loop);
   std::vector<vehicle_state_t> decoded;
   open_bus.subscribe_decoded<vehicle_state_t>(
       kChannel, [&](const std::string&, const vehicle_state_t& message) {

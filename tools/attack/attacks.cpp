@@ -8,7 +8,8 @@ namespace aloft::attack {
 const std::vector<std::string>& attack_names() {
   static const std::vector<std::string> names = {
       "finished-state", "command-flood",  "spoof-classification", "mission-churn",
-      "big-mission",    "many-obstacles", "replay",               "garbage"};
+      "big-mission",    "many-obstacles", "largest-mission",      "replay",
+      "garbage"};
   return names;
 }
 

@@ -23,7 +23,8 @@ enum class Attack {
   spoof_classification,  // "classified" for every target: aloftd gives up on them
   mission_churn,         // the mission again under a new name each time: reinstalled each time
   big_mission,           // a mission of N MiB of empty obstacles: memory amplification
-  many_obstacles,        // a valid mission with N extra small obstacles: a long context build
+  many_obstacles,        // the mission with N obstacles: over the bounds, or a long context build
+  largest_mission,       // the largest mission the bounds admit: the longest context build
   replay,                // the vehicle's own states, captured and published again later
   garbage,               // random bytes and mutated copies of heard messages on every channel
 };

@@ -4,6 +4,9 @@
 // JSON line. One thread. Only for buses you own: it is built to break missions.
 #include "attacks.hpp"
 
+#include "aloft/world/limits.hpp"
+#include "bridge/mission_message.hpp"
+
 #include "command_line.hpp"
 
 #include <CLI/CLI.hpp>
@@ -141,6 +144,10 @@ void strike(Attack attack, const Options& options, Ears& ears, Mouth& mouth, std
       mouth.say("ALOFT_MISSION", aloft::attack::with_many_obstacles(*ears.mission, vehicle,
                                                                     options.obstacles, 10.0, now));
       break;
+    case Attack::largest_mission:
+      mouth.say("ALOFT_MISSION",
+                aloft::bridge::to_message(aloft::limits::largest_valid_mission(), now));
+      break;
     case Attack::garbage: {
       const std::size_t channels = std::size(kChannels);
       const char* channel =
@@ -167,7 +174,8 @@ int run(const Options& options, Attack attack) {
 
   const bool needs_mission = attack == Attack::spoof_classification ||
                              attack == Attack::mission_churn || attack == Attack::big_mission ||
-                             attack == Attack::many_obstacles;
+                             attack == Attack::many_obstacles ||
+                             attack == Attack::largest_mission;
   std::optional<Clock::time_point> first_heard;
   while (!g_stop.load() && !first_heard) {
     bus.handleTimeout(10);

@@ -156,7 +156,7 @@ TEST(PlotLog, AnEventClaimingTwoGibibytesIsReportedNotRead) {
   // liblcm's reader crashed on this event (issue 15): it is checked against the file first.
   const ScenarioLoadResult loaded = load_scenario_file(kScenarios + "default.yaml");
   ASSERT_TRUE(loaded.scenario);
-  const std::string file = kWork + "/two-gib.lcmlog";
+  const std::string file = kWork + "/unit-two-gib.lcmlog";
   {
     lcm::LogFile log(file, "w");
     ASSERT_TRUE(log.good());
@@ -175,7 +175,7 @@ TEST(PlotLog, AnEventClaimingTwoGibibytesIsReportedNotRead) {
                           ": its event 2 claims 11 + 2147483647 bytes of channel and data, but 75 "
                           "are left in the file; drawn: the 1 event(s) before it");
   // With nothing before it, the picture's own refusal says why as well.
-  const std::string first = kWork + "/two-gib-first.lcmlog";
+  const std::string first = kWork + "/unit-two-gib-first.lcmlog";
   std::ofstream(first, std::ios::binary) << event_header(0, 11, 0x7fffffff) << "ALOFT_SCORE";
   try {
     episode_scene_from_log(first);
@@ -188,7 +188,7 @@ TEST(PlotLog, AnEventClaimingTwoGibibytesIsReportedNotRead) {
 }
 
 TEST(PlotLog, AFifoADeviceAndADirectoryAreRefusedWithoutBlocking) {
-  const std::string fifo = kWork + "/log.fifo";
+  const std::string fifo = kWork + "/unit-log.fifo";
   std::remove(fifo.c_str());
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const auto refusal = [](const std::string& path) {

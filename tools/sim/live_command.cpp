@@ -4,6 +4,7 @@
 #include "aloft/sim/scripted_pilot.hpp"
 #include "aloft/world/scenario_loader.hpp"
 #include "bridge/command_message.hpp"
+#include "bridge/command_intake.hpp"
 #include "bridge/mission_message.hpp"
 #include "bridge/sim_messages.hpp"
 #include "signed_bus.hpp"
@@ -52,27 +53,24 @@ bridge::VehicleMode mode_of(const Simulator& sim, bool commanded) {
                                            : bridge::VehicleMode::flying;
 }
 
-// Receives ALOFT_COMMAND on the LCM thread (this one) and keeps the latest valid command.
+// Receives ALOFT_COMMAND on the LCM thread (this one) and keeps the latest command the intake
+// (daemon/bridge/command_intake.hpp: budget, checks, flood and order rules) lets through.
 class CommandInbox {
  public:
-  explicit CommandInbox(const Mission& mission) : mission_(mission) {}
+  explicit CommandInbox(const Mission& mission) : intake_(mission) {}
 
   // A payload SignedBus let through (its signature trailer cut off).
   void on_message(const std::string&, const std::uint8_t* data, std::size_t size) {
-    command_t message;
-    if (message.decode(data, 0, static_cast<int>(size)) < 0) {
-      ++invalid_;
-      return;
+    if (std::optional<Command> command = intake_.file(data, static_cast<int>(size), now_s_)) {
+      latest_ = std::move(*command);
+      fresh_ = true;
     }
-    bridge::Decoded<Command> decoded = bridge::from_message(message, mission_);
-    if (!decoded.value) {
-      ++invalid_;
-      last_error_ = decoded.error;
-      return;
-    }
-    latest_ = std::move(*decoded.value);
-    fresh_ = true;
   }
+
+  // The vehicle's clock, for the intake's rate rule.
+  void set_time(double now_s) { now_s_ = now_s; }
+  // The vehicle hovers on its own for want of commands: either of aloftd's streams may restart.
+  void lost() { intake_.lost(); }
 
   // The latest command if one arrived since the last call.
   bool take_fresh() {
@@ -81,15 +79,14 @@ class CommandInbox {
     return was;
   }
   const std::optional<Command>& latest() const { return latest_; }
-  long invalid() const { return invalid_; }
-  const std::string& last_error() const { return last_error_; }
+  long invalid() const { return static_cast<long>(intake_.counters().refused()); }
+  const std::string& last_error() const { return intake_.counters().last_refusal; }
 
  private:
-  const Mission& mission_;
+  bridge::CommandIntake intake_;
+  double now_s_ = 0.0;
   std::optional<Command> latest_;
   bool fresh_ = false;
-  long invalid_ = 0;
-  std::string last_error_;
 };
 
 }  // namespace
@@ -156,6 +153,7 @@ int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
 
   while (!sim->ended() && !g_stop.load()) {
     // Serve the bus until this step is due.
+    commands.set_time(sim->time_s());
     for (auto now = Clock::now(); now < next_step && !g_stop.load(); now = Clock::now()) {
       const auto wait_ms = std::chrono::duration_cast<std::chrono::milliseconds>(next_step - now);
       lcm.handleTimeout(static_cast<int>(std::max<long long>(1, wait_ms.count())));
@@ -169,6 +167,7 @@ int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
     } else if (commanded && !hovering_on_loss &&
                sim->time_s() - last_command_s >= options.command_timeout_s) {
       hovering_on_loss = true;
+      commands.lost();
       own_hover.camera_heading_rad = sim->active_command().camera_heading_rad;
       err << "aloft-sim: no command for " << options.command_timeout_s << " s at "
           << sim->time_s() << " s: hovering\n";

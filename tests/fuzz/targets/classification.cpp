@@ -12,7 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!fuzz::decode_all(message, data, size)) return 0;
   const Mission& mission = fuzz::mission();
   const bridge::Decoded<ClassificationEvent> decoded = bridge::from_message(message, mission);
-  fuzz::require(decoded.value.has_value() == decoded.error.empty(), "a value exactly without error");
+  fuzz::require(decoded.value.has_value() == decoded.error.empty(),
+                "a value exactly when there is no error");
   if (!decoded.value) return 0;
   const int target = decoded.value->target;
   fuzz::require(target >= 0 && target < static_cast<int>(mission.agents.size()) &&

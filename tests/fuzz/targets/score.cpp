@@ -11,7 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   score_t message;
   if (!fuzz::decode_all(message, data, size)) return 0;
   const bridge::Decoded<bridge::ScoreReport> decoded = bridge::from_message(message);
-  fuzz::require(decoded.value.has_value() == decoded.error.empty(), "a value exactly without error");
+  fuzz::require(decoded.value.has_value() == decoded.error.empty(),
+                "a value exactly when there is no error");
   if (!decoded.value) return 0;
   const auto again =
       bridge::from_message(fuzz::over_the_wire(bridge::to_message(*decoded.value, message.utime)));

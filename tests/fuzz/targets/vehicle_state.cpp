@@ -10,8 +10,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace aloft;
   vehicle_state_t message;
   if (!fuzz::decode_all(message, data, size)) return 0;
-  const bridge::Decoded<bridge::VehicleState> decoded = bridge::from_message(message, fuzz::mission());
-  fuzz::require(decoded.value.has_value() == decoded.error.empty(), "a value exactly without error");
+  const bridge::Decoded<bridge::VehicleState> decoded =
+      bridge::from_message(message, fuzz::mission());
+  fuzz::require(decoded.value.has_value() == decoded.error.empty(),
+                "a value exactly when there is no error");
   if (!decoded.value) return 0;
   const auto again = bridge::from_message(
       fuzz::over_the_wire(bridge::to_message(*decoded.value, message.utime)), fuzz::mission());
