@@ -11,7 +11,8 @@ if(ALOFT_FUZZ)
   if(ALOFT_SANITIZE OR ALOFT_SANITIZE_THREAD)
     message(FATAL_ERROR "ALOFT_FUZZ brings ASan+UBSan itself; leave ALOFT_SANITIZE* off")
   endif()
+  # Line tables are all a sanitizer's stack needs, and compile in about half the time of -g.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -3,3 +3,7 @@ add_subdirectory(fuzz)
 if(ALOFT_BUILD_TOOLS)
   add_subdirectory(integration)
 endif()
+# ThreadSanitizer builds: the proof that tests/tsan.supp hides no race in aloft's LCM handlers.
+if(ALOFT_SANITIZE_THREAD)
+  add_subdirectory(tsan)
+endif()

@@ -55,3 +55,14 @@ add_test(NAME view_browser_live_and_replay
           --work ${view_work}/browser)
 set_tests_properties(view_browser_live_and_replay PROPERTIES LABELS integration RUN_SERIAL TRUE
                      TIMEOUT 300)
+
+# Every attack of aloft-attack against a live mission at 20x, on a signed and on an open bus
+# (tools/bench/hostile-bus --check): aloftd keeps running, its watchdog is fed within half the
+# interval, its peak RSS stays under 64 MiB, and each mission the defences should save finishes.
+foreach(bus IN ITEMS signed open)
+  add_test(NAME hil_hostile_bus_${bus}
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/bench/hostile-bus --check
+            --bus ${bus} --rate 20)
+  set_tests_properties(hil_hostile_bus_${bus} PROPERTIES LABELS integration RUN_SERIAL TRUE
+                       TIMEOUT 900 ENVIRONMENT "ALOFT_BUILD_DIR=${CMAKE_BINARY_DIR}")
+endforeach()
