@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <initializer_list>
 #include <limits>
 #include <optional>
@@ -262,7 +263,14 @@ bool ViewState::apply(const std::string& channel, const void* data, std::size_t 
   const auto found = health_.find(channel);
   if (found == health_.end()) return false;
   ChannelHealth& health = found->second;
-  if (!decode(channel, data, size)) {
+  bool decoded = false;
+  try {
+    decoded = decode(channel, data, size);
+  } catch (const std::exception&) {
+    // Out of memory decoding a huge message, say: that message is dropped, not the page.
+    decoded = false;
+  }
+  if (!decoded) {
     ++health.invalid;
     ++invalid_total_;
     return false;

@@ -38,8 +38,9 @@ class ViewState {
   std::vector<std::string> channel_names() const;
 
   // Decodes one message of `channel` received at `utime`. False, and counted as invalid, when the
-  // bytes are not a message of the channel's type (or the channel is not one of ours), or hold a
-  // non-finite number where a position, time or score belongs; the state is then unchanged. A new
+  // bytes are not a message of the channel's type (or the channel is not one of ours), hold a
+  // non-finite number where a position, time or score belongs, or cannot be decoded at all (out
+  // of memory): nothing escapes, and the state is then unchanged. A new
   // mission (one that differs from the last in any field), or a vehicle whose sim time went
   // backwards (the simulator restarted), starts a new track.
   bool apply(const std::string& channel, const void* data, std::size_t size, std::int64_t utime);
