@@ -203,12 +203,11 @@ int run(const Options& options, Attack attack) {
         ears.captured.pop_front();
       }
     } else if (rate_hz > 0.0) {
-      while (k <= static_cast<std::int64_t>(elapsed_s * rate_hz)) strike(attack, options, ears, mouth, k++, engine);
+      while (k <= static_cast<std::int64_t>(elapsed_s * rate_hz))
+        strike(attack, options, ears, mouth, k++, engine);
     } else if (k < options.count) {
       strike(attack, options, ears, mouth, k++, engine);
-    } else if (options.duration_s <= 0.0) {
-      // A one-shot attack without a duration keeps listening until the episode is over.
-    }
+    }  // a one-shot attack, sent, listens on until the episode is over or its duration ends
     bus.handleTimeout(rate_hz > 100.0 ? 0 : 1);
   }
   std::printf("{\"attack\":\"%s\",\"sent\":%lld,\"bytes\":%lld,\"seconds\":%.2f}\n",
