@@ -15,6 +15,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <list>
 #include <map>
@@ -97,9 +98,17 @@ class SignedBus {
     subscribe(channel, [handler = std::move(handler), invalid = std::move(invalid)](
                            const std::string& name, const std::uint8_t* payload,
                            std::size_t size) {
+      // Nothing may unwind through liblcm's C dispatch: a decoding that throws (out of memory on
+      // a huge message) is an invalid message.
       Message message{};
       const int length = static_cast<int>(size);
-      if (message.decode(payload, 0, length) == length) handler(name, message);
+      bool decoded = false;
+      try {
+        decoded = message.decode(payload, 0, length) == length;
+      } catch (const std::exception&) {
+        decoded = false;
+      }
+      if (decoded) handler(name, message);
       else if (invalid) invalid(name);
     });
   }

@@ -62,7 +62,7 @@ execution:          # the executor (docs/model.md §8)
 
 daemon:             # aloftd's threads and I/O (docs/architecture.md)
   estimator_rate_hz: 10.0   # estimator thread's fixed rate, the sensor's 10 Hz; Hz, 0.1 to 1000
-  executor_rate_hz: 20.0    # executor thread's fixed rate; Hz, 0.1 to 1000
+  executor_rate_hz: 20.0    # executor thread's fixed rate; Hz, 0.1 to 50
   planner_deadline_s: 0.5   # the anytime planner's budget per replanning; s, > 0, <= 2, keep well under T_r
   vehicle_stale_s: 0.5      # no vehicle state for this long: failsafe (hover); s, > 0, <= 3600
   plan_stale_s: 5.0         # no new plan for this long (2.5 T_r): failsafe; s, > 0, <= 3600

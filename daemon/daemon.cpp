@@ -384,7 +384,10 @@ class Runtime {
                [&](double now) {
       const auto mission = inputs_.mission();
       if (mission && (!executor || generation != mission->generation)) {
-        executor.emplace(mission->mission, executor_options(config_));
+        ExecutorOptions options = executor_options(config_);
+        // The vehicle refuses sequence ids that go back: the new executor goes on from the old.
+        if (executor) options.first_sequence = executor->next_sequence();
+        executor.emplace(mission->mission, options);
         policy = DeliberationPolicy(config_.planner);
         last_deferral_s = -std::numeric_limits<double>::infinity();
         generation = mission->generation;

@@ -15,6 +15,7 @@
 #pragma once
 
 #include "aloft/command_t.hpp"
+#include "aloft/config/config.hpp"
 #include "aloft/sim/command.hpp"
 #include "aloft/world/scenario.hpp"
 
@@ -26,8 +27,10 @@ namespace aloft::bridge {
 
 // aloftd's hover commands take sequence ids from here up (daemon/daemon.cpp).
 inline constexpr std::uint64_t kHoverSequenceBase = std::uint64_t{1} << 62;
-// Five times aloftd's default executor rate.
-inline constexpr double kMaxCommandRate_hz = 100.0;
+// Five times aloftd's default executor rate, twice its bound. The rate is of the vehicle's clock:
+// aloftd must run at the vehicle's time scale (aloftd --time-scale R with aloft-sim --rate R), or
+// its commands come faster than its executor rate on that clock.
+inline constexpr double kMaxCommandRate_hz = 2.0 * kMaxExecutorRate_hz;
 inline constexpr double kCommandWindow_s = 1.0;
 
 struct CommandIntakeCounters {

@@ -277,9 +277,13 @@ void DaemonInputs::restart_candidate(const LoadedMission& mission,
                                  "over: no restart (a new run begins flying)",
                                  from_s, state.time_s));
     }
-    candidate_ = Candidate{state.time_s, {state, now_s}, 1};
+    candidate_ = Candidate{state.time_s, now_s, {state, now_s}, 1};
   }
-  if (candidate_->last.state.time_s - candidate_->first_s < kRestartConfirm_s) return;
+  // On both clocks: a burst of forged states may run the vehicle's clock on at once, not the
+  // daemon's (kMaxClockRate bounds how much faster than it the vehicle's runs).
+  if (candidate_->last.state.time_s - candidate_->first_s < kRestartConfirm_s ||
+      now_s - candidate_->first_received_s < kRestartConfirm_s / kMaxClockRate)
+    return;
   std::string restart =
       printed("vehicle time went back from %.2f s to %.2f s", from_s, candidate_->first_s);
   const TimedVehicleState newest = candidate_->last;

@@ -62,8 +62,10 @@ struct TimedVehicleState {
 inline constexpr double kVehicleRestart_s = 1.0;
 // A restarted vehicle's first state is at most this far into its run (aloft-sim's is one step).
 inline constexpr double kRestartStart_s = 5.0;
-// A restart is taken once its clock has run this far with no state of the current run in
-// between, so one forged state cannot begin the mission again (aloft-sim publishes every 0.05 s).
+// A restart is taken once its clock has run this far, and the daemon's clock a
+// 1/kMaxClockRate share of it, with no state of the current run in between: so neither one forged
+// state nor a burst of them can begin the mission again (aloft-sim publishes every 0.05 s of its
+// time, so the current run speaks up within the confirmation).
 inline constexpr double kRestartConfirm_s = 0.25;
 // The vehicle's clock runs at the daemon's time scale (aloft-sim --rate R with aloftd
 // --time-scale R); between two states it may advance by at most kMaxClockRate times the daemon
@@ -128,7 +130,8 @@ class DaemonInputs {
 
   // A run that went back in time and may be a restart, until confirmed (lcm-io thread only).
   struct Candidate {
-    double first_s = 0.0;  // vehicle time of its first state
+    double first_s = 0.0;           // vehicle time of its first state
+    double first_received_s = 0.0;  // its arrival, on the daemon's clock
     TimedVehicleState last;
     int states = 0;
   };

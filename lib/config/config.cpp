@@ -319,7 +319,7 @@ std::vector<KeySpec> build_key_table() {
   keys.push_back(real_key("daemon.estimator_rate_hz", ALOFT_FIELD(daemon.estimator_rate_hz),
                           between(kMinLoopRate_hz, kMaxLoopRate_hz)));
   keys.push_back(real_key("daemon.executor_rate_hz", ALOFT_FIELD(daemon.executor_rate_hz),
-                          between(kMinLoopRate_hz, kMaxLoopRate_hz)));
+                          between(kMinLoopRate_hz, kMaxExecutorRate_hz)));
   keys.push_back(real_key("daemon.planner_deadline_s", ALOFT_FIELD(daemon.planner_deadline_s),
                           above_to(0, kMaxPlannerDeadline_s)));
   keys.push_back(real_key("daemon.vehicle_stale_s", ALOFT_FIELD(daemon.vehicle_stale_s), above_to(0, kMaxPeriod_s)));

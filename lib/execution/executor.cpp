@@ -48,7 +48,10 @@ ExecutorOptions ExecutorOptions::from(const PlannerParameters& parameters) {
 }
 
 Executor::Executor(const Mission& mission, const ExecutorOptions& options)
-    : mission_(mission), sight_(sight_blocking_polygons(mission)), options_(options) {
+    : mission_(mission),
+      sight_(sight_blocking_polygons(mission)),
+      options_(options),
+      next_sequence_(options.first_sequence) {
   require(options.replan_period_s > 0.0 && std::isfinite(options.replan_period_s),
           "replan_period_s = " + std::to_string(options.replan_period_s) +
               "; it must be positive and finite");

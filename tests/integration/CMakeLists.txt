@@ -64,5 +64,6 @@ foreach(bus IN ITEMS signed open)
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/bench/hostile-bus --check
             --bus ${bus} --rate 20)
   set_tests_properties(hil_hostile_bus_${bus} PROPERTIES LABELS integration RUN_SERIAL TRUE
-                       TIMEOUT 900 ENVIRONMENT "ALOFT_BUILD_DIR=${CMAKE_BINARY_DIR}")
+                       TIMEOUT 900 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "ALOFT_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endforeach()

@@ -225,7 +225,10 @@ TEST(ConfigErrors, AbsurdFiniteValuesAreRefusedWithTheirLimit) {
   EXPECT_EQ(only_error("daemon:\n  estimator_rate_hz: 1e20\n").to_string(),
             "t.yaml:2: daemon.estimator_rate_hz: must be >= 0.1 and <= 1000, got 1e+20");
   EXPECT_EQ(only_error("daemon:\n  executor_rate_hz: 0.01\n").reason,
-            "must be >= 0.1 and <= 1000, got 0.01");
+            "must be >= 0.1 and <= 50, got 0.01");
+  // Above 50 Hz the vehicle would take aloftd's own commands for a flood (command_intake.hpp).
+  EXPECT_EQ(only_error("daemon:\n  executor_rate_hz: 100\n").reason,
+            "must be >= 0.1 and <= 50, got 100");
   EXPECT_EQ(only_error("daemon:\n  planner_deadline_s: 1e300\n").reason,
             "must be > 0 and <= 2, got 1e+300");
   EXPECT_EQ(only_error("daemon:\n  plan_stale_s: 1e6\n").reason,

@@ -225,13 +225,13 @@ TEST(DaemonInputs, AVehicleWhoseClockGoesBackBeginsTheMissionAgain) {
   // kRestartConfirm_s with nothing of the old run in between.
   bus.send(bus.channels.vehicle_state, vehicle_at_time(2.0), 0.4);
   EXPECT_EQ(bus.inputs.mission()->generation, 1u);
-  bus.send(bus.channels.vehicle_state, vehicle_at_time(2.1), 0.45);
+  bus.send(bus.channels.vehicle_state, vehicle_at_time(2.1), 0.5);
   EXPECT_EQ(bus.inputs.mission()->generation, 1u);
   // Then a new run of the same mission, progress afresh, the new state kept.
-  bus.send(bus.channels.vehicle_state, vehicle_at_time(2.0 + kRestartConfirm_s), 0.5);
+  bus.send(bus.channels.vehicle_state, vehicle_at_time(2.0 + kRestartConfirm_s), 0.65);
   EXPECT_EQ(bus.inputs.mission()->generation, 2u);
   EXPECT_EQ(bus.inputs.mission()->mission.name, mission.name);
-  EXPECT_EQ(bus.inputs.mission()->loaded_s, 0.5);
+  EXPECT_EQ(bus.inputs.mission()->loaded_s, 0.65);
   EXPECT_FALSE(bus.inputs.progress().classified[target]);
   ASSERT_NE(bus.inputs.vehicle(), nullptr);
   EXPECT_EQ(bus.inputs.vehicle()->state.time_s, 2.0 + kRestartConfirm_s);
@@ -240,7 +240,7 @@ TEST(DaemonInputs, AVehicleWhoseClockGoesBackBeginsTheMissionAgain) {
   EXPECT_NE(bus.inputs.counters().last_restart.find("from 50.00 s to 2.00 s"),
             std::string::npos);
   // The 1 Hz mission repeat of the new run is the same mission: no third generation.
-  bus.send(bus.channels.mission, bridge::to_message(mission, 2), 0.6);
+  bus.send(bus.channels.mission, bridge::to_message(mission, 2), 0.7);
   EXPECT_EQ(bus.inputs.mission()->generation, 2u);
 }
 
@@ -349,6 +349,20 @@ TEST(DaemonInputs, AForgedRestartIsCancelledByTheRunGoingOn) {
   EXPECT_EQ(bus.inputs.counters().implausible_vehicle_states, 3);
   EXPECT_NE(bus.inputs.counters().last_implausible.find("no restart (a new run begins within"),
             std::string::npos);
+}
+
+// A burst of forged states runs the vehicle's clock on at once: the daemon's has to run as well.
+TEST(DaemonInputs, ABurstOfForgedStatesIsNoRestart) {
+  Flying bus;
+  const auto idle = bridge::VehicleMode::idle;
+  bus.send(bus.channels.vehicle_state, vehicle_at_time(0.0, {10, 10}, idle), 50.01);
+  bus.send(bus.channels.vehicle_state, vehicle_at_time(0.3, {10, 10}, idle), 50.01);
+  EXPECT_EQ(bus.inputs.mission()->generation, 1u);
+  EXPECT_EQ(bus.inputs.counters().vehicle_restarts, 0);
+  bus.send(bus.channels.vehicle_state, vehicle_at_time(50.05, {12, 34}), 50.05);
+  EXPECT_EQ(bus.inputs.mission()->generation, 1u);
+  EXPECT_EQ(bus.inputs.counters().vehicle_restarts, 0);
+  EXPECT_EQ(bus.inputs.vehicle()->state.time_s, 50.05);
 }
 
 TEST(DaemonInputs, ARealRestartIsTakenOnceItsClockHasRun) {

@@ -136,6 +136,23 @@ TEST(Executor, FliesAnEdgeWithTheSimulatorAndAsksForAReplanOnArrival) {
   EXPECT_EQ(spurious, 0);  // no new id without a new heading or action (passing (50, 10) is none)
 }
 
+
+// Review of issue 15: aloftd made a new executor at every new mission, whose ids began at 1
+// again, and the vehicle refused them as going back until its command-loss timeout.
+TEST(Executor, AnExecutorTakingOverGoesOnFromThePreviousOnesSequence) {
+  const Scenario s = scenario();
+  const BeliefSnapshot b = belief({{40.0, 10.0}}, {{0.0, 10.0}});
+  Executor first(s.mission);
+  first.set_plan(plan_of({classify(1)}), 0.0);
+  const ExecutorOutput before = first.tick(0.0, {10.0, 10.0}, b, progress());
+  EXPECT_EQ(first.next_sequence(), before.command.sequence + 1);
+  ExecutorOptions options;
+  options.first_sequence = first.next_sequence();
+  Executor second(s.mission, options);
+  second.set_plan(plan_of({classify(1)}), 0.0);
+  const ExecutorOutput after = second.tick(0.0, {10.0, 10.0}, b, progress());
+  EXPECT_GT(after.command.sequence, before.command.sequence);
+}
 TEST(Executor, ClassifyHoversWithTheCameraOnTheTarget) {
   const Scenario s = scenario();
   Executor executor(s.mission);

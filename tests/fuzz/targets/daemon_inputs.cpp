@@ -21,6 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const fuzz::Framed& frame : fuzz::split_frames(data, size, channels.size())) {
     now_s += 0.1;
     inputs.file(channels[frame.channel], frame.data, static_cast<int>(frame.size), now_s);
+    // file() swallows what it throws (a counted input failure): here that is a defect to see.
+    fuzz::require(inputs.counters().input_failures == 0, "filing threw");
     const auto mission = inputs.mission();
     if (!mission) continue;
     const std::size_t agents = mission->mission.agents.size();

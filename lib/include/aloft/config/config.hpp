@@ -69,6 +69,11 @@ struct ChannelNames {
   std::string score = "ALOFT_SCORE";
 };
 
+// The executor sends one command per tick, and a vehicle refuses more than twice this many a
+// second as a flood (aloft-sim's command intake, daemon/bridge/command_intake.hpp): the bound of
+// daemon.executor_rate_hz, half the flood's, leaves room for jitter at a window's edge.
+inline constexpr double kMaxExecutorRate_hz = 50.0;
+
 // aloftd's threads and I/O (daemon/README.md, Threads).
 struct DaemonSettings {
   double estimator_rate_hz = 10.0;  // the sensor's rate (docs/model.md §3)

@@ -1,7 +1,7 @@
 // The checks every aloft program makes of a file it is given before reading it (issue 15): that it
 // is a regular file, and, for an lcm-logger file, that each event's header fits what is left of
 // the file. Shared by the scenario and config loaders (yaml_reading's read_capped_file),
-// aloft-plot, aloft-view --replay and aloft-bench's CSV inputs, so that none blocks on a FIFO,
+// aloft-plot, aloft-view --log and aloft-bench's CSV inputs, so that none blocks on a FIFO,
 // reads /dev/zero for ever or hands liblcm an event that claims 2 GiB.
 //
 // Pure functions of their arguments (the one file named, opened without blocking and closed

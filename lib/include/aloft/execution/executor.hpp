@@ -51,6 +51,10 @@ struct ExecutorOptions {
   int camera_candidates = 36;
   bool continue_sequence = false;  // see the header comment
   double initial_camera_heading_rad = 0.0;
+  // The first command's sequence id. A vehicle refuses ids that go back (aloft-sim's command
+  // intake), so an executor that takes over from another on the same vehicle (aloftd's, at each
+  // new mission) goes on from the previous one's next_sequence().
+  std::uint64_t first_sequence = 1;
 
   // The planner's T_r and classify duration, everything else default.
   static ExecutorOptions from(const PlannerParameters& parameters);
@@ -111,6 +115,9 @@ class Executor {
   const std::shared_ptr<const Plan>& plan() const { return plan_; }
   const Command& last_command() const { return command_; }
   const ExecutorOptions& options() const { return options_; }
+
+  // The id the next new command will take.
+  std::uint64_t next_sequence() const { return next_sequence_; }
 
  private:
   std::vector<PlanAction> actions_of(const Plan& plan) const;
