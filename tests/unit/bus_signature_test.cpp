@@ -2,12 +2,13 @@
 // replay rule takes only what is newer than its stream, and a new stream only when recent.
 #include "signature.hpp"
 
+#include "support/bus_keys.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <fstream>
 #include <iterator>
-#include <numeric>
 #include <random>
 #include <string>
 #include <vector>
@@ -15,11 +16,7 @@
 namespace aloft::bus {
 namespace {
 
-BusKey key_of(std::uint8_t fill) {
-  std::array<std::uint8_t, kKeySize_bytes> bytes{};
-  std::iota(bytes.begin(), bytes.end(), fill);
-  return BusKey(bytes);
-}
+using test::key_of;
 
 std::vector<std::uint8_t> payload_of(std::size_t size, unsigned seed) {
   std::mt19937 engine(seed);

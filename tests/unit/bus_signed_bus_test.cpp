@@ -4,22 +4,19 @@
 
 #include "aloft/vehicle_state_t.hpp"
 
+#include "support/bus_keys.hpp"
+
 #include <gtest/gtest.h>
 
 #include <lcm/lcm-cpp.hpp>
 
-#include <numeric>
 #include <string>
 #include <vector>
 
 namespace aloft::bus {
 namespace {
 
-BusKey key_of(std::uint8_t fill) {
-  std::array<std::uint8_t, kKeySize_bytes> bytes{};
-  std::iota(bytes.begin(), bytes.end(), fill);
-  return BusKey(bytes);
-}
+using test::key_of;
 
 constexpr std::int64_t kNow_us = 1'700'000'000'000'000;  // 2023-11-14
 const std::string kChannel = "ALOFT_VEHICLE_STATE";
