@@ -2,13 +2,13 @@
 
 #include <sodium.h>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/xattr.h>
 #include <unistd.h>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 
 #include <vector>
 
@@ -123,8 +123,11 @@ KeyLoad load_bus_key(const std::string& path) {
   }
   const uid_t reader = geteuid();
   if (st.st_uid != 0 && st.st_uid != reader) {
-    return refuse("owned by uid " + std::to_string(st.st_uid) + ", neither root nor this "
-                  "process's user (uid " + std::to_string(reader) + "): that user could read "
+    return refuse("owned by uid " + std::to_string(st.st_uid) +
+                  ", neither root nor this "
+                  "process's user (uid " +
+                  std::to_string(reader) +
+                  "): that user could read "
                   "or replace the bus key");
   }
   bool has_acl = false;
@@ -134,13 +137,17 @@ KeyLoad load_bus_key(const std::string& path) {
   }
   const mode_t exposed = has_acl ? (st.st_mode & 007) : (st.st_mode & 077);
   if (exposed != 0) {
-    return refuse("mode " + octal(st.st_mode) + " lets others read the bus key; it must be 0600 "
-                  "or stricter (chmod 600 " + path + ")");
+    return refuse("mode " + octal(st.st_mode) +
+                  " lets others read the bus key; it must be 0600 "
+                  "or stricter (chmod 600 " +
+                  path + ")");
   }
   if (st.st_size != static_cast<off_t>(kKeySize_bytes)) {
     return refuse("holds " + std::to_string(st.st_size) + " bytes; a bus key is exactly " +
-                  std::to_string(kKeySize_bytes) + " random bytes (make one with: umask 077; "
-                  "head -c 32 /dev/urandom > " + path + ")");
+                  std::to_string(kKeySize_bytes) +
+                  " random bytes (make one with: umask 077; "
+                  "head -c 32 /dev/urandom > " +
+                  path + ")");
   }
   std::array<std::uint8_t, kKeySize_bytes + 1> bytes{};
   std::size_t got = 0;

@@ -14,16 +14,15 @@
 namespace aloft::bus {
 
 struct BusOptions {
-  std::string key_file;      // empty: no key, the bus is open
-  int link_id = 0;  // 0-255: the program's default until --bus-link-id (an int: CLI11 reads
-                    // a uint8_t as a character)
+  std::string key_file;  // empty: no key, the bus is open
+  int link_id = 0;       // 0-255: the program's default until --bus-link-id (an int: CLI11 reads
+                         // a uint8_t as a character)
 };
 
 // Adds --bus-key, and --bus-link-id when the program publishes.
 inline void add_bus_options(CLI::App& app, BusOptions& options, bool publishes) {
   app.add_option("--bus-key", options.key_file,
-                 std::string(publishes ? "Sign what this program publishes and take"
-                                       : "Take") +
+                 std::string(publishes ? "Sign what this program publishes and take" : "Take") +
                      " only validly signed, fresh messages (docs/bus-signing.md): FILE holds "
                      "the bus's 32-byte secret, mode 0600 or stricter (make one: umask 077; "
                      "head -c 32 /dev/urandom > FILE). Without it the bus is open: anyone on "

@@ -63,8 +63,8 @@ void append_signature(std::vector<std::uint8_t>& message, const std::string& cha
   head[4] = fields.link_id;
   const std::uint64_t timestamp = std::min(fields.timestamp, kMaxTimestamp);
   for (int i = 0; i < 6; ++i) head[5 + i] = static_cast<std::uint8_t>(timestamp >> (8 * (5 - i)));
-  const auto tag = tag_of(channel, std::span<const std::uint8_t>(message.data(), payload_size),
-                          head, key);
+  const auto tag =
+      tag_of(channel, std::span<const std::uint8_t>(message.data(), payload_size), head, key);
   message.insert(message.end(), head.begin(), head.end());
   message.insert(message.end(), tag.begin(), tag.begin() + kTagSize_bytes);
 }
@@ -78,7 +78,7 @@ Verified verify(std::span<const std::uint8_t> message, const std::string& channe
   }
   const std::size_t payload_size = message.size() - kTrailerSize_bytes;
   const std::span<const std::uint8_t, kHeadSize_bytes> head(message.data() + payload_size,
-                                                             kHeadSize_bytes);
+                                                            kHeadSize_bytes);
   const auto expected = tag_of(channel, message.first(payload_size), head, key);
   result.payload_size_bytes = payload_size;
   if (sodium_memcmp(expected.data(), message.data() + payload_size + kHeadSize_bytes,

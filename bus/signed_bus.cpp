@@ -55,8 +55,7 @@ int SignedBus::publish_bytes(const std::string& channel, const std::uint8_t* dat
   return lcm_.publish(channel, outgoing_.data(), static_cast<unsigned int>(outgoing_.size()));
 }
 
-Filtered SignedBus::filter(const std::string& channel, const std::uint8_t* data,
-                           std::size_t size) {
+Filtered SignedBus::filter(const std::string& channel, const std::uint8_t* data, std::size_t size) {
   const std::span<const std::uint8_t> message(data, size);
   Filtered result;
   std::optional<Verified> verified;
@@ -94,8 +93,8 @@ void SignedBus::subscribe(const std::string& channel, Handler handler) {
   lcm_.subscribeFunction(channel, &Subscriber::on_message, &subscriber);
 }
 
-void SignedBus::Subscriber::on_message(const lcm::ReceiveBuffer* buffer,
-                                       const std::string& channel, Subscriber* self) {
+void SignedBus::Subscriber::on_message(const lcm::ReceiveBuffer* buffer, const std::string& channel,
+                                       Subscriber* self) {
   const auto* data = static_cast<const std::uint8_t*>(buffer->data);
   const Filtered filtered = self->bus->filter(channel, data, buffer->data_size);
   if (filtered.verdict == Filtered::Verdict::accepted) {

@@ -96,8 +96,7 @@ class SignedBus {
                          std::function<void(const std::string&, const Message&)> handler,
                          std::function<void(const std::string&)> invalid = nullptr) {
     subscribe(channel, [handler = std::move(handler), invalid = std::move(invalid)](
-                           const std::string& name, const std::uint8_t* payload,
-                           std::size_t size) {
+                           const std::string& name, const std::uint8_t* payload, std::size_t size) {
       // Nothing may unwind through liblcm's C dispatch: a decoding that throws (out of memory on
       // a huge message) is an invalid message.
       Message message{};
@@ -108,8 +107,10 @@ class SignedBus {
       } catch (const std::exception&) {
         decoded = false;
       }
-      if (decoded) handler(name, message);
-      else if (invalid) invalid(name);
+      if (decoded)
+        handler(name, message);
+      else if (invalid)
+        invalid(name);
     });
   }
 
@@ -130,11 +131,11 @@ class SignedBus {
   const std::uint8_t link_id_;
   const std::function<std::int64_t()> unix_us_;
   std::mutex publish_mutex_;
-  SenderClock sender_clock_;  // publish_mutex_
+  SenderClock sender_clock_;            // publish_mutex_
   std::vector<std::uint8_t> outgoing_;  // publish_mutex_
   mutable std::mutex receive_mutex_;
-  ReplayGuard replay_;  // receive_mutex_
-  BusCounts counts_;    // receive_mutex_
+  ReplayGuard replay_;                 // receive_mutex_
+  BusCounts counts_;                   // receive_mutex_
   std::list<Subscriber> subscribers_;  // stable addresses, for LCM's context pointer
 };
 

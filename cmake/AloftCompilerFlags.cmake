@@ -1,6 +1,13 @@
 # Warnings and sanitizers applied to every aloft target through the aloft_options interface.
 add_library(aloft_options INTERFACE)
 target_compile_options(aloft_options INTERFACE -Wall -Wextra -Wpedantic)
+# A warning is an error in every aloft target, with GCC and clang alike (CI builds both: the tests
+# with GCC, the fuzz targets with clang). -DALOFT_WERROR=OFF for a compiler newer than Debian 12's
+# whose new warnings should not stop a build.
+option(ALOFT_WERROR "Treat compiler warnings as errors in aloft's own targets" ON)
+if(ALOFT_WERROR)
+  target_compile_options(aloft_options INTERFACE -Werror)
+endif()
 if(ALOFT_SANITIZE)
   target_compile_options(aloft_options INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)

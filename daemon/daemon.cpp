@@ -15,11 +15,11 @@
 #include "core/status_report.hpp"
 #include "signed_bus.hpp"
 
-#include <lcm/lcm-cpp.hpp>
 #include <pthread.h>
 #include <sched.h>
 #include <spdlog/spdlog.h>
 #include <systemd/sd-daemon.h>
+#include <lcm/lcm-cpp.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -130,7 +130,10 @@ class Runtime {
 
   void start() {
     // Named for top -H, gdb and perf (15 characters at most).
-    threads_.emplace_back([this] { pthread_setname_np(pthread_self(), "lcm-io"); io_loop(); });
+    threads_.emplace_back([this] {
+      pthread_setname_np(pthread_self(), "lcm-io");
+      io_loop();
+    });
     threads_.emplace_back([this] {
       pthread_setname_np(pthread_self(), "estimator");
       estimator_loop();
@@ -235,45 +238,45 @@ class Runtime {
     std::optional<Estimator> estimator;
     std::uint64_t generation = 0;
     double last_frame_s = 0.0, next_belief_s = 0.0;
-    fixed_rate(config_.daemon.estimator_rate_hz, estimator_beat_, estimator_health_,
-               [&](double now) {
-      const std::shared_ptr<const LoadedMission> mission = inputs_.mission();
-      if (!mission) return;
-      if (!estimator || generation != mission->generation) {
-        estimator.emplace(mission->mission, rng, config_.filter);
-        generation = mission->generation;
-        last_frame_s = 0.0;
-        belief_.publish(std::make_shared<const BeliefHandoff>(
-            BeliefHandoff{estimator->snapshot(), generation}));
-        log_->info("estimator: {} filters for mission '{}'", mission->mission.agents.size(),
-                   mission->mission.name);
-      }
-      bool ticked = false;
-      for (const SensorFrame& frame : inputs_.take_frames()) {
-        double dt = frame.time_s - last_frame_s;
-        if (dt < -kVehicleRestart_s) {
-          // The vehicle's clock went back: a restarted sim or vehicle. Carry on from its time.
-          log_->warn("estimator: sensor time went back from {:.2f} s to {:.2f} s; resyncing",
-                     last_frame_s, frame.time_s);
-          dt = 0.0;
-        } else if (!(dt >= 0.0)) {
-          continue;  // a frame out of order: the belief has moved past it
-        }
-        estimator->tick(dt, frame.camera, frame.detections, rng);
-        last_frame_s = frame.time_s;
-        ticked = true;
-      }
-      if (ticked) {
-        belief_.publish(std::make_shared<const BeliefHandoff>(
-            BeliefHandoff{estimator->snapshot(), generation}));
-      }
-      if (now >= next_belief_s) {
-        next_belief_s = now + kBeliefPeriod_s;
-        const belief_t message =
-            bridge::to_message(*belief_.get()->snapshot, inputs_.progress(), utime_now());
-        publish(channels_.belief, message);
-      }
-    });
+    fixed_rate(
+        config_.daemon.estimator_rate_hz, estimator_beat_, estimator_health_, [&](double now) {
+          const std::shared_ptr<const LoadedMission> mission = inputs_.mission();
+          if (!mission) return;
+          if (!estimator || generation != mission->generation) {
+            estimator.emplace(mission->mission, rng, config_.filter);
+            generation = mission->generation;
+            last_frame_s = 0.0;
+            belief_.publish(std::make_shared<const BeliefHandoff>(
+                BeliefHandoff{estimator->snapshot(), generation}));
+            log_->info("estimator: {} filters for mission '{}'", mission->mission.agents.size(),
+                       mission->mission.name);
+          }
+          bool ticked = false;
+          for (const SensorFrame& frame : inputs_.take_frames()) {
+            double dt = frame.time_s - last_frame_s;
+            if (dt < -kVehicleRestart_s) {
+              // The vehicle's clock went back: a restarted sim or vehicle. Carry on from its time.
+              log_->warn("estimator: sensor time went back from {:.2f} s to {:.2f} s; resyncing",
+                         last_frame_s, frame.time_s);
+              dt = 0.0;
+            } else if (!(dt >= 0.0)) {
+              continue;  // a frame out of order: the belief has moved past it
+            }
+            estimator->tick(dt, frame.camera, frame.detections, rng);
+            last_frame_s = frame.time_s;
+            ticked = true;
+          }
+          if (ticked) {
+            belief_.publish(std::make_shared<const BeliefHandoff>(
+                BeliefHandoff{estimator->snapshot(), generation}));
+          }
+          if (now >= next_belief_s) {
+            next_belief_s = now + kBeliefPeriod_s;
+            const belief_t message =
+                bridge::to_message(*belief_.get()->snapshot, inputs_.progress(), utime_now());
+            publish(channels_.belief, message);
+          }
+        });
   }
 
   void planner_loop() {
@@ -331,11 +334,12 @@ class Runtime {
         if (bought.selection_s > 0.0 && bought.n_pg_used > 0) {
           selection_s_per_point = bought.selection_s / bought.n_pg_used;
         }
-        log_->debug("plan {}: depth {}, N_obs {}, N_pfs {}, {} points, {} iteration(s), stopped "
-                    "({}), {:.1f} ms{}",
-                    sequence + 1, bought.depth_reached, bought.n_obs_used, bought.n_pfs_used,
-                    bought.n_pg_used, bought.iterations, growth_stop_name(bought.stop),
-                    1e3 * (done - now), bought.kept ? ", continues the flown plan" : "");
+        log_->debug(
+            "plan {}: depth {}, N_obs {}, N_pfs {}, {} points, {} iteration(s), stopped "
+            "({}), {:.1f} ms{}",
+            sequence + 1, bought.depth_reached, bought.n_obs_used, bought.n_pfs_used,
+            bought.n_pg_used, bought.iterations, growth_stop_name(bought.stop), 1e3 * (done - now),
+            bought.kept ? ", continues the flown plan" : "");
         plans_.publish(std::make_shared<const PlanHandoff>(PlanHandoff{plan, done, generation}));
         // A request made before this plan was published is answered by it.
         replan_requested_.store(false);
@@ -343,11 +347,11 @@ class Runtime {
         last_plan_s = done;
         planner_figures_.publish(std::make_shared<const PlannerFigures>(PlannerFigures{
             1e3 * config_.daemon.planner_deadline_s, 1e3 * (done - now), plan->figures}));
-        const plan_t message = bridge::to_message(
-            *plan, mission->mission,
-            {static_cast<std::int64_t>(++sequence), time_s, 1e3 * (done - now),
-             1e3 * config_.daemon.planner_deadline_s},
-            utime_now());
+        const plan_t message =
+            bridge::to_message(*plan, mission->mission,
+                               {static_cast<std::int64_t>(++sequence), time_s, 1e3 * (done - now),
+                                1e3 * config_.daemon.planner_deadline_s},
+                               utime_now());
         publish(channels_.plan, message);
       } catch (const std::exception& error) {
         planning_.store(false);
@@ -380,8 +384,7 @@ class Runtime {
     std::int64_t invalid_reported = 0, restarts_reported = 0;
     DeliberationPolicy policy(config_.planner);
     double last_deferral_s = -std::numeric_limits<double>::infinity();
-    fixed_rate(config_.daemon.executor_rate_hz, executor_beat_, executor_health_,
-               [&](double now) {
+    fixed_rate(config_.daemon.executor_rate_hz, executor_beat_, executor_health_, [&](double now) {
       const auto mission = inputs_.mission();
       if (mission && (!executor || generation != mission->generation)) {
         ExecutorOptions options = executor_options(config_);
@@ -408,9 +411,12 @@ class Runtime {
       if (plan_of_mission) in.last_plan_s = std::max(plan->made_s, last_deferral_s);
       const FailsafeReport report = failsafe.update(in);
       if (report.changed) {
-        if (report.action == FailsafeAction::follow_plan) log_->info("failsafe: cleared, nominal");
-        else if (report.state == FailsafeState::finished) log_->info("mission finished");
-        else log_->warn("failsafe: {} ({})", to_string(report.state), report.reason);
+        if (report.action == FailsafeAction::follow_plan)
+          log_->info("failsafe: cleared, nominal");
+        else if (report.state == FailsafeState::finished)
+          log_->info("mission finished");
+        else
+          log_->warn("failsafe: {} ({})", to_string(report.state), report.reason);
       }
       if (report.action == FailsafeAction::hover && mission) {
         if (report.changed) ++hover_sequence;
@@ -438,8 +444,7 @@ class Runtime {
               const TimedVehicleState& vehicle, const MissionProgress& progress, double now,
               std::uint64_t& applied_plan, std::uint64_t& hovered_for_cycle, double& last_tick_s,
               double& heading_rad) {
-    const double time_s =
-        std::max(last_tick_s, vehicle.state.time_s + (now - vehicle.received_s));
+    const double time_s = std::max(last_tick_s, vehicle.state.time_s + (now - vehicle.received_s));
     const std::uint64_t version = plans_.version();
     if (version != applied_plan) {
       const auto plan = plans_.get();
@@ -458,8 +463,8 @@ class Runtime {
     const auto belief = belief_.get();
     if (!belief || belief->generation != mission.generation) return false;
     if (progress.classified.size() != mission.mission.agents.size()) return false;
-    const ExecutorOutput out = executor.tick(time_s, vehicle.state.position, *belief->snapshot,
-                                             progress);
+    const ExecutorOutput out =
+        executor.tick(time_s, vehicle.state.position, *belief->snapshot, progress);
     last_tick_s = time_s;
     heading_rad = out.command.camera_heading_rad;
     // Every tick, not only on change: the vehicle takes a stream of commands as a heartbeat.
@@ -472,9 +477,9 @@ class Runtime {
         replans_skipped_.fetch_add(1);
         return true;
       }
-      flight_.publish(std::make_shared<const FlightHandoff>(FlightHandoff{
-          continuation_of(executor, out.status), out.status.mode == ExecutorMode::acting,
-          mission.generation}));
+      flight_.publish(std::make_shared<const FlightHandoff>(
+          FlightHandoff{continuation_of(executor, out.status),
+                        out.status.mode == ExecutorMode::acting, mission.generation}));
       replan_requested_.store(true);
       replan_cv_.notify_one();
     }
@@ -541,8 +546,10 @@ class Runtime {
       bus_reported_ = bus_counts;
     }
     if (counters.vehicle_restarts > restarts_reported) {
-      log_->warn("the vehicle restarted ({}): its mission begins again as a new run, belief, "
-                 "plan and progress afresh", counters.last_restart);
+      log_->warn(
+          "the vehicle restarted ({}): its mission begins again as a new run, belief, "
+          "plan and progress afresh",
+          counters.last_restart);
       restarts_reported = counters.vehicle_restarts;
     }
     log_input_refusals(counters, elapsed_s);
@@ -552,20 +559,19 @@ class Runtime {
   void log_input_refusals(const InputCounters& counters, double elapsed_s) {
     InputCounters& logged = inputs_reported_;
     if (counters.missions_installed > logged.missions_installed) {
-      log_->info("mission {} installed ({} install(s) in the last {:.1f} s)",
-                 counters.last_install, counters.missions_installed - logged.missions_installed,
-                 elapsed_s);
+      log_->info("mission {} installed ({} install(s) in the last {:.1f} s)", counters.last_install,
+                 counters.missions_installed - logged.missions_installed, elapsed_s);
     }
     if (counters.implausible_vehicle_states > logged.implausible_vehicle_states) {
       log_->warn("{} implausible vehicle state(s) refused in the last {:.1f} s; the last: {}",
-                 counters.implausible_vehicle_states - logged.implausible_vehicle_states,
-                 elapsed_s, counters.last_implausible);
+                 counters.implausible_vehicle_states - logged.implausible_vehicle_states, elapsed_s,
+                 counters.last_implausible);
     }
     if (counters.missions_held_off > logged.missions_held_off) {
-      log_->warn("{} new mission(s) held off in the last {:.1f} s: a mission is installed at "
-                 "most once in {:.0f} s of daemon time",
-                 counters.missions_held_off - logged.missions_held_off, elapsed_s,
-                 kMissionHoldOff_s);
+      log_->warn(
+          "{} new mission(s) held off in the last {:.1f} s: a mission is installed at "
+          "most once in {:.0f} s of daemon time",
+          counters.missions_held_off - logged.missions_held_off, elapsed_s, kMissionHoldOff_s);
     }
     logged = counters;
   }
@@ -590,13 +596,12 @@ class Runtime {
   std::atomic<std::uint64_t> planning_cycles_{0};
   std::atomic<std::int64_t> messages_{0};
   std::atomic<std::int64_t> plans_made_{0};
-  double last_status_s_ = 0.0;  // executor thread only
-  bus::BusCounts bus_reported_;  // executor thread only: the counts last logged
+  double last_status_s_ = 0.0;     // executor thread only
+  bus::BusCounts bus_reported_;    // executor thread only: the counts last logged
   InputCounters inputs_reported_;  // executor thread only: the input counters last logged
   std::mutex replan_mutex_;
   std::condition_variable replan_cv_;
-  std::atomic<double> io_beat_{0.0}, estimator_beat_{0.0}, planner_beat_{0.0},
-      executor_beat_{0.0};
+  std::atomic<double> io_beat_{0.0}, estimator_beat_{0.0}, planner_beat_{0.0}, executor_beat_{0.0};
   std::vector<std::thread> threads_;
 };
 
@@ -611,19 +616,22 @@ int run_daemon(const DaemonOptions& options, const std::shared_ptr<spdlog::logge
   }
   bus::SignedBus bus(lcm, options.bus_key, options.bus_link_id);
   if (bus.signing()) {
-    log->info("bus signed (link id {}): unsigned, wrongly signed and replayed messages are "
-              "dropped and counted", options.bus_link_id);
+    log->info(
+        "bus signed (link id {}): unsigned, wrongly signed and replayed messages are "
+        "dropped and counted",
+        options.bus_link_id);
   } else {
-    log->warn("NO --bus-key: the LCM bus is OPEN, anyone on it can steer or end the mission "
-              "(give --bus-key FILE to sign and verify; docs/bus-signing.md)");
+    log->warn(
+        "NO --bus-key: the LCM bus is OPEN, anyone on it can steer or end the mission "
+        "(give --bus-key FILE to sign and verify; docs/bus-signing.md)");
   }
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   Runtime runtime(options, log, lcm, bus);
   runtime.start();
   log->info("aloftd up on LCM '{}' (time scale {}), {}", options.lcm_url, options.time_scale,
-            options.mission ? "mission from file" : "waiting for a mission on " +
-                                                        options.config.daemon.channels.mission);
+            options.mission ? "mission from file"
+                            : "waiting for a mission on " + options.config.daemon.channels.mission);
 
   std::uint64_t watchdog_us = 0;
   const bool watchdog = sd_watchdog_enabled(0, &watchdog_us) > 0;

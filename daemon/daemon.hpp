@@ -29,7 +29,7 @@ struct DaemonOptions {
   std::optional<Mission> mission;  // --mission FILE; else ALOFT_MISSION
   double time_scale = 1.0;
   std::uint64_t seed = 0;  // the estimator's and the planner's engines derive from it
-  std::string lcm_url;  // resolved: never empty
+  std::string lcm_url;     // resolved: never empty
   // --bus-key: sign what it publishes, take only what is validly signed and fresh
   // (docs/bus-signing.md); none: the bus is open, which aloftd says loudly.
   std::optional<bus::BusKey> bus_key;

@@ -9,19 +9,16 @@
 
 #include "command_line.hpp"
 
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <iostream>
 #include <limits>
 #include <string>
 #include <vector>
 
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -103,7 +100,7 @@ int main(int argc, char** argv) {
   options.seed = seed;
   options.bus_key = std::move(bus_key);
   options.bus_link_id = static_cast<std::uint8_t>(bus_options.link_id);
-  options.lcm_url = !lcm_url.empty()                     ? lcm_url
+  options.lcm_url = !lcm_url.empty()                         ? lcm_url
                     : !options.config.daemon.lcm_url.empty() ? options.config.daemon.lcm_url
                                                              : aloft::cli::default_lcm_url();
   if (!mission_file.empty()) {

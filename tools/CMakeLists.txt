@@ -30,3 +30,6 @@ add_test(NAME aloft_version_entry_script
           "-DEXPECTED_REGEX=^aloft ${version_regex}( \\(git [0-9a-zA-Z._-]+\\))?$"
           -P ${PROJECT_SOURCE_DIR}/tools/expect_version.cmake)
 set_tests_properties(aloft_version_entry_script PROPERTIES LABELS tool)
+# Every C++ file git tracks follows .clang-format (tools/aloft format fixes what this lists).
+add_test(NAME source_format COMMAND ${PROJECT_SOURCE_DIR}/tools/aloft format --check)
+set_tests_properties(source_format PROPERTIES LABELS tool)

@@ -52,8 +52,8 @@ std::optional<Command> CommandIntake::take(const void* data, int size, double no
   if (static_cast<double>(window_count_) > limit) flooded_ = true;
   if (flooded_) {
     char why[128];
-    std::snprintf(why, sizeof why, "more than %.0f commands in %.1f s: a flood, not aloftd",
-                  limit, kCommandWindow_s);
+    std::snprintf(why, sizeof why, "more than %.0f commands in %.1f s: a flood, not aloftd", limit,
+                  kCommandWindow_s);
     return refuse(counters_.flooded, why);
   }
   if (data == nullptr || size < 0) return refuse(counters_.invalid, "does not decode");
@@ -70,8 +70,8 @@ std::optional<Command> CommandIntake::take(const void* data, int size, double no
   std::optional<std::uint64_t>& last =
       sequence >= kHoverSequenceBase ? last_hover_sequence_ : last_executor_sequence_;
   if (last && sequence < *last) {
-    return refuse(counters_.backwards, "sequence " + std::to_string(sequence) +
-                                           " after " + std::to_string(*last));
+    return refuse(counters_.backwards,
+                  "sequence " + std::to_string(sequence) + " after " + std::to_string(*last));
   }
   last = sequence;
   ++counters_.taken;

@@ -126,8 +126,8 @@ std::string mission_count_problem(MissionWalk& walk) {
 
 std::string over_budget(std::size_t size_bytes, std::size_t budget_bytes) {
   if (size_bytes <= budget_bytes) return "";
-  return std::to_string(size_bytes) + " bytes, over its budget of " +
-         std::to_string(budget_bytes) + " bytes";
+  return std::to_string(size_bytes) + " bytes, over its budget of " + std::to_string(budget_bytes) +
+         " bytes";
 }
 
 CountCheck check_mission_counts(const void* data, std::size_t size_bytes) {

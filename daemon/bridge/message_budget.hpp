@@ -47,13 +47,12 @@ inline constexpr std::size_t kMissionHeader_bytes =
     wire::kFingerprint + wire::kInt64 + wire::kInt32 + wire::kMaxName +
     (1 + 4 + 5 + 1 + 6) * wire::kDouble;  // duration, bounds, vehicle, time cost, sensor
 inline constexpr std::size_t kMissionBudget_bytes =
-    kMissionHeader_bytes +
-    wire::kInt32 + static_cast<std::size_t>(kMaxObstacles) * (wire::kInt32 + 2 * wire::kByte) +
-    static_cast<std::size_t>(kMaxVertices) * 2 * wire::kDouble +
-    wire::kInt32 + static_cast<std::size_t>(kMaxFinishAreas) * 5 * wire::kDouble +
-    wire::kInt32 + static_cast<std::size_t>(kMaxRoadNodes) * (wire::kMaxName + 2 * wire::kDouble) +
-    wire::kInt32 + static_cast<std::size_t>(kMaxRoadLinks) * 2 * wire::kInt32 +
-    wire::kInt32 +
+    kMissionHeader_bytes + wire::kInt32 +
+    static_cast<std::size_t>(kMaxObstacles) * (wire::kInt32 + 2 * wire::kByte) +
+    static_cast<std::size_t>(kMaxVertices) * 2 * wire::kDouble + wire::kInt32 +
+    static_cast<std::size_t>(kMaxFinishAreas) * 5 * wire::kDouble + wire::kInt32 +
+    static_cast<std::size_t>(kMaxRoadNodes) * (wire::kMaxName + 2 * wire::kDouble) + wire::kInt32 +
+    static_cast<std::size_t>(kMaxRoadLinks) * 2 * wire::kInt32 + wire::kInt32 +
     static_cast<std::size_t>(kMaxAgents) * (wire::kMaxName + 2 * wire::kByte + 10 * wire::kDouble);
 
 // "<what> of <size> bytes exceeds its budget of <budget> bytes", or empty when within.

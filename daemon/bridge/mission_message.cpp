@@ -31,8 +31,8 @@ class Structure {
       return false;
     }
     if (static_cast<std::size_t>(n) != array.size()) {
-      fail(path, "count " + std::to_string(n) + " but " + std::to_string(array.size()) +
-                     " entries");
+      fail(path,
+           "count " + std::to_string(n) + " but " + std::to_string(array.size()) + " entries");
       return false;
     }
     return true;
@@ -54,9 +54,10 @@ class Structure {
 Vec2 point(double x, double y) { return Vec2(x, y); }
 
 std::optional<RoadNetwork> decode_roads(const road_network_t& roads, Structure& check) {
-  const bool nodes_ok = check.count("roads.nodes", roads.num_nodes, roads.node_names, kMaxRoadNodes) &&
-                        check.count("roads.nodes", roads.num_nodes, roads.node_x_m, kMaxRoadNodes) &&
-                        check.count("roads.nodes", roads.num_nodes, roads.node_y_m, kMaxRoadNodes);
+  const bool nodes_ok =
+      check.count("roads.nodes", roads.num_nodes, roads.node_names, kMaxRoadNodes) &&
+      check.count("roads.nodes", roads.num_nodes, roads.node_x_m, kMaxRoadNodes) &&
+      check.count("roads.nodes", roads.num_nodes, roads.node_y_m, kMaxRoadNodes);
   const bool links_ok = check.count("roads.links", roads.num_links, roads.links, kMaxRoadLinks);
   if (!nodes_ok || !links_ok) return std::nullopt;
   std::vector<Vec2> positions;
@@ -142,8 +143,8 @@ mission_t to_message(const Mission& mission, std::int64_t utime) {
   }
   out.num_obstacles = static_cast<std::int32_t>(out.obstacles.size());
   for (const FinishArea& area : mission.finish_areas) {
-    out.finish_areas.push_back({area.area.min.x(), area.area.min.y(), area.area.max.x(),
-                                area.area.max.y(), area.reward});
+    out.finish_areas.push_back(
+        {area.area.min.x(), area.area.min.y(), area.area.max.x(), area.area.max.y(), area.reward});
   }
   out.num_finish_areas = static_cast<std::int32_t>(out.finish_areas.size());
   const RoadNetwork& roads = mission.roads;
@@ -196,7 +197,7 @@ MissionDecodeResult from_message(const mission_t& message) {
   mission.vehicle.camera_fov_rad = message.vehicle.camera_fov_rad;
   mission.time_cost_per_s = message.time_cost_per_s;
   mission.sensor = {message.sensor.rate_hz, message.sensor.p_max, message.sensor.alpha_per_m,
-                    message.sensor.epsilon, message.sensor.beta, message.sensor.gamma};
+                    message.sensor.epsilon, message.sensor.beta,  message.sensor.gamma};
   if (check.count("obstacles", message.num_obstacles, message.obstacles, kMaxObstacles)) {
     std::size_t vertices_in_all = 0;
     for (const obstacle_t& o : message.obstacles) vertices_in_all += o.x_m.size();

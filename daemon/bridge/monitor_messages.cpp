@@ -49,9 +49,7 @@ plan_action_t action_message(const PlanAction& action, const Plan& plan, const M
       if (action.target >= 0 && action.target < static_cast<int>(mission.agents.size()))
         out.target_id = mission.agents[action.target].id;
       break;
-    case ActionKind::finish:
-      out.kind = plan_action_t::KIND_FINISH;
-      break;
+    case ActionKind::finish: out.kind = plan_action_t::KIND_FINISH; break;
   }
   return out;
 }
@@ -284,8 +282,7 @@ Decoded<DecodedPlan> from_message(const plan_t& message, const Mission& mission)
   }
   const plan_action_t& action = message.chosen_action;
   switch (action.kind) {
-    case plan_action_t::KIND_NONE:
-      break;
+    case plan_action_t::KIND_NONE: break;
     case plan_action_t::KIND_FLY: {
       for (const int k : problem.edges_from[0]) {
         if (problem.edges[static_cast<std::size_t>(k)].to == action.target_node) {
@@ -311,8 +308,7 @@ Decoded<DecodedPlan> from_message(const plan_t& message, const Mission& mission)
       out.plan.action = {ActionKind::finish, -1, -1};
       out.plan.has_action = true;
       break;
-    default:
-      return Result::fail("chosen_action.kind: " + std::to_string(action.kind) + " unknown");
+    default: return Result::fail("chosen_action.kind: " + std::to_string(action.kind) + " unknown");
   }
   if (out.plan.has_action) out.plan.sequence.push_back(out.plan.action);
   const std::string why = figures_of(message, out.plan.figures);

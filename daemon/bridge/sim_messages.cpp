@@ -87,8 +87,8 @@ detections_t to_message(const SensorFrame& frame, const Mission& mission, std::i
   out.camera_range_m = frame.camera.range_m();
   for (std::size_t i = 0; i < frame.detections.size() && i < mission.agents.size(); ++i) {
     if (!frame.detections[i]) continue;
-    out.detections.push_back({mission.agents[i].id, frame.detections[i]->x(),
-                              frame.detections[i]->y()});
+    out.detections.push_back(
+        {mission.agents[i].id, frame.detections[i]->x(), frame.detections[i]->y()});
   }
   out.num_detections = static_cast<std::int32_t>(out.detections.size());
   return out;
@@ -111,21 +111,22 @@ Decoded<SensorFrame> from_message(const detections_t& message, const Mission& mi
     return Result::fail("detections: count " + std::to_string(message.num_detections) +
                         " for a mission of " + std::to_string(agents) + " agents");
   }
-  const double reach_m = message.camera_range_m +
-                         (mission.sensor.alpha_per_m > 0.0
-                              ? mission.sensor.p_max / mission.sensor.alpha_per_m
-                              : HUGE_VAL);
+  const double reach_m =
+      message.camera_range_m + (mission.sensor.alpha_per_m > 0.0
+                                    ? mission.sensor.p_max / mission.sensor.alpha_per_m
+                                    : HUGE_VAL);
   SensorFrame frame;
   frame.time_s = message.sim_time_s;
-  frame.camera = Camera(camera, message.camera_heading_rad, message.camera_fov_rad,
-                        message.camera_range_m);
+  frame.camera =
+      Camera(camera, message.camera_heading_rad, message.camera_fov_rad, message.camera_range_m);
   frame.detections.assign(mission.agents.size(), std::nullopt);
   for (std::size_t k = 0; k < message.detections.size(); ++k) {
     const detection_t& d = message.detections[k];
     const std::string field = "detections[" + std::to_string(k) + "]";
     const int i = agent_index(mission, d.agent_id);
     if (i < 0) return Result::fail(field + ".agent_id: unknown agent '" + d.agent_id + "'");
-    if (frame.detections[i]) return Result::fail(field + ": a second detection of '" + d.agent_id + "'");
+    if (frame.detections[i])
+      return Result::fail(field + ": a second detection of '" + d.agent_id + "'");
     const Vec2 p(d.x_m, d.y_m);
     if (!finite(p)) return Result::fail(field + ": not finite");
     if ((p - camera).norm() > reach_m)
@@ -145,8 +146,7 @@ classification_t to_message(const ClassificationEvent& event, const Mission& mis
   return out;
 }
 
-Decoded<ClassificationEvent> from_message(const classification_t& message,
-                                          const Mission& mission) {
+Decoded<ClassificationEvent> from_message(const classification_t& message, const Mission& mission) {
   using Result = Decoded<ClassificationEvent>;
   if (std::string why = time_problem(message.sim_time_s); !why.empty()) return Result::fail(why);
   const int i = agent_index(mission, message.target_id);

@@ -55,8 +55,7 @@ Decoded<SensorFrame> from_message(const detections_t& message, const Mission& mi
 classification_t to_message(const ClassificationEvent& event, const Mission& mission,
                             std::int64_t utime);
 // Refuses an id that is not an observation target of the mission.
-Decoded<ClassificationEvent> from_message(const classification_t& message,
-                                          const Mission& mission);
+Decoded<ClassificationEvent> from_message(const classification_t& message, const Mission& mission);
 
 score_t to_message(const ScoreReport& report, std::int64_t utime);
 Decoded<ScoreReport> from_message(const score_t& message);

@@ -74,8 +74,7 @@ std::string run_problem(const Mission& mission, const TimedVehicleState& last,
     return printed("the vehicle moved %.1f m in %.2f s", moved_m, advance_s);
   if (last.state.mode == bridge::VehicleMode::finished &&
       next.mode != bridge::VehicleMode::finished) {
-    return std::string("mode went from finished to ") + mode_name(next.mode) +
-           " without a restart";
+    return std::string("mode went from finished to ") + mode_name(next.mode) + " without a restart";
   }
   return "";
 }
@@ -121,10 +120,14 @@ void DaemonInputs::file_checked(const std::string& channel, const void* data, in
     return;
   }
   std::size_t budget_bytes = 0;
-  if (channel == channels_.vehicle_state) budget_bytes = bridge::kVehicleStateBudget_bytes;
-  else if (channel == channels_.detections) budget_bytes = bridge::kDetectionsBudget_bytes;
-  else if (channel == channels_.classification) budget_bytes = bridge::kClassificationBudget_bytes;
-  else return;  // not ours
+  if (channel == channels_.vehicle_state)
+    budget_bytes = bridge::kVehicleStateBudget_bytes;
+  else if (channel == channels_.detections)
+    budget_bytes = bridge::kDetectionsBudget_bytes;
+  else if (channel == channels_.classification)
+    budget_bytes = bridge::kClassificationBudget_bytes;
+  else
+    return;  // not ours
   if (size > 0) {
     if (std::string why = bridge::over_budget(static_cast<std::size_t>(size), budget_bytes);
         !why.empty()) {
@@ -137,9 +140,12 @@ void DaemonInputs::file_checked(const std::string& channel, const void* data, in
     ++counters_.before_mission;
     return;
   }
-  if (channel == channels_.vehicle_state) file_vehicle(*mission, data, size, now_s);
-  else if (channel == channels_.detections) file_detections(*mission, data, size);
-  else file_classification(*mission, data, size);
+  if (channel == channels_.vehicle_state)
+    file_vehicle(*mission, data, size, now_s);
+  else if (channel == channels_.detections)
+    file_detections(*mission, data, size);
+  else
+    file_classification(*mission, data, size);
 }
 
 void DaemonInputs::fix_mission(Mission mission, double now_s) {
@@ -268,14 +274,16 @@ void DaemonInputs::restart_candidate(const LoadedMission& mission,
     return;
   } else {
     if (state.time_s > kRestartStart_s) {
-      return implausible(printed("vehicle time went back from %.2f s to %.2f s: no restart "
-                                 "(a new run begins within %.0f s)",
-                                 from_s, state.time_s, kRestartStart_s));
+      return implausible(
+          printed("vehicle time went back from %.2f s to %.2f s: no restart "
+                  "(a new run begins within %.0f s)",
+                  from_s, state.time_s, kRestartStart_s));
     }
     if (state.mode == bridge::VehicleMode::finished || state.episode_over) {
-      return implausible(printed("vehicle time went back from %.2f s to %.2f s, the episode "
-                                 "over: no restart (a new run begins flying)",
-                                 from_s, state.time_s));
+      return implausible(
+          printed("vehicle time went back from %.2f s to %.2f s, the episode "
+                  "over: no restart (a new run begins flying)",
+                  from_s, state.time_s));
     }
     candidate_ = Candidate{state.time_s, now_s, {state, now_s}, 1};
   }

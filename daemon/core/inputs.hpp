@@ -86,12 +86,12 @@ struct InputCounters {
   std::int64_t oversized = 0;            // over their budget, refused unread (also invalid)
   std::int64_t input_failures = 0;       // filing threw (out of memory): dropped (also invalid)
   std::int64_t implausible_vehicle_states = 0;  // refused: the mode or clock made no sense
-  std::int64_t missions_held_off = 0;    // a valid new mission within the hold-off: refused
-  std::int64_t missions_installed = 0;   // new mission contents taken (restarts not counted)
-  std::string last_invalid;              // channel and reason of the latest invalid message
-  std::string last_restart;              // the latest restart's times, for the log
-  std::string last_implausible;          // why the latest implausible vehicle state was refused
-  std::string last_install;              // "'name' as generation N", for the log
+  std::int64_t missions_held_off = 0;           // a valid new mission within the hold-off: refused
+  std::int64_t missions_installed = 0;          // new mission contents taken (restarts not counted)
+  std::string last_invalid;                     // channel and reason of the latest invalid message
+  std::string last_restart;                     // the latest restart's times, for the log
+  std::string last_implausible;  // why the latest implausible vehicle state was refused
+  std::string last_install;      // "'name' as generation N", for the log
 };
 
 class DaemonInputs {

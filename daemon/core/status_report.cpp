@@ -4,16 +4,11 @@ namespace aloft::daemon {
 
 std::int32_t failsafe_code(FailsafeState state) {
   switch (state) {
-    case FailsafeState::nominal:
-      return status_t::FAILSAFE_NONE;
-    case FailsafeState::no_mission:
-      return status_t::FAILSAFE_NO_MISSION;
-    case FailsafeState::vehicle_stale:
-      return status_t::FAILSAFE_VEHICLE_STALE;
-    case FailsafeState::plan_stale:
-      return status_t::FAILSAFE_PLAN_STALE;
-    case FailsafeState::finished:
-      return status_t::FAILSAFE_FINISHED;
+    case FailsafeState::nominal: return status_t::FAILSAFE_NONE;
+    case FailsafeState::no_mission: return status_t::FAILSAFE_NO_MISSION;
+    case FailsafeState::vehicle_stale: return status_t::FAILSAFE_VEHICLE_STALE;
+    case FailsafeState::plan_stale: return status_t::FAILSAFE_PLAN_STALE;
+    case FailsafeState::finished: return status_t::FAILSAFE_FINISHED;
   }
   return status_t::FAILSAFE_NONE;
 }

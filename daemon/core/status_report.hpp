@@ -30,8 +30,8 @@ struct StatusReport {
   bool planner_plan_kept = false;
   GrowthStop planner_growth_stop = GrowthStop::fixed;  // as plan_t's GROWTH_* on the wire
   std::int64_t planner_replans_skipped = 0;  // T_r ticks let pass without replanning, since start
-  std::int64_t inbox_drops = 0;       // since start
-  std::int64_t invalid_messages = 0;  // since start
+  std::int64_t inbox_drops = 0;              // since start
+  std::int64_t invalid_messages = 0;         // since start
   // Signed LCM: whether the bus is verified, and what bus::SignedBus dropped, since start.
   bool bus_verified = false;
   std::int64_t bus_unsigned = 0;

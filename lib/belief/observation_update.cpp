@@ -17,9 +17,10 @@ double detection_support_sq(const SensorSpec& spec) {
 
 }  // namespace
 
-void weigh_culled(const ObservationModel& model, const Camera& camera, const SightBlockers& blockers,
-                  std::span<const double> x, std::span<const double> y,
-                  const std::optional<Vec2>& detection, std::span<double> weights) {
+void weigh_culled(const ObservationModel& model, const Camera& camera,
+                  const SightBlockers& blockers, std::span<const double> x,
+                  std::span<const double> y, const std::optional<Vec2>& detection,
+                  std::span<double> weights) {
   const std::size_t n = weights.size();
   if (!detection) {
     const double seen = model.no_detection_likelihood(true);

@@ -60,13 +60,15 @@ ParticleFilter::ParticleFilter(const AgentSpec& agent, const AgentMotion& motion
   const std::size_t n = particles_.size();
   options_.particles = n;
   check_options(agent_, options_);
-  if (particles_.motion != motion_.kind) reject(agent_, "the particles' motion kind is not the model's");
+  if (particles_.motion != motion_.kind)
+    reject(agent_, "the particles' motion kind is not the model's");
   const bool road = motion_.kind == MotionKind::road;
   const bool consistent =
       particles_.x.size() == n && particles_.y.size() == n &&
       particles_.vx.size() == (road ? 0 : n) && particles_.vy.size() == (road ? 0 : n) &&
       particles_.link.size() == (road ? n : 0) && particles_.distance_m.size() == (road ? n : 0) &&
-      particles_.speed_mps.size() == (road ? n : 0) && particles_.direction.size() == (road ? n : 0);
+      particles_.speed_mps.size() == (road ? n : 0) &&
+      particles_.direction.size() == (road ? n : 0);
   if (!consistent) reject(agent_, "the particle set's arrays disagree in length");
   scratch_.motion = motion_.kind;
   scratch_.resize(n);
@@ -121,8 +123,8 @@ Vec2 ParticleFilter::nearest_valid_to_prior_mean() const {
   for (double radius_m = 1.0; radius_m <= reach_m; radius_m += 1.0) {
     for (int k = 0; k < kBearings; ++k) {
       const double bearing_rad = 2.0 * std::numbers::pi * k / kBearings;
-      const Vec2 p = free.bounds.clamp(
-          centre + radius_m * Vec2(std::cos(bearing_rad), std::sin(bearing_rad)));
+      const Vec2 p =
+          free.bounds.clamp(centre + radius_m * Vec2(std::cos(bearing_rad), std::sin(bearing_rad)));
       if (free.is_valid_position(p)) return p;
     }
   }

@@ -89,8 +89,9 @@ struct Range {
   std::string text() const {
     std::string out;
     if (low) out = (low->inclusive ? ">= " : "> ") + real_text(low->value);
-    if (high) out += (out.empty() ? "" : " and ") + std::string(high->inclusive ? "<= " : "< ") +
-                     real_text(high->value);
+    if (high)
+      out += (out.empty() ? "" : " and ") + std::string(high->inclusive ? "<= " : "< ") +
+             real_text(high->value);
     return out;
   }
   bool contains(double x) const {
@@ -123,7 +124,9 @@ KeySpec real_key(std::string path, Access access, Range range) {
     return std::nullopt;
   };
   key.get = [access](const AloftConfig& config) { return real_text(access(config)); };
-  key.check = [access, range](const AloftConfig& config) { return check_real(access(config), range); };
+  key.check = [access, range](const AloftConfig& config) {
+    return check_real(access(config), range);
+  };
   return key;
 }
 
@@ -162,12 +165,17 @@ KeySpec bool_key(std::string path, Access access) {
   KeySpec key{std::move(path), "boolean", "", false, {}, {}, {}};
   key.set = [access](AloftConfig& config, const ScalarText& value) -> Reason {
     const std::string_view t = value.text;
-    if (value.plain && (t == "true" || t == "True" || t == "TRUE")) access(config) = true;
-    else if (value.plain && (t == "false" || t == "False" || t == "FALSE")) access(config) = false;
-    else return "expected true or false, got " + got(value);
+    if (value.plain && (t == "true" || t == "True" || t == "TRUE"))
+      access(config) = true;
+    else if (value.plain && (t == "false" || t == "False" || t == "FALSE"))
+      access(config) = false;
+    else
+      return "expected true or false, got " + got(value);
     return std::nullopt;
   };
-  key.get = [access](const AloftConfig& config) { return std::string(access(config) ? "true" : "false"); };
+  key.get = [access](const AloftConfig& config) {
+    return std::string(access(config) ? "true" : "false");
+  };
   key.check = [](const AloftConfig&) -> Reason { return std::nullopt; };
   return key;
 }
@@ -207,17 +215,20 @@ KeySpec choice_key(std::string path, Access access, Names<Enum> names) {
 Reason check_token(std::string_view text, bool may_be_empty) {
   if (text.empty() && !may_be_empty) return std::string("must not be empty");
   for (const char c : text) {
-    if (c <= 0x20 || c >= 0x7f)
-      return "must be printable ASCII without spaces, got " + quote(text);
+    if (c <= 0x20 || c >= 0x7f) return "must be printable ASCII without spaces, got " + quote(text);
   }
   return std::nullopt;
 }
 
 template <typename Access>
 KeySpec token_key(std::string path, Access access, bool may_be_empty) {
-  KeySpec key{std::move(path), "string",
+  KeySpec key{std::move(path),
+              "string",
               may_be_empty ? "printable ASCII, no spaces" : "non-empty printable ASCII, no spaces",
-              true, {}, {}, {}};
+              true,
+              {},
+              {},
+              {}};
   key.set = [access, may_be_empty](AloftConfig& config, const ScalarText& value) -> Reason {
     if (Reason bad = check_token(value.text, may_be_empty)) return bad;
     access(config) = std::string(value.text);
@@ -234,44 +245,55 @@ KeySpec token_key(std::string path, Access access, bool may_be_empty) {
 // typo, or a hostile --set, from asking for a search, an allocation or a loop that never ends.
 // A finite number is not enough: estimator_rate_hz = 1e20 made the estimator's SCHED_FIFO loop
 // spin for ever, deaf to SIGTERM.
-constexpr std::int64_t kMaxParticles = 5000;    // per agent: × limits::kMaxAgents at a mission's start
+constexpr std::int64_t kMaxParticles =
+    5000;  // per agent: × limits::kMaxAgents at a mission's start
 constexpr std::int64_t kMaxPlannerParticles = 10000;  // N_pfs, N_pps per simulation step
 constexpr double kMinLoopRate_hz = 0.1;
 constexpr double kMaxLoopRate_hz = 1000.0;
 // A replanning holds the planner thread for its deadline, and aloftd's watchdog wants a beat of
 // every thread within half its 5 s interval.
 constexpr double kMaxPlannerDeadline_s = 2.0;
-constexpr double kMaxPeriod_s = 3600.0;     // every other duration: periods, budgets, staleness
-constexpr double kMaxDistance_m = 1e5;      // the largest world's span (limits::kMaxWorldSpan_m)
-constexpr double kMaxFactor = 1e6;          // prices, penalties, scales
-constexpr double kMaxUnitCost_s = 1e3;      // a counted operation's modelled cost
+constexpr double kMaxPeriod_s = 3600.0;  // every other duration: periods, budgets, staleness
+constexpr double kMaxDistance_m = 1e5;   // the largest world's span (limits::kMaxWorldSpan_m)
+constexpr double kMaxFactor = 1e6;       // prices, penalties, scales
+constexpr double kMaxUnitCost_s = 1e3;   // a counted operation's modelled cost
 
 std::vector<KeySpec> build_key_table() {
   std::vector<KeySpec> keys;
-#define ALOFT_FIELD(expr) [](auto& c) -> auto& { return c.expr; }
+#define ALOFT_FIELD(expr) \
+  [](auto& c) -> auto& { return c.expr; }
   // planner: PlannerParameters (docs/model.md §5–7, §10; Table 1).
   keys.push_back(integer_key("planner.n_pg", ALOFT_FIELD(planner.n_pg), 1, 1000));
   keys.push_back(integer_key("planner.depth", ALOFT_FIELD(planner.depth), 1, 20));
   keys.push_back(integer_key("planner.n_obs", ALOFT_FIELD(planner.n_obs), 1, 10000));
-  keys.push_back(real_key("planner.replan_period_s", ALOFT_FIELD(planner.replan_period_s), above_to(0, kMaxPeriod_s)));
+  keys.push_back(real_key("planner.replan_period_s", ALOFT_FIELD(planner.replan_period_s),
+                          above_to(0, kMaxPeriod_s)));
   keys.push_back(integer_key("planner.n_pfs", ALOFT_FIELD(planner.n_pfs), 1, kMaxPlannerParticles));
   keys.push_back(integer_key("planner.n_pps", ALOFT_FIELD(planner.n_pps), 1, kMaxPlannerParticles));
-  keys.push_back(real_key("planner.tau_plan_s", ALOFT_FIELD(planner.tau_plan_s), above_to(0, kMaxPeriod_s)));
-  keys.push_back(integer_key("planner.hill_climb_restarts", ALOFT_FIELD(planner.hill_climb_restarts), 1, 10000));
-  keys.push_back(real_key("planner.diversity_penalty", ALOFT_FIELD(planner.diversity_penalty), between(0, kMaxFactor)));
-  keys.push_back(real_key("planner.diversity_radius_m", ALOFT_FIELD(planner.diversity_radius_m), above_to(0, kMaxDistance_m)));
-  keys.push_back(real_key("planner.prune_alpha", ALOFT_FIELD(planner.prune_alpha), between(0, kMaxFactor)));
-  keys.push_back(choice_key<PruneRule>("planner.prune_rule", ALOFT_FIELD(planner.prune_rule),
-                                       {{PruneRule::shorter_detours, "shorter_detours"},
-                                        {PruneRule::literal, "literal"}}));
-  keys.push_back(real_key("planner.safety_margin_m", ALOFT_FIELD(planner.safety_margin_m), between(0, kMaxDistance_m)));
-  keys.push_back(real_key("planner.classify_duration_s", ALOFT_FIELD(planner.classify_duration_s), above_to(0, kMaxPeriod_s)));
-  keys.push_back(bool_key("planner.anticipate_deliberation",
-                          ALOFT_FIELD(planner.anticipate_deliberation)));
+  keys.push_back(
+      real_key("planner.tau_plan_s", ALOFT_FIELD(planner.tau_plan_s), above_to(0, kMaxPeriod_s)));
+  keys.push_back(integer_key("planner.hill_climb_restarts",
+                             ALOFT_FIELD(planner.hill_climb_restarts), 1, 10000));
+  keys.push_back(real_key("planner.diversity_penalty", ALOFT_FIELD(planner.diversity_penalty),
+                          between(0, kMaxFactor)));
+  keys.push_back(real_key("planner.diversity_radius_m", ALOFT_FIELD(planner.diversity_radius_m),
+                          above_to(0, kMaxDistance_m)));
+  keys.push_back(
+      real_key("planner.prune_alpha", ALOFT_FIELD(planner.prune_alpha), between(0, kMaxFactor)));
+  keys.push_back(choice_key<PruneRule>(
+      "planner.prune_rule", ALOFT_FIELD(planner.prune_rule),
+      {{PruneRule::shorter_detours, "shorter_detours"}, {PruneRule::literal, "literal"}}));
+  keys.push_back(real_key("planner.safety_margin_m", ALOFT_FIELD(planner.safety_margin_m),
+                          between(0, kMaxDistance_m)));
+  keys.push_back(real_key("planner.classify_duration_s", ALOFT_FIELD(planner.classify_duration_s),
+                          above_to(0, kMaxPeriod_s)));
+  keys.push_back(
+      bool_key("planner.anticipate_deliberation", ALOFT_FIELD(planner.anticipate_deliberation)));
   keys.push_back(bool_key("planner.compute_aware", ALOFT_FIELD(planner.compute_aware)));
   keys.push_back(integer_key("planner.max_depth", ALOFT_FIELD(planner.max_depth), 1, 20));
   keys.push_back(integer_key("planner.max_n_obs", ALOFT_FIELD(planner.max_n_obs), 1, 10000));
-  keys.push_back(integer_key("planner.max_n_pfs", ALOFT_FIELD(planner.max_n_pfs), 1, kMaxPlannerParticles));
+  keys.push_back(
+      integer_key("planner.max_n_pfs", ALOFT_FIELD(planner.max_n_pfs), 1, kMaxPlannerParticles));
   keys.push_back(integer_key("planner.min_n_pg", ALOFT_FIELD(planner.min_n_pg), 1, 1000));
   keys.push_back(real_key("planner.deliberation_budget_s",
                           ALOFT_FIELD(planner.deliberation_budget_s), above_to(0, kMaxPeriod_s)));
@@ -281,7 +303,8 @@ std::vector<KeySpec> build_key_table() {
                           between(0, kMaxFactor)));
   keys.push_back(real_key("planner.value_change_prior", ALOFT_FIELD(planner.value_change_prior),
                           between(0, kMaxFactor)));
-  keys.push_back(real_key("planner.replan_worth", ALOFT_FIELD(planner.replan_worth), above_to(0, kMaxFactor)));
+  keys.push_back(
+      real_key("planner.replan_worth", ALOFT_FIELD(planner.replan_worth), above_to(0, kMaxFactor)));
   keys.push_back(integer_key("planner.max_skipped_replans",
                              ALOFT_FIELD(planner.max_skipped_replans), 0, 1000));
   keys.push_back(bool_key("planner.reuse_plan", ALOFT_FIELD(planner.reuse_plan)));
@@ -291,29 +314,36 @@ std::vector<KeySpec> build_key_table() {
   keys.push_back(integer_key("filter.particles", ALOFT_FIELD(filter.particles), 1, kMaxParticles));
   keys.push_back(real_key("filter.resample_fraction", ALOFT_FIELD(filter.resample_fraction),
                           Range{Bound{0, false}, Bound{1, true}}));
-  keys.push_back(integer_key("filter.max_prior_redraws", ALOFT_FIELD(filter.max_prior_redraws), 0, 10000));
+  keys.push_back(
+      integer_key("filter.max_prior_redraws", ALOFT_FIELD(filter.max_prior_redraws), 0, 10000));
   keys.push_back(bool_key("filter.regularise", ALOFT_FIELD(filter.regularise)));
   // simulated_dynamics (docs/model.md §9).
-  keys.push_back(choice_key<SimulatedDynamicsMode>(
-      "simulated_dynamics.sd", ALOFT_FIELD(simulated_dynamics.sd),
-      {{SimulatedDynamicsMode::off, "off"},
-       {SimulatedDynamicsMode::counted, "counted"},
-       {SimulatedDynamicsMode::measured, "measured"}}));
+  keys.push_back(
+      choice_key<SimulatedDynamicsMode>("simulated_dynamics.sd", ALOFT_FIELD(simulated_dynamics.sd),
+                                        {{SimulatedDynamicsMode::off, "off"},
+                                         {SimulatedDynamicsMode::counted, "counted"},
+                                         {SimulatedDynamicsMode::measured, "measured"}}));
   keys.push_back(real_key("simulated_dynamics.utility_evaluation_cost_s",
-                          ALOFT_FIELD(simulated_dynamics.utility_evaluation_cost_s), between(0, kMaxUnitCost_s)));
+                          ALOFT_FIELD(simulated_dynamics.utility_evaluation_cost_s),
+                          between(0, kMaxUnitCost_s)));
   keys.push_back(real_key("simulated_dynamics.utility_particle_cost_s",
-                          ALOFT_FIELD(simulated_dynamics.utility_particle_cost_s), between(0, kMaxUnitCost_s)));
+                          ALOFT_FIELD(simulated_dynamics.utility_particle_cost_s),
+                          between(0, kMaxUnitCost_s)));
   keys.push_back(real_key("simulated_dynamics.simulation_step_cost_s",
-                          ALOFT_FIELD(simulated_dynamics.simulation_step_cost_s), between(0, kMaxUnitCost_s)));
+                          ALOFT_FIELD(simulated_dynamics.simulation_step_cost_s),
+                          between(0, kMaxUnitCost_s)));
   keys.push_back(real_key("simulated_dynamics.simulation_particle_cost_s",
-                          ALOFT_FIELD(simulated_dynamics.simulation_particle_cost_s), between(0, kMaxUnitCost_s)));
+                          ALOFT_FIELD(simulated_dynamics.simulation_particle_cost_s),
+                          between(0, kMaxUnitCost_s)));
   keys.push_back(real_key("simulated_dynamics.cost_scale",
                           ALOFT_FIELD(simulated_dynamics.cost_scale), between(0, kMaxFactor)));
   keys.push_back(bool_key("simulated_dynamics.plan_while_flying",
                           ALOFT_FIELD(simulated_dynamics.plan_while_flying)));
   // execution (docs/model.md §8).
-  keys.push_back(real_key("execution.arrival_tolerance_m", ALOFT_FIELD(execution.arrival_tolerance_m), above_to(0, kMaxDistance_m)));
-  keys.push_back(integer_key("execution.camera_directions", ALOFT_FIELD(execution.camera_directions), 1, 3600));
+  keys.push_back(real_key("execution.arrival_tolerance_m",
+                          ALOFT_FIELD(execution.arrival_tolerance_m), above_to(0, kMaxDistance_m)));
+  keys.push_back(integer_key("execution.camera_directions",
+                             ALOFT_FIELD(execution.camera_directions), 1, 3600));
   keys.push_back(bool_key("execution.continue_sequence", ALOFT_FIELD(execution.continue_sequence)));
   // daemon (daemon/README.md, Threads).
   keys.push_back(real_key("daemon.estimator_rate_hz", ALOFT_FIELD(daemon.estimator_rate_hz),
@@ -322,14 +352,19 @@ std::vector<KeySpec> build_key_table() {
                           between(kMinLoopRate_hz, kMaxExecutorRate_hz)));
   keys.push_back(real_key("daemon.planner_deadline_s", ALOFT_FIELD(daemon.planner_deadline_s),
                           above_to(0, kMaxPlannerDeadline_s)));
-  keys.push_back(real_key("daemon.vehicle_stale_s", ALOFT_FIELD(daemon.vehicle_stale_s), above_to(0, kMaxPeriod_s)));
-  keys.push_back(real_key("daemon.plan_stale_s", ALOFT_FIELD(daemon.plan_stale_s), above_to(0, kMaxPeriod_s)));
+  keys.push_back(real_key("daemon.vehicle_stale_s", ALOFT_FIELD(daemon.vehicle_stale_s),
+                          above_to(0, kMaxPeriod_s)));
+  keys.push_back(
+      real_key("daemon.plan_stale_s", ALOFT_FIELD(daemon.plan_stale_s), above_to(0, kMaxPeriod_s)));
   keys.push_back(bool_key("daemon.hover_while_planning", ALOFT_FIELD(daemon.hover_while_planning)));
   keys.push_back(token_key("daemon.lcm_url", ALOFT_FIELD(daemon.lcm_url), true));
   keys.push_back(token_key("daemon.channels.mission", ALOFT_FIELD(daemon.channels.mission), false));
-  keys.push_back(token_key("daemon.channels.vehicle_state", ALOFT_FIELD(daemon.channels.vehicle_state), false));
-  keys.push_back(token_key("daemon.channels.detections", ALOFT_FIELD(daemon.channels.detections), false));
-  keys.push_back(token_key("daemon.channels.classification", ALOFT_FIELD(daemon.channels.classification), false));
+  keys.push_back(token_key("daemon.channels.vehicle_state",
+                           ALOFT_FIELD(daemon.channels.vehicle_state), false));
+  keys.push_back(
+      token_key("daemon.channels.detections", ALOFT_FIELD(daemon.channels.detections), false));
+  keys.push_back(token_key("daemon.channels.classification",
+                           ALOFT_FIELD(daemon.channels.classification), false));
   keys.push_back(token_key("daemon.channels.command", ALOFT_FIELD(daemon.channels.command), false));
   keys.push_back(token_key("daemon.channels.belief", ALOFT_FIELD(daemon.channels.belief), false));
   keys.push_back(token_key("daemon.channels.plan", ALOFT_FIELD(daemon.channels.plan), false));
@@ -380,7 +415,8 @@ bool is_group(std::string_view path) {
 // ---- messages ----
 
 // The candidate within two edits of `name` (the first of the closest), if any.
-std::optional<std::string> closest(std::string_view name, const std::vector<std::string>& candidates) {
+std::optional<std::string> closest(std::string_view name,
+                                   const std::vector<std::string>& candidates) {
   return yaml_reading::nearest_key(name, candidates);
 }
 
@@ -448,8 +484,8 @@ class ConfigReader {
   // subgroup.
   void read_group(const YAML::Node& map, const std::string& group, int line) {
     if (!map.IsMap()) {
-      error(line, group, "expected a map of keys (" + listed(children_of(group)) + "), got " +
-                             describe(map));
+      error(line, group,
+            "expected a map of keys (" + listed(children_of(group)) + "), got " + describe(map));
       return;
     }
     std::map<std::string, int> seen;  // name → its line
@@ -464,8 +500,8 @@ class ConfigReader {
       const std::string name = key.Scalar();
       const std::string path = yaml_reading::child_path(group, name);
       if (const auto first = seen.find(name); first != seen.end()) {
-        error(key_line, path, "duplicate key '" + name + "' (first at line " +
-                                  std::to_string(first->second) + ")");
+        error(key_line, path,
+              "duplicate key '" + name + "' (first at line " + std::to_string(first->second) + ")");
         continue;
       }
       seen.emplace(name, key_line);
@@ -603,7 +639,8 @@ std::optional<std::string> resolve_config_key(std::string_view name,
     return std::nullopt;
   }
   reason = "unknown key '" + std::string(name) + "'";
-  if (const auto near = closest(name, tails(candidates))) reason += " (did you mean '" + *near + "'?)";
+  if (const auto near = closest(name, tails(candidates)))
+    reason += " (did you mean '" + *near + "'?)";
   return std::nullopt;
 }
 

@@ -107,7 +107,8 @@ LogEventCheck check_log_event_header(std::span<const std::uint8_t> bytes,
   } else if (header.data_bytes < 0) {
     check.problem = "has a negative data length (" + std::to_string(header.data_bytes) + ")";
   } else if (static_cast<std::uint64_t>(header.channel_bytes) +
-                 static_cast<std::uint64_t>(header.data_bytes) > body_left) {
+                 static_cast<std::uint64_t>(header.data_bytes) >
+             body_left) {
     check.problem = "claims " + std::to_string(header.channel_bytes) + " + " +
                     std::to_string(header.data_bytes) + " bytes of channel and data, but " +
                     std::to_string(body_left) + " are left in the file";

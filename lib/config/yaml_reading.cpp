@@ -26,7 +26,8 @@ class DocumentCounter : public YAML::EventHandler {
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
   void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
   void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
                        YAML::EmitterStyle::value) override {}
   void OnSequenceEnd() override {}
@@ -62,7 +63,7 @@ std::optional<std::string_view> for_from_chars(std::string_view text, SignRule s
 std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
   const unsigned char lead = byte(i);
-  const std::size_t length = lead >= 0xf0 && lead <= 0xf4 ? 4
+  const std::size_t length = lead >= 0xf0 && lead <= 0xf4   ? 4
                              : lead >= 0xe0 && lead <= 0xef ? 3
                              : lead >= 0xc2 && lead <= 0xdf ? 2
                                                             : 0;
@@ -131,23 +132,22 @@ bool is_quoted(const YAML::Node& node) { return node.Tag() == "!"; }
 std::string quoted(std::string_view text, Excerpt excerpt) {
   constexpr std::size_t kLong = 40;
   std::string shown;
-  if (text.size() <= kLong) shown = text;
-  else if (excerpt == Excerpt::fits_40) shown = std::string(text.substr(0, kLong - 3)) + "...";
-  else shown = std::string(text.substr(0, kLong)) + "...";
+  if (text.size() <= kLong)
+    shown = text;
+  else if (excerpt == Excerpt::fits_40)
+    shown = std::string(text.substr(0, kLong - 3)) + "...";
+  else
+    shown = std::string(text.substr(0, kLong)) + "...";
   return "'" + shown + "'";
 }
 
 std::string describe(const YAML::Node& node, Excerpt excerpt) {
   switch (node.Type()) {
     case YAML::NodeType::Null:
-    case YAML::NodeType::Undefined:
-      return "nothing";
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Map:
-      return "a map";
-    case YAML::NodeType::Scalar:
-      return quoted(node.Scalar(), excerpt);
+    case YAML::NodeType::Undefined: return "nothing";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Scalar: return quoted(node.Scalar(), excerpt);
   }
   return "an unknown node";
 }
@@ -181,7 +181,8 @@ std::optional<std::string> nearest_key(std::string_view name,
   return nearest_of(name, candidates);
 }
 
-std::optional<std::string> nearest_key(std::string_view name, std::span<const std::string> candidates) {
+std::optional<std::string> nearest_key(std::string_view name,
+                                       std::span<const std::string> candidates) {
   return nearest_of(name, candidates);
 }
 
@@ -226,8 +227,8 @@ std::optional<ParsedReal> parse_real(std::string_view text, SignRule sign) {
   if (status == std::errc::result_out_of_range) {
     const bool negative = n.front() == '-';
     const std::size_t exponent = n.find_first_of("eE");
-    const bool tiny = exponent != std::string_view::npos && exponent + 1 < n.size() &&
-                      n[exponent + 1] == '-';
+    const bool tiny =
+        exponent != std::string_view::npos && exponent + 1 < n.size() && n[exponent + 1] == '-';
     if (tiny) return ParsedReal{negative ? -0.0 : 0.0, true};
     return ParsedReal{negative ? -kInf : kInf, true};
   }
@@ -240,7 +241,8 @@ std::optional<Integer> parse_integer(std::string_view text, SignRule sign) {
   const auto number = for_from_chars(text, sign);
   if (!number || number->empty()) return std::nullopt;
   Integer value{};
-  const auto [end, status] = std::from_chars(number->data(), number->data() + number->size(), value);
+  const auto [end, status] =
+      std::from_chars(number->data(), number->data() + number->size(), value);
   if (status != std::errc() || end != number->data() + number->size()) return std::nullopt;
   return value;
 }
@@ -261,7 +263,8 @@ std::string printable(std::string_view text, NonAscii non_ascii) {
     if (c >= 0x20 && c < 0x7f) {
       out += static_cast<char>(c);
       ++i;
-    } else if (const std::size_t length = keep_utf8 && c >= 0x80 ? utf8_sequence_length(text, i) : 0) {
+    } else if (const std::size_t length =
+                   keep_utf8 && c >= 0x80 ? utf8_sequence_length(text, i) : 0) {
       out.append(text.substr(i, length));
       i += length;
     } else {

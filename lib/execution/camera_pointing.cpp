@@ -59,10 +59,9 @@ void check_input(const Vec2& vehicle, const BeliefSnapshot& belief, const Missio
   const VehicleSpec& v = mission.vehicle;
   if (!(v.camera_range_m > 0.0) || !std::isfinite(v.camera_range_m) || !(v.camera_fov_rad > 0.0) ||
       !std::isfinite(v.camera_fov_rad))
-    throw std::invalid_argument("camera pointing: the camera range (" +
-                                std::to_string(v.camera_range_m) + " m) and fov (" +
-                                std::to_string(v.camera_fov_rad) +
-                                " rad) must be positive and finite");
+    throw std::invalid_argument(
+        "camera pointing: the camera range (" + std::to_string(v.camera_range_m) + " m) and fov (" +
+        std::to_string(v.camera_fov_rad) + " rad) must be positive and finite");
   for (std::size_t i = 0; i < belief.agents.size(); ++i) {
     const ParticleSet& p = belief.agents[i].particles;
     if (p.x.size() != p.size() || p.y.size() != p.size())
@@ -83,8 +82,8 @@ Term term_of(const Mission& mission, std::size_t i, const std::vector<bool>& cla
             checked_decay(mission, i, spec.cost_radius_m, "cost_radius_m (C_R)")};
   const bool done = !classified.empty() && classified[i];
   if (done && options.only_agent < 0) return {};
-  return {spec.reward,
-          checked_decay(mission, i, spec.classification_radius_m, "classification_radius_m (Cl_R)")};
+  return {spec.reward, checked_decay(mission, i, spec.classification_radius_m,
+                                     "classification_radius_m (Cl_R)")};
 }
 
 Scores score(const Vec2& vehicle, const BeliefSnapshot& belief, const Mission& mission,
@@ -130,7 +129,8 @@ Scores score(const Vec2& vehicle, const BeliefSnapshot& belief, const Mission& m
       if (omnidirectional || distance_sq == 0.0) {
         for (int k = 0; k < n; ++k)
           add(k, relevance,
-              distance_sq == 0.0 ? 1.0 : offset.dot(axes[static_cast<std::size_t>(k)]) / distance_m);
+              distance_sq == 0.0 ? 1.0
+                                 : offset.dot(axes[static_cast<std::size_t>(k)]) / distance_m);
         continue;
       }
       const double bearing_rad = std::atan2(offset.y(), offset.x());
@@ -194,8 +194,8 @@ CameraChoice target_camera_heading(const Vec2& vehicle, const BeliefSnapshot& be
                                    int candidate_count) {
   if (target < 0 || target >= static_cast<int>(mission.agents.size()))
     throw std::invalid_argument("camera pointing: target " + std::to_string(target) +
-                                " is not an agent index (" +
-                                std::to_string(mission.agents.size()) + " agents)");
+                                " is not an agent index (" + std::to_string(mission.agents.size()) +
+                                " agents)");
   CameraPointingOptions options;
   options.candidate_count = candidate_count;
   options.only_agent = target;

@@ -24,7 +24,7 @@ void check_unit_costs(const SimulatedDynamics& dynamics) {
                {"utility_particle_cost_s", dynamics.utility_particle_cost_s},
                {"simulation_step_cost_s", dynamics.simulation_step_cost_s},
                {"simulation_particle_cost_s", dynamics.simulation_particle_cost_s},
-                 {"cost_scale", dynamics.cost_scale}};
+               {"cost_scale", dynamics.cost_scale}};
   for (const auto& cost : costs) {
     if (!(std::isfinite(cost.value) && cost.value >= 0.0)) {
       throw std::invalid_argument(std::string("run_episode: ") + cost.name + " = " +

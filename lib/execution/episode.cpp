@@ -224,9 +224,9 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
         const bool measured = options.dynamics.sd == SimulatedDynamicsMode::measured;
         DeliberationTerms terms;
         if (!measured) terms.counted = counted_costs(options.dynamics);
-        terms.hovering = options.dynamics.sd != SimulatedDynamicsMode::off &&
-                         (!options.dynamics.plan_while_flying ||
-                          out.status.mode != ExecutorMode::acting);
+        terms.hovering =
+            options.dynamics.sd != SimulatedDynamicsMode::off &&
+            (!options.dynamics.plan_while_flying || out.status.mode != ExecutorMode::acting);
         terms.continuation = continuation_of(executor, out.status);
         terms.deliberation_delay_s = expected_delay_s;
         terms.selection_s_per_point = policy.selection_s_per_point();
@@ -251,15 +251,11 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
       record.has_action = plan.has_action;
       record.action = plan.action;
       switch (options.dynamics.sd) {
-        case SimulatedDynamicsMode::off:
-          record.deliberation_s = 0.0;
-          break;
+        case SimulatedDynamicsMode::off: record.deliberation_s = 0.0; break;
         case SimulatedDynamicsMode::counted:
           record.deliberation_s = counted_deliberation_s(plan.figures, options.dynamics);
           break;
-        case SimulatedDynamicsMode::measured:
-          record.deliberation_s = end_s - start_s;
-          break;
+        case SimulatedDynamicsMode::measured: record.deliberation_s = end_s - start_s; break;
       }
       const long steps = charged_steps(record.deliberation_s);
       record.charged_s = static_cast<double>(steps) * kEpisodeStep_s;

@@ -86,7 +86,8 @@ void Executor::check_plan(const Plan& plan) const {
   const auto agent_count = static_cast<int>(mission_.agents.size());
   for (std::size_t i = 0; i < actions.size(); ++i) {
     const PlanAction& a = actions[i];
-    const std::string where = "set_plan: action " + std::to_string(i) + " (" + kind_name(a.kind) + ")";
+    const std::string where =
+        "set_plan: action " + std::to_string(i) + " (" + kind_name(a.kind) + ")";
     switch (a.kind) {
       case ActionKind::fly: {
         require(a.edge >= 0 && a.edge < edge_count,
@@ -95,8 +96,8 @@ void Executor::check_plan(const Plan& plan) const {
         const auto& waypoints = plan.problem.edges[static_cast<std::size_t>(a.edge)].path.waypoints;
         require(!waypoints.empty(), where + ": edge " + std::to_string(a.edge) + " has no path");
         for (const Vec2& p : waypoints)
-          require(finite(p), where + ": edge " + std::to_string(a.edge) +
-                                 " has a non-finite waypoint");
+          require(finite(p),
+                  where + ": edge " + std::to_string(a.edge) + " has a non-finite waypoint");
         break;
       }
       case ActionKind::classify:
@@ -106,10 +107,8 @@ void Executor::check_plan(const Plan& plan) const {
                     ", which is not an observation target of the mission (" +
                     std::to_string(agent_count) + " agents)");
         break;
-      case ActionKind::finish:
-        break;
-      default:
-        require(false, where + ": unknown action kind");
+      case ActionKind::finish: break;
+      default: require(false, where + ": unknown action kind");
     }
   }
 }
@@ -161,14 +160,12 @@ bool Executor::current_action_complete(double time_s, const Vec2& vehicle,
                                        const MissionProgress& progress) const {
   const PlanAction& a = actions_[current_];
   switch (a.kind) {
-    case ActionKind::fly:
-      return (vehicle - route_.back()).norm() <= options_.arrival_tolerance_m;
+    case ActionKind::fly: return (vehicle - route_.back()).norm() <= options_.arrival_tolerance_m;
     case ActionKind::classify:
       return time_s - action_start_s_ >= options_.classify_duration_s - kTimeTolerance_s ||
              (!progress.classified.empty() &&
               progress.classified[static_cast<std::size_t>(a.target)]);
-    case ActionKind::finish:
-      return progress.finished;
+    case ActionKind::finish: return progress.finished;
   }
   return false;
 }
@@ -237,9 +234,9 @@ ExecutorOutput Executor::tick(double time_s, const Vec2& vehicle, const BeliefSn
                               const MissionProgress& progress) {
   require(std::isfinite(time_s), "tick: time_s is not finite");
   require(finite(vehicle), "tick: the vehicle position is not finite");
-  require(!last_tick_s_ || time_s >= *last_tick_s_,
-          "tick: time_s = " + std::to_string(time_s) + " is before the last tick's " +
-              std::to_string(last_tick_s_.value_or(0.0)));
+  require(!last_tick_s_ || time_s >= *last_tick_s_, "tick: time_s = " + std::to_string(time_s) +
+                                                        " is before the last tick's " +
+                                                        std::to_string(last_tick_s_.value_or(0.0)));
   require(progress.classified.empty() || progress.classified.size() == mission_.agents.size(),
           "tick: " + std::to_string(progress.classified.size()) + " classified flags for " +
               std::to_string(mission_.agents.size()) + " agents");

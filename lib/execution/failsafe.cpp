@@ -9,14 +9,14 @@ namespace aloft {
 namespace {
 
 enum class Trigger {
-  no_mission,          // no mission is loaded
-  mission_loaded,      // a mission is loaded
-  finished,            // the mission reports finished
-  unfinished,          // the mission does not (a new one)
-  vehicle_stale,       // no vehicle state yet, or the latest is vehicle_stale_s old or more
-  vehicle_fresh,       // the latest vehicle state is younger than vehicle_stale_s
-  plan_stale,          // the latest plan (or the mission's loading) is plan_stale_s old or more
-  plan_since_entry,    // a plan arrived at or after the current state was entered
+  no_mission,        // no mission is loaded
+  mission_loaded,    // a mission is loaded
+  finished,          // the mission reports finished
+  unfinished,        // the mission does not (a new one)
+  vehicle_stale,     // no vehicle state yet, or the latest is vehicle_stale_s old or more
+  vehicle_fresh,     // the latest vehicle state is younger than vehicle_stale_s
+  plan_stale,        // the latest plan (or the mission's loading) is plan_stale_s old or more
+  plan_since_entry,  // a plan arrived at or after the current state was entered
 };
 
 constexpr unsigned bit(FailsafeState state) { return 1u << static_cast<unsigned>(state); }
@@ -65,22 +65,14 @@ double plan_age_s(const FailsafeInputs& in) {
 bool holds(Trigger trigger, const FailsafeInputs& in, const FailsafeThresholds& limits,
            double entered_s) {
   switch (trigger) {
-    case Trigger::no_mission:
-      return !in.mission_loaded;
-    case Trigger::mission_loaded:
-      return in.mission_loaded;
-    case Trigger::finished:
-      return in.mission_finished;
-    case Trigger::unfinished:
-      return !in.mission_finished;
-    case Trigger::vehicle_stale:
-      return !(vehicle_age_s(in) < limits.vehicle_stale_s);
-    case Trigger::vehicle_fresh:
-      return vehicle_age_s(in) < limits.vehicle_stale_s;
-    case Trigger::plan_stale:
-      return plan_age_s(in) >= limits.plan_stale_s;
-    case Trigger::plan_since_entry:
-      return in.last_plan_s && *in.last_plan_s >= entered_s;
+    case Trigger::no_mission: return !in.mission_loaded;
+    case Trigger::mission_loaded: return in.mission_loaded;
+    case Trigger::finished: return in.mission_finished;
+    case Trigger::unfinished: return !in.mission_finished;
+    case Trigger::vehicle_stale: return !(vehicle_age_s(in) < limits.vehicle_stale_s);
+    case Trigger::vehicle_fresh: return vehicle_age_s(in) < limits.vehicle_stale_s;
+    case Trigger::plan_stale: return plan_age_s(in) >= limits.plan_stale_s;
+    case Trigger::plan_since_entry: return in.last_plan_s && *in.last_plan_s >= entered_s;
   }
   return false;
 }
@@ -93,17 +85,13 @@ std::string seconds(double value_s) {
 
 std::string reason(FailsafeState state, const FailsafeInputs& in) {
   switch (state) {
-    case FailsafeState::no_mission:
-      return "no mission loaded";
-    case FailsafeState::finished:
-      return "mission finished";
+    case FailsafeState::no_mission: return "no mission loaded";
+    case FailsafeState::finished: return "mission finished";
     case FailsafeState::vehicle_stale:
       return in.last_vehicle_state_s ? "vehicle state " + seconds(vehicle_age_s(in)) + " old"
                                      : "no vehicle state yet";
-    case FailsafeState::plan_stale:
-      return "no plan for " + seconds(plan_age_s(in));
-    case FailsafeState::nominal:
-      return "";
+    case FailsafeState::plan_stale: return "no plan for " + seconds(plan_age_s(in));
+    case FailsafeState::nominal: return "";
   }
   return "";
 }
@@ -158,28 +146,20 @@ FailsafeReport Failsafe::update(const FailsafeInputs& inputs) {
 
 const char* to_string(FailsafeState state) {
   switch (state) {
-    case FailsafeState::no_mission:
-      return "no_mission";
-    case FailsafeState::finished:
-      return "finished";
-    case FailsafeState::vehicle_stale:
-      return "vehicle_stale";
-    case FailsafeState::plan_stale:
-      return "plan_stale";
-    case FailsafeState::nominal:
-      return "nominal";
+    case FailsafeState::no_mission: return "no_mission";
+    case FailsafeState::finished: return "finished";
+    case FailsafeState::vehicle_stale: return "vehicle_stale";
+    case FailsafeState::plan_stale: return "plan_stale";
+    case FailsafeState::nominal: return "nominal";
   }
   return "?";
 }
 
 const char* to_string(FailsafeAction action) {
   switch (action) {
-    case FailsafeAction::idle:
-      return "idle";
-    case FailsafeAction::hover:
-      return "hover";
-    case FailsafeAction::follow_plan:
-      return "follow_plan";
+    case FailsafeAction::idle: return "idle";
+    case FailsafeAction::hover: return "hover";
+    case FailsafeAction::follow_plan: return "follow_plan";
   }
   return "?";
 }

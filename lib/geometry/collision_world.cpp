@@ -104,8 +104,9 @@ double CollisionWorld::clearance(const Vec2& p) const {
 
 bool CollisionWorld::is_segment_free(const Vec2& a, const Vec2& b, double margin_m) const {
   if (!(margin_m >= 0.0) || !std::isfinite(margin_m))
-    throw std::invalid_argument("CollisionWorld::is_segment_free: margin_m must be finite and >= 0, got " +
-                                std::to_string(margin_m));
+    throw std::invalid_argument(
+        "CollisionWorld::is_segment_free: margin_m must be finite and >= 0, got " +
+        std::to_string(margin_m));
   if (!impl_) return true;
   // The mesh is only walls: a segment wholly inside a polygon touches no triangle, so an endpoint
   // inside is decided here (it also settles segments that end on a boundary).

@@ -92,10 +92,8 @@ bool SightBlockers::clear(const Vec2& a, const Vec2& b) const {
     const Bounds& box = bounds_[k];
     if (max_x < box.min_x || min_x > box.max_x || max_y < box.min_y || min_y > box.max_y) continue;
     switch (scan(k, a, b)) {
-      case Verdict::outside:
-        break;
-      case Verdict::blocked:
-        return false;
+      case Verdict::outside: break;
+      case Verdict::blocked: return false;
       case Verdict::degenerate:
         if (meets_interior_exact(polygons_[k], a, b)) return false;
         break;

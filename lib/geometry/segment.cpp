@@ -36,8 +36,9 @@ double squared_distance_point_to_segment(const Vec2& p, const Vec2& a, const Vec
 double squared_distance_segment_to_segment(const Vec2& a, const Vec2& b, const Vec2& c,
                                            const Vec2& d) {
   if (segments_touch(a, b, c, d)) return 0.0;
-  return std::min({squared_distance_point_to_segment(a, c, d), squared_distance_point_to_segment(b, c, d),
-                   squared_distance_point_to_segment(c, a, b), squared_distance_point_to_segment(d, a, b)});
+  return std::min(
+      {squared_distance_point_to_segment(a, c, d), squared_distance_point_to_segment(b, c, d),
+       squared_distance_point_to_segment(c, a, b), squared_distance_point_to_segment(d, a, b)});
 }
 
 double distance_point_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {

@@ -126,8 +126,8 @@ SelectionSize selection_size(const PlannerParameters& parameters, const Delibera
       std::min(0.5 * parameters.replan_worth / price, parameters.deliberation_budget_s);
   const double restarts = parameters.hill_climb_restarts;
   const double points = std::floor(allowance_s / (per_restart_s * restarts));
-  size.points = static_cast<int>(std::clamp(points, static_cast<double>(fewest),
-                                            static_cast<double>(most)));
+  size.points =
+      static_cast<int>(std::clamp(points, static_cast<double>(fewest), static_cast<double>(most)));
   if (points < fewest) {
     const double affordable = std::floor(allowance_s / (per_restart_s * fewest));
     size.restarts = static_cast<int>(std::clamp(affordable, 1.0, restarts));
@@ -204,8 +204,7 @@ class Growth {
     const auto actions = static_cast<double>(last.root_values.size());
     if (last.depth < max_depth_) {
       Step step{Step::deepen, last.depth + 1, last.n_obs, last_n_pfs_};
-      const double ratio =
-          depth_cost_ratio_ > 0.0 ? depth_cost_ratio_ : 1.0 + actions * last.n_obs;
+      const double ratio = depth_cost_ratio_ > 0.0 ? depth_cost_ratio_ : 1.0 + actions * last.n_obs;
       step.cost_s = last_cost_s_ * ratio;
       step.gain = gain(last, depth_change_.value_or(prior_), false);
       steps.push_back(step);
@@ -454,16 +453,16 @@ Plan plan_compute_aware(const PlanningContext& context, const PlannerParameters&
   }
   work.n_pg_used = sized.n_pg;
   work.n_pps_used = sized.n_pps;
-  const PointSelectionResult selection = select_points(context, sized, selection_particles,
-                                                       progress, agent_position, selection_rng);
+  const PointSelectionResult selection =
+      select_points(context, sized, selection_particles, progress, agent_position, selection_rng);
   work.utility_evaluations += selection.utility_evaluations;
   work.utility_particle_terms += selection.utility_particle_terms;
   work.selection_s = spending.spent_s();
   std::vector<Vec2> nodes{agent_position};
-  const int continuation_node = add_nodes(
-      nodes, selection.points, parameters.reuse_plan ? terms.continuation : std::nullopt);
-  plan.problem =
-      generate_problem(nodes, context.path_planner(), parameters.prune_alpha, parameters.prune_rule);
+  const int continuation_node =
+      add_nodes(nodes, selection.points, parameters.reuse_plan ? terms.continuation : std::nullopt);
+  plan.problem = generate_problem(nodes, context.path_planner(), parameters.prune_alpha,
+                                  parameters.prune_rule);
   const std::optional<PlanAction> continuing = fly_to(plan.problem, continuation_node);
 
   SearchOptions options = SearchOptions::from(parameters);
@@ -484,8 +483,8 @@ Plan plan_compute_aware(const PlanningContext& context, const PlannerParameters&
     return root;
   };
 
-  SearchIteration answer = session.run(root_of(parameters.n_pfs), parameters.depth,
-                                       parameters.n_obs, search_rng);
+  SearchIteration answer =
+      session.run(root_of(parameters.n_pfs), parameters.depth, parameters.n_obs, search_rng);
   ++work.iterations;
   if (budget.clock != nullptr) session.set_deadline(budget);
   if (!answer.completed) {

@@ -33,9 +33,7 @@ constexpr int kDangerChunks = 2;
   throw std::invalid_argument("forward_search: " + what);
 }
 
-bool positive_finite(double value) {
-  return value > 0.0 && std::isfinite(value);
-}
+bool positive_finite(double value) { return value > 0.0 && std::isfinite(value); }
 
 void check_model(const SearchModel& model) {
   if (model.mission == nullptr) reject("SearchModel::mission is null");
@@ -326,8 +324,8 @@ class Search {
       double value = simulate(child, action, sequence);
       if (aborted_) return 0.0;
       if (!child.over) {
-        value += remaining > 1 ? expand(level + 1, remaining - 1, sequence)
-                               : heuristic(child, sequence);
+        value +=
+            remaining > 1 ? expand(level + 1, remaining - 1, sequence) : heuristic(child, sequence);
         if (aborted_) return 0.0;
         if (k == 0 && remaining > 1) continuation_[level] = pv_[level + 1];
       }
@@ -510,8 +508,8 @@ class Search {
     for (const FinishCandidate& candidate : finish_candidates_) {
       if (candidate.optimistic <= best) break;
       const double floor = best - candidate.optimistic;
-      best = std::max(best, candidate.optimistic +
-                                danger_on_the_way(state, p, candidate.goal, floor, rng));
+      best = std::max(
+          best, candidate.optimistic + danger_on_the_way(state, p, candidate.goal, floor, rng));
     }
     return best;
   }
@@ -584,9 +582,7 @@ class Search {
     return count;
   }
 
-  double point_utility(const State& state, const Vec2& p) {
-    return point_utility(state.belief, p);
-  }
+  double point_utility(const State& state, const Vec2& p) { return point_utility(state.belief, p); }
 
   double point_utility(std::span<const ParticleSet> belief, const Vec2& p) {
     ++figures_.utility_evaluations;
@@ -644,12 +640,9 @@ State root_state(const SearchRoot& root, const Mission& mission) {
 
 bool deepens(const SearchOptions& options, const Deadline& deadline) {
   switch (options.deepening) {
-    case Deepening::always:
-      return true;
-    case Deepening::never:
-      return false;
-    case Deepening::automatic:
-      break;
+    case Deepening::always: return true;
+    case Deepening::never: return false;
+    case Deepening::automatic: break;
   }
   return deadline.clock != nullptr;
 }
@@ -769,8 +762,7 @@ SearchResult forward_search(const SearchModel& model, const Problem& problem,
   const int first = deepens(options, deadline) ? 1 : options.depth;
   for (int depth = first; depth <= options.depth; ++depth) {
     Rng stream = base;
-    if (!search.run(state, depth, options.n_obs,
-                    stream.split(static_cast<std::uint64_t>(depth)))) {
+    if (!search.run(state, depth, options.n_obs, stream.split(static_cast<std::uint64_t>(depth)))) {
       result.figures.deadline_hit = true;
       if (depth == first) answer_from_partial(search.root_values(), result);
       break;

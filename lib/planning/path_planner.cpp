@@ -58,7 +58,8 @@ bool is_tangent(const Node& node, const Vec2& other) {
   const double tolerance = kTangentTolerance * direction.norm();
   const double back = cross(direction, node.outline_back);
   const double forward = cross(direction, node.outline_forward);
-  return !((back > tolerance && forward < -tolerance) || (back < -tolerance && forward > tolerance));
+  return !((back > tolerance && forward < -tolerance) ||
+           (back < -tolerance && forward > tolerance));
 }
 
 void validate_input(const Mission& mission, double margin_m, const PathPlannerOptions& options) {
@@ -159,7 +160,7 @@ struct PathPlanner::Impl {
   // A free point nearer than this to polygon k may lie inside its inflated outline (between the
   // rounded inflation and the circumscribed chains), where the tangent rule does not hold.
   std::vector<double> outline_reach_m;
-  CollisionWorld collision;       // FCL: every roadmap edge is decided here
+  CollisionWorld collision;  // FCL: every roadmap edge is decided here
   std::vector<Node> nodes;
   std::vector<Vec2> node_positions;
   // Adjacency in compressed rows: node i's neighbours are targets[first[i] .. first[i + 1]).
@@ -187,7 +188,8 @@ bool PathPlanner::Impl::point_free(const Vec2& p, double clearance_m) const {
     if (!grown(polygon.bounds(), clearance_m).contains(p)) continue;
     if (polygon.contains(p)) return false;
     for (std::size_t i = 0; i < polygon.size(); ++i) {
-      if (squared_distance_point_to_segment(p, polygon.vertex(i), polygon.edge_end(i)) < clearance_sq)
+      if (squared_distance_point_to_segment(p, polygon.vertex(i), polygon.edge_end(i)) <
+          clearance_sq)
         return false;
     }
   }
@@ -203,7 +205,8 @@ bool PathPlanner::Impl::segment_free(const Vec2& a, const Vec2& b) const {
     if (!boxes_overlap(span, no_fly_boxes[k])) continue;
     const Polygon& polygon = no_fly[k];
     for (std::size_t i = 0; i < polygon.size(); ++i) {
-      const double d_sq = squared_distance_segment_to_segment(a, b, polygon.vertex(i), polygon.edge_end(i));
+      const double d_sq =
+          squared_distance_segment_to_segment(a, b, polygon.vertex(i), polygon.edge_end(i));
       if (d_sq < margin_sq || d_sq == 0.0) return false;
     }
   }
@@ -255,10 +258,10 @@ void PathPlanner::Impl::add_edges() {
     for (int j = i + 1; j < count; ++j) {
       // A node lies on its own polygon's outline, never inside it: the tangent rule holds there.
       const bool same_outline = nodes[i].polygon == nodes[j].polygon;
-      if (same_outline ? !is_tangent(nodes[i], nodes[j].position) ||
-                             !is_tangent(nodes[j], nodes[i].position)
-                       : !may_use(nodes[i], nodes[j].position, near[j]) ||
-                             !may_use(nodes[j], nodes[i].position, near[i]))
+      if (same_outline
+              ? !is_tangent(nodes[i], nodes[j].position) || !is_tangent(nodes[j], nodes[i].position)
+              : !may_use(nodes[i], nodes[j].position, near[j]) ||
+                    !may_use(nodes[j], nodes[i].position, near[i]))
         continue;
       if (!collision.is_segment_free(nodes[i].position, nodes[j].position, margin_m)) continue;
       neighbours[i].push_back(j);
@@ -286,7 +289,7 @@ std::optional<Path> PathPlanner::Impl::search(const Vec2& a, const Vec2& b) cons
   std::vector<Entry> storage;
   storage.reserve(4 * static_cast<std::size_t>(count));
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open(std::greater<>{},
-                                                                       std::move(storage));
+                                                                      std::move(storage));
   const std::vector<char> near_a = outlines_near(a);
   const std::vector<char> near_b = outlines_near(b);
   for (int i = 0; i < count; ++i) {
@@ -320,7 +323,8 @@ std::optional<Path> PathPlanner::Impl::search(const Vec2& a, const Vec2& b) cons
   if (best_last == kFromStart) return std::nullopt;
   Path path;
   path.waypoints.push_back(b);
-  for (int i = best_last; i != kFromStart; i = parent[i]) path.waypoints.push_back(nodes[i].position);
+  for (int i = best_last; i != kFromStart; i = parent[i])
+    path.waypoints.push_back(nodes[i].position);
   path.waypoints.push_back(a);
   std::reverse(path.waypoints.begin(), path.waypoints.end());
   path.length_m = best_m;

@@ -105,8 +105,8 @@ Plan replan(const PlanningContext& context, const PlannerParameters& parameters,
                                                  agent_position, selection_rng);
   std::vector<Vec2> nodes{agent_position};
   nodes.insert(nodes.end(), selection.points.begin(), selection.points.end());
-  plan.problem =
-      generate_problem(nodes, context.path_planner(), parameters.prune_alpha, parameters.prune_rule);
+  plan.problem = generate_problem(nodes, context.path_planner(), parameters.prune_alpha,
+                                  parameters.prune_rule);
 
   SearchRoot root;
   root.belief = replan_steps::subsample_all(belief, parameters.n_pfs, search_rng);

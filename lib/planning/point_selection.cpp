@@ -87,11 +87,11 @@ double unchecked_utility(const Mission& mission, const SightBlockers& sight_bloc
   for (std::size_t k = 0; k < mission.agents.size(); ++k) {
     const AgentSpec& agent = mission.agents[k];
     if (agent.kind == AgentKind::danger) {
-      utility += radial_term(particles[k], sight_blockers, p, -agent.c_max_per_s,
-                             agent.cost_radius_m);
+      utility +=
+          radial_term(particles[k], sight_blockers, p, -agent.c_max_per_s, agent.cost_radius_m);
     } else if (!progress.classified[k]) {
-      utility += radial_term(particles[k], sight_blockers, p, agent.reward,
-                             agent.classification_radius_m);
+      utility +=
+          radial_term(particles[k], sight_blockers, p, agent.reward, agent.classification_radius_m);
     }
   }
   return utility;
@@ -105,10 +105,9 @@ bool in_any(std::span<const FinishArea> finish_areas, const Vec2& p) {
 // The 24 steps of the §5.1 neighbourhood: 5, 10 and 20 m in the 8 compass directions.
 std::array<Vec2, 24> neighbourhood_steps() {
   const double diagonal = std::sqrt(0.5);
-  const std::array<Vec2, 8> directions{Vec2(1, 0),  Vec2(diagonal, diagonal),
-                                       Vec2(0, 1),  Vec2(-diagonal, diagonal),
-                                       Vec2(-1, 0), Vec2(-diagonal, -diagonal),
-                                       Vec2(0, -1), Vec2(diagonal, -diagonal)};
+  const std::array<Vec2, 8> directions{
+      Vec2(1, 0),  Vec2(diagonal, diagonal),   Vec2(0, 1),  Vec2(-diagonal, diagonal),
+      Vec2(-1, 0), Vec2(-diagonal, -diagonal), Vec2(0, -1), Vec2(diagonal, -diagonal)};
   const std::array<double, 3> radii_m{5.0, 10.0, 20.0};
   std::array<Vec2, 24> steps;
   std::size_t i = 0;
@@ -129,8 +128,7 @@ double clamp_inside(double value, double lo, double hi, double inset_m) {
 
 }  // namespace
 
-std::optional<Vec2> finish_area_neighbour(std::span<const FinishArea> finish_areas,
-                                          const Vec2& p) {
+std::optional<Vec2> finish_area_neighbour(std::span<const FinishArea> finish_areas, const Vec2& p) {
   const Box* nearest = nullptr;
   double nearest_squared = 0.0;
   for (const FinishArea& finish : finish_areas) {
@@ -185,9 +183,8 @@ class HillClimber {
       const std::optional<Vec2> origin = random_free_point(rng);
       if (origin) ends.push_back(climb(*origin));
     }
-    std::stable_sort(ends.begin(), ends.end(), [](const Candidate& a, const Candidate& b) {
-      return a.value > b.value;
-    });
+    std::stable_sort(ends.begin(), ends.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.value > b.value; });
     return ends;
   }
 
@@ -264,17 +261,16 @@ void check_selection_input(const Mission& mission, const FlightSpace& flight_spa
                                 " must not be negative");
   }
   if (parameters.hill_climb_restarts < 1) {
-    throw std::invalid_argument("select_points: hill_climb_restarts = " +
-                                std::to_string(parameters.hill_climb_restarts) +
-                                " must be at least 1");
+    throw std::invalid_argument(
+        "select_points: hill_climb_restarts = " + std::to_string(parameters.hill_climb_restarts) +
+        " must be at least 1");
   }
   if (!(parameters.diversity_radius_m >= 0.0) || !std::isfinite(parameters.diversity_radius_m) ||
       !std::isfinite(parameters.diversity_penalty)) {
-    throw std::invalid_argument("select_points: diversity_radius_m = " +
-                                std::to_string(parameters.diversity_radius_m) +
-                                " and diversity_penalty = " +
-                                std::to_string(parameters.diversity_penalty) +
-                                " must be finite, the radius not negative");
+    throw std::invalid_argument(
+        "select_points: diversity_radius_m = " + std::to_string(parameters.diversity_radius_m) +
+        " and diversity_penalty = " + std::to_string(parameters.diversity_penalty) +
+        " must be finite, the radius not negative");
   }
   if (!is_finite(start)) throw std::invalid_argument("select_points: the start is not finite");
   const Vec2 size = mission.bounds.size();
@@ -307,9 +303,9 @@ double expected_point_utility(const PlanningContext& context,
 double diversity_penalty(std::span<const FinishArea> finish_areas,
                          const PlannerParameters& parameters, std::span<const Vec2> selected,
                          const Vec2& p) {
-  if (in_any(finish_areas, p) &&
-      std::none_of(selected.begin(), selected.end(),
-                   [&](const Vec2& q) { return in_any(finish_areas, q); })) {
+  if (in_any(finish_areas, p) && std::none_of(selected.begin(), selected.end(), [&](const Vec2& q) {
+        return in_any(finish_areas, q);
+      })) {
     return 0.0;
   }
   const double radius_m = parameters.diversity_radius_m;
@@ -347,8 +343,7 @@ PointSelectionResult select_points(const Mission& mission, const SightBlockers& 
   std::uint64_t particles_per_evaluation = 0;
   for (const ParticleSet& set : particles) particles_per_evaluation += set.size();
   const std::uint64_t evaluations = climber.evaluations();
-  return {climber.take_selected(), evaluations,
-          evaluations * particles_per_evaluation};
+  return {climber.take_selected(), evaluations, evaluations * particles_per_evaluation};
 }
 
 }  // namespace aloft

@@ -26,8 +26,8 @@ void check_lengths(const std::vector<std::vector<double>>& lengths_m, double pru
     for (std::size_t b = 0; b < n; ++b) {
       if (a != b && !(lengths_m[a][b] >= 0.0)) {
         throw std::invalid_argument("prune_paths: length " + std::to_string(a) + "→" +
-                                    std::to_string(b) + " = " +
-                                    std::to_string(lengths_m[a][b]) + " is negative or NaN");
+                                    std::to_string(b) + " = " + std::to_string(lengths_m[a][b]) +
+                                    " is negative or NaN");
       }
     }
   }
@@ -58,8 +58,7 @@ void check_nodes(const std::vector<Vec2>& nodes) {
   }
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     if (!std::isfinite(nodes[i].x()) || !std::isfinite(nodes[i].y())) {
-      throw std::invalid_argument("generate_problem: node " + std::to_string(i) +
-                                  " is not finite");
+      throw std::invalid_argument("generate_problem: node " + std::to_string(i) + " is not finite");
     }
   }
 }
@@ -115,8 +114,8 @@ Problem generate_problem(const std::vector<Vec2>& nodes, const PathFunction& pla
       }
       const Path& forward = a < c ? *paths[a][c] : *paths[c][a];
       problem.edges_from[a].push_back(static_cast<int>(problem.edges.size()));
-      problem.edges.push_back({static_cast<int>(a), static_cast<int>(c),
-                               a < c ? forward : reversed(forward)});
+      problem.edges.push_back(
+          {static_cast<int>(a), static_cast<int>(c), a < c ? forward : reversed(forward)});
     }
   }
   return problem;

@@ -27,7 +27,6 @@ constexpr double kTargetLimit_s = 90.0;
 constexpr double kFinishSlack_s = 10.0;
 constexpr double kClassifyStandoff_m = 10.0;
 
-
 // Straight-segment routes that keep a clearance from the no_fly obstacles.
 class Router {
  public:
@@ -66,7 +65,8 @@ class Router {
         continue;
       if (polygon.contains(a) || polygon.contains(b)) return false;
       for (std::size_t e = 0; e < polygon.size(); ++e) {
-        if (distance_segment_to_segment(a, b, polygon.vertex(e), polygon.edge_end(e)) < margin_m) return false;
+        if (distance_segment_to_segment(a, b, polygon.vertex(e), polygon.edge_end(e)) < margin_m)
+          return false;
       }
     }
     return true;
@@ -170,16 +170,11 @@ class Pilot {
     if (phase_ != Phase::finish && phase_ != Phase::idle && finish_is_due(sim)) start_finish(sim);
     if (phase_ == Phase::start || (is_target_phase() && target_done(sim, now_s))) next_target(sim);
     switch (phase_) {
-      case Phase::approach:
-        return approach(sim);
-      case Phase::search:
-        return search(sim);
-      case Phase::classify:
-        return classify(sim);
-      case Phase::finish:
-        return keep_flying(sim, Action::finish);
-      default:
-        return hover(sim);
+      case Phase::approach: return approach(sim);
+      case Phase::search: return search(sim);
+      case Phase::classify: return classify(sim);
+      case Phase::finish: return keep_flying(sim, Action::finish);
+      default: return hover(sim);
     }
   }
 

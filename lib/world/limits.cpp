@@ -64,7 +64,8 @@ Mission largest_valid_mission() {
   std::vector<std::string> names;
   std::vector<Vec2> positions;
   for (std::size_t n = 0; n < kMaxRoadNodes; ++n) {
-    names.push_back("n" + std::to_string(n));
+    // Appended rather than "n" + to_string(n): GCC 12 warns falsely on that (-Wrestrict, PR105651).
+    names.push_back(std::string("n").append(std::to_string(n)));
     positions.emplace_back((static_cast<double>(n % kRoadColumns) + 0.5) * kSize_m / kRoadColumns,
                            (static_cast<double>(n / kRoadColumns) + 0.5) * kSize_m /
                                static_cast<double>(road_rows + 1));

@@ -114,11 +114,11 @@ class FastPath {
   bool clear(const Vec2& a, const Vec2& b) const {
     const double lo_x = std::min(a.x(), b.x()), hi_x = std::max(a.x(), b.x());
     const double lo_y = std::min(a.y(), b.y()), hi_y = std::max(a.y(), b.y());
-    bool blocked = !(lo_x >= reach_.min.x() && hi_x <= reach_.max.x() &&
-                     lo_y >= reach_.min.y() && hi_y <= reach_.max.y());
+    bool blocked = !(lo_x >= reach_.min.x() && hi_x <= reach_.max.x() && lo_y >= reach_.min.y() &&
+                     hi_y <= reach_.max.y());
     for (int k = 0; k < count_; ++k) {
-      blocked |= (hi_x >= min_x_[k]) & (lo_x <= max_x_[k]) & (hi_y >= min_y_[k]) &
-                 (lo_y <= max_y_[k]);
+      blocked |=
+          (hi_x >= min_x_[k]) & (lo_x <= max_x_[k]) & (hi_y >= min_y_[k]) & (lo_y <= max_y_[k]);
     }
     return !blocked;
   }

@@ -14,16 +14,18 @@ RoadNetwork::RoadNetwork(std::vector<std::string> node_names, std::vector<Vec2> 
       positions_(std::move(node_positions)),
       links_at_(positions_.size()) {
   if (names_.size() != positions_.size()) {
-    throw std::invalid_argument("RoadNetwork: " + std::to_string(names_.size()) + " node names for " +
-                                std::to_string(positions_.size()) + " node positions");
+    throw std::invalid_argument("RoadNetwork: " + std::to_string(names_.size()) +
+                                " node names for " + std::to_string(positions_.size()) +
+                                " node positions");
   }
   const int node_count = static_cast<int>(positions_.size());
   links_.reserve(links.size());
   for (const auto& [from, to] : links) {
     if (from < 0 || from >= node_count || to < 0 || to >= node_count) {
-      throw std::invalid_argument("RoadNetwork: link " + std::to_string(links_.size()) + " joins node " +
-                                  std::to_string(from) + " to node " + std::to_string(to) +
-                                  ", but there are " + std::to_string(node_count) + " nodes");
+      throw std::invalid_argument("RoadNetwork: link " + std::to_string(links_.size()) +
+                                  " joins node " + std::to_string(from) + " to node " +
+                                  std::to_string(to) + ", but there are " +
+                                  std::to_string(node_count) + " nodes");
     }
     const int index = static_cast<int>(links_.size());
     links_.push_back({from, to, (positions_[to] - positions_[from]).norm()});

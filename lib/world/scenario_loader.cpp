@@ -43,9 +43,9 @@ constexpr std::array<std::string_view, sizeof...(Names)> key_list(Names... names
   return {std::string_view(names)...};
 }
 
-constexpr auto kTopKeys = key_list("aloft_scenario", "name",   "seed",      "duration_s",
-                           "world",          "agent",  "costs",     "sensor",
-                           "obstacles",      "finish_areas", "roads", "agents");
+constexpr auto kTopKeys =
+    key_list("aloft_scenario", "name", "seed", "duration_s", "world", "agent", "costs", "sensor",
+             "obstacles", "finish_areas", "roads", "agents");
 constexpr auto kTopRequired = key_list("aloft_scenario", "name", "world", "agent");
 constexpr auto kBoxKeys = key_list("min", "max");
 constexpr auto kVehicleKeys = key_list("start", "speed", "camera_range", "camera_fov_deg");
@@ -58,9 +58,9 @@ constexpr auto kFinishKeys = key_list("min", "max", "reward");
 constexpr auto kRoadKeys = key_list("nodes", "links");
 constexpr auto kDangerOnlyKeys = key_list("c_max", "cost_radius");
 constexpr auto kTargetOnlyKeys = key_list("reward", "classification_radius", "lambda_max");
-constexpr auto kAgentKeys = key_list("id",     "kind",        "motion",      "max_speed",
-                             "accel_sigma", "c_max", "cost_radius", "reward",
-                             "classification_radius", "lambda_max", "prior", "truth");
+constexpr auto kAgentKeys =
+    key_list("id", "kind", "motion", "max_speed", "accel_sigma", "c_max", "cost_radius", "reward",
+             "classification_radius", "lambda_max", "prior", "truth");
 constexpr auto kAgentRequired = key_list("id", "kind", "motion", "prior", "truth");
 constexpr auto kPriorKeys = key_list("mean", "sigma");
 constexpr auto kPriorRequired = key_list("mean");
@@ -133,8 +133,9 @@ class YamlScenarioReader {
       error(0, "", std::string("internal error while reading: ") + exception.what());
     }
     ScenarioLoadResult result;
-    std::stable_sort(errors_.begin(), errors_.end(),
-                     [](const ScenarioError& a, const ScenarioError& b) { return a.line < b.line; });
+    std::stable_sort(
+        errors_.begin(), errors_.end(),
+        [](const ScenarioError& a, const ScenarioError& b) { return a.line < b.line; });
     result.errors = std::move(errors_);
     if (result.errors.empty()) result.scenario = std::move(scenario_);
     return result;
@@ -162,7 +163,8 @@ class YamlScenarioReader {
       return;
     }
     if (root.IsNull()) {
-      error(1, "", "the file is empty: a scenario needs at least aloft_scenario, name, world and agent");
+      error(1, "",
+            "the file is empty: a scenario needs at least aloft_scenario, name, world and agent");
       return;
     }
     if (!root.IsMap()) {
@@ -179,9 +181,11 @@ class YamlScenarioReader {
   // most, and a document that starts where the previous one did is reported as that bug's cause.
   bool single_document(const std::string& text) {
     constexpr std::size_t kMaxDocumentsSeen = 3;
-    const yaml_reading::DocumentScan documents = yaml_reading::scan_documents(text, kMaxDocumentsSeen);
+    const yaml_reading::DocumentScan documents =
+        yaml_reading::scan_documents(text, kMaxDocumentsSeen);
     if (const int line = documents.restart_line()) {
-      error(line, "", "invalid YAML: the parser cannot read past this line (a ',' outside [ ] or { }?)");
+      error(line, "",
+            "invalid YAML: the parser cannot read past this line (a ',' outside [ ] or { }?)");
       return false;
     }
     if (const int line = documents.second_line()) {
@@ -211,8 +215,9 @@ class YamlScenarioReader {
       const std::string name = key.Scalar();
       const std::string path = child(where.path, name);
       if (auto first = found.find(name); first != found.end()) {
-        error(key_line, path, "duplicate key '" + name + "' (first at line " +
-                                  std::to_string(first->second.key_line) + ")");
+        error(key_line, path,
+              "duplicate key '" + name + "' (first at line " +
+                  std::to_string(first->second.key_line) + ")");
         continue;
       }
       if (!contains_key(known, name)) {
@@ -224,7 +229,8 @@ class YamlScenarioReader {
     }
     for (std::string_view name : required) {
       if (found.find(name) == found.end())
-        error(where.line(), child(where.path, name), "missing required key '" + std::string(name) + "'");
+        error(where.line(), child(where.path, name),
+              "missing required key '" + std::string(name) + "'");
     }
     return found;
   }
@@ -267,8 +273,10 @@ class YamlScenarioReader {
   bool read_bool(const Entry& entry, bool& out) {
     const auto text = plain_scalar(entry, "true or false");
     if (!text) return false;
-    if (*text == "true" || *text == "True" || *text == "TRUE") out = true;
-    else if (*text == "false" || *text == "False" || *text == "FALSE") out = false;
+    if (*text == "true" || *text == "True" || *text == "TRUE")
+      out = true;
+    else if (*text == "false" || *text == "False" || *text == "FALSE")
+      out = false;
     else {
       fail(entry, "expected true or false, got " + describe(entry.value));
       return false;
@@ -290,10 +298,11 @@ class YamlScenarioReader {
     const auto text = plain_scalar(entry, "an integer");
     if (!text) return false;
     // No '+': "+7" is not a seed.
-    const auto value = yaml_reading::parse_integer<Integer>(*text, yaml_reading::SignRule::minus_only);
+    const auto value =
+        yaml_reading::parse_integer<Integer>(*text, yaml_reading::SignRule::minus_only);
     if (!value) {
-      fail(entry, std::string("expected an integer") +
-                      (std::is_signed_v<Integer> ? "" : " >= 0") + ", got " + describe(entry.value));
+      fail(entry, std::string("expected an integer") + (std::is_signed_v<Integer> ? "" : " >= 0") +
+                      ", got " + describe(entry.value));
       return false;
     }
     out = *value;
@@ -353,7 +362,8 @@ class YamlScenarioReader {
     if (const Entry* world = find(*top, "world")) read_world(*world);
     if (const Entry* agent = find(*top, "agent")) read_vehicle(*agent);
     if (const Entry* costs = find(*top, "costs")) {
-      if (const auto f = fields(*costs, kCostKeys)) read_number(*f, "time_per_s", mission.time_cost_per_s);
+      if (const auto f = fields(*costs, kCostKeys))
+        read_number(*f, "time_per_s", mission.time_cost_per_s);
     }
     if (const Entry* sensor = find(*top, "sensor")) read_sensor(*sensor);
     if (const Entry* obstacles = find(*top, "obstacles")) read_obstacles(*obstacles);
@@ -419,7 +429,8 @@ class YamlScenarioReader {
       if (const auto f = fields(obstacle_entry, kObstacleKeys, kObstacleRequired)) {
         if (const Entry* polygon = find(*f, "polygon")) obstacle.polygon = read_polygon(*polygon);
         if (const Entry* no_fly = find(*f, "no_fly")) read_bool(*no_fly, obstacle.no_fly);
-        if (const Entry* blocks = find(*f, "blocks_sight")) read_bool(*blocks, obstacle.blocks_sight);
+        if (const Entry* blocks = find(*f, "blocks_sight"))
+          read_bool(*blocks, obstacle.blocks_sight);
       }
       scenario_.mission.obstacles.push_back(std::move(obstacle));
     }
@@ -477,7 +488,8 @@ class YamlScenarioReader {
   }
 
   void read_road_nodes(const Entry& entry, std::vector<std::string>& names,
-                       std::vector<Vec2>& positions, std::map<std::string, int, std::less<>>& index_of) {
+                       std::vector<Vec2>& positions,
+                       std::map<std::string, int, std::less<>>& index_of) {
     remember(entry.path, entry.key_line);
     if (!entry.value.IsMap()) {
       fail(entry, "expected a map of node names to points, got " + describe(entry.value));
@@ -486,8 +498,8 @@ class YamlScenarioReader {
     for (auto it = entry.value.begin(); it != entry.value.end(); ++it) {
       const int key_line = line_of(it->first) > 0 ? line_of(it->first) : entry.line();
       if (!it->first.IsScalar() || it->first.Scalar().empty()) {
-        error(key_line, entry.path, "a road node name must be a non-empty name, got " +
-                                        describe(it->first));
+        error(key_line, entry.path,
+              "a road node name must be a non-empty name, got " + describe(it->first));
         continue;
       }
       const std::string name = it->first.Scalar();
@@ -498,7 +510,8 @@ class YamlScenarioReader {
       }
       Vec2 position = Vec2::Zero();
       // A node whose point is broken keeps its name, so links to it are not also reported.
-      if (!read_point(node, position)) position.setConstant(std::numeric_limits<double>::quiet_NaN());
+      if (!read_point(node, position))
+        position.setConstant(std::numeric_limits<double>::quiet_NaN());
       index_of.emplace(name, static_cast<int>(names.size()));
       names.push_back(name);
       positions.push_back(position);
@@ -526,8 +539,10 @@ class YamlScenarioReader {
           continue;
         }
         name = end.value.Scalar();
-        if (const auto found = index_of.find(name); found != index_of.end()) ends[j] = found->second;
-        else fail(end, "unknown road node '" + name + "'");
+        if (const auto found = index_of.find(name); found != index_of.end())
+          ends[j] = found->second;
+        else
+          fail(end, "unknown road node '" + name + "'");
       }
       if (ends[0] < 0 || ends[1] < 0) continue;
       link_file_index_.push_back(i);
@@ -590,19 +605,24 @@ class YamlScenarioReader {
   void read_motion(const Entry& entry, MotionKind& motion) {
     std::string text;
     if (!read_string(entry, text)) return;
-    if (text == "free") motion = MotionKind::free;
-    else if (text == "road") motion = MotionKind::road;
-    else fail(entry, "expected 'free' or 'road', got " + describe(entry.value));
+    if (text == "free")
+      motion = MotionKind::free;
+    else if (text == "road")
+      motion = MotionKind::road;
+    else
+      fail(entry, "expected 'free' or 'road', got " + describe(entry.value));
   }
 
   void reject_other_kinds_keys(const Fields& f, const std::string& path, AgentKind kind) {
-    const Keys forbidden = kind == AgentKind::danger ? Keys(kTargetOnlyKeys) : Keys(kDangerOnlyKeys);
+    const Keys forbidden =
+        kind == AgentKind::danger ? Keys(kTargetOnlyKeys) : Keys(kDangerOnlyKeys);
     const char* own = kind == AgentKind::danger ? "a danger" : "a target";
     const char* other = kind == AgentKind::danger ? "targets" : "dangers";
     for (std::string_view key : forbidden) {
       if (const Entry* entry = find(f, key))
-        error(entry->key_line, entry->path,
-              "'" + std::string(key) + "' applies to " + other + " only, and " + path + " is " + own);
+        error(
+            entry->key_line, entry->path,
+            "'" + std::string(key) + "' applies to " + other + " only, and " + path + " is " + own);
     }
   }
 
@@ -614,7 +634,8 @@ class YamlScenarioReader {
     if (path.compare(0, kLinks.size(), kLinks) != 0) return path;
     const std::size_t close = path.find(']', kLinks.size());
     std::size_t index = 0;
-    const auto [end, status] = std::from_chars(path.data() + kLinks.size(), path.data() + close, index);
+    const auto [end, status] =
+        std::from_chars(path.data() + kLinks.size(), path.data() + close, index);
     if (status != std::errc() || index >= link_file_index_.size()) return path;
     return std::string(kLinks) + std::to_string(link_file_index_[index]) + path.substr(close);
   }

@@ -96,8 +96,8 @@ class Checker {
   bool count_at_most(const std::string& key_path, std::size_t count, std::size_t high,
                      const char* what) {
     if (count <= high) return true;
-    fail(key_path, std::to_string(count) + " " + what + " is more than the limit of " +
-                       std::to_string(high));
+    fail(key_path,
+         std::to_string(count) + " " + what + " is more than the limit of " + std::to_string(high));
     return false;
   }
 
@@ -156,23 +156,28 @@ class Checker {
   }
 
   bool check_counts() {
-    bool ok = count_at_most("obstacles", mission_.obstacles.size(), limits::kMaxObstacles,
-                            "obstacles");
+    bool ok =
+        count_at_most("obstacles", mission_.obstacles.size(), limits::kMaxObstacles, "obstacles");
     std::size_t total_vertices = 0;
     for (std::size_t i = 0; i < mission_.obstacles.size(); ++i) {
       const std::size_t size = mission_.obstacles[i].polygon.size();
       total_vertices += size;
       ok = count_at_most(indexed("obstacles", i) + ".polygon", size, limits::kMaxPolygonVertices,
-                         "vertices") && ok;
+                         "vertices") &&
+           ok;
     }
     ok = count_at_most("obstacles", total_vertices, limits::kMaxTotalVertices,
-                       "vertices in all the obstacles") && ok;
+                       "vertices in all the obstacles") &&
+         ok;
     ok = count_at_most("finish_areas", mission_.finish_areas.size(), limits::kMaxFinishAreas,
-                       "finish areas") && ok;
+                       "finish areas") &&
+         ok;
     ok = count_at_most("roads.nodes", mission_.roads.node_count(), limits::kMaxRoadNodes,
-                       "road nodes") && ok;
+                       "road nodes") &&
+         ok;
     ok = count_at_most("roads.links", mission_.roads.link_count(), limits::kMaxRoadLinks,
-                       "road links") && ok;
+                       "road links") &&
+         ok;
     ok = count_at_most("agents", mission_.agents.size(), limits::kMaxAgents, "agents") && ok;
     return ok;
   }
@@ -240,8 +245,8 @@ class Checker {
     const bool gamma_ok = probability("sensor.gamma", sensor.gamma, false);
     // γ > β: an empty frame must be more likely where the agent is not seen (docs/model.md §3).
     if (beta_ok && gamma_ok && sensor.gamma <= sensor.beta)
-      fail("sensor.gamma", "must be greater than beta (" + format_number(sensor.beta) +
-                               "), got " + format_number(sensor.gamma));
+      fail("sensor.gamma", "must be greater than beta (" + format_number(sensor.beta) + "), got " +
+                               format_number(sensor.gamma));
   }
 
   void check_obstacles() {
@@ -274,8 +279,10 @@ class Checker {
     for (std::size_t n = 0; n < roads.node_count(); ++n) {
       const std::string& name = roads.node_name(static_cast<int>(n));
       const std::string path = "roads.nodes." + name;
-      if (name.empty()) fail(indexed("roads.nodes", n), "a road node name must not be empty");
-      else if (!name_length(indexed("roads.nodes", n), name)) continue;
+      if (name.empty())
+        fail(indexed("roads.nodes", n), "a road node name must not be empty");
+      else if (!name_length(indexed("roads.nodes", n), name))
+        continue;
       if (!names.insert(name).second) fail(path, "duplicate road node name '" + name + "'");
       inside_world(path, roads.node_position(static_cast<int>(n)));
     }
@@ -304,15 +311,18 @@ class Checker {
     for (std::size_t i = 0; i < mission_.agents.size(); ++i) {
       const AgentSpec& agent = mission_.agents[i];
       const std::string path = indexed("agents", i);
-      if (agent.id.empty()) fail(path + ".id", "must not be empty");
+      if (agent.id.empty())
+        fail(path + ".id", "must not be empty");
       else if (name_length(path + ".id", agent.id) && !ids.insert(agent.id).second)
         fail(path + ".id", "duplicate agent id '" + agent.id + "'");
       if (agent.motion == MotionKind::road && mission_.roads.empty())
         fail(path + ".motion", "a road agent needs a world with roads (roads.links is empty)");
       positive_at_most(path + ".max_speed", agent.max_speed_mps, limits::kMaxSpeed_mps);
       positive_at_most(path + ".accel_sigma", agent.accel_sigma, limits::kMaxAccelSigma_mps2);
-      if (agent.kind == AgentKind::danger) check_danger(path, agent);
-      else check_target(path, agent);
+      if (agent.kind == AgentKind::danger)
+        check_danger(path, agent);
+      else
+        check_target(path, agent);
       inside_world(path + ".prior.mean", agent.prior.mean);
       positive_at_most(path + ".prior.sigma", agent.prior.sigma_m, limits::kMaxSigma_m);
     }
@@ -322,8 +332,8 @@ class Checker {
   void check_danger(const std::string& path, const AgentSpec& agent) {
     // A negative C_max is a target to be followed; zero would make the danger inert.
     if (!std::isfinite(agent.c_max_per_s) || agent.c_max_per_s == 0.0)
-      fail(path + ".c_max", "must be a finite non-zero number, got " +
-                                format_number(agent.c_max_per_s));
+      fail(path + ".c_max",
+           "must be a finite non-zero number, got " + format_number(agent.c_max_per_s));
     else if (std::abs(agent.c_max_per_s) > limits::kMaxRate_per_s)
       fail(path + ".c_max", format_number(agent.c_max_per_s) + " is outside [-" +
                                 format_number(limits::kMaxRate_per_s) + ", " +
@@ -352,8 +362,8 @@ class Checker {
         fail(path + ".velocity", "must be a finite vector, got " + format_point(truth[i].velocity));
       else if (truth[i].velocity.norm() > limits::kMaxSpeed_mps)
         fail(path + ".velocity", "speed " + format_number(truth[i].velocity.norm()) +
-                                     " m/s is outside [0, " +
-                                     format_number(limits::kMaxSpeed_mps) + "]");
+                                     " m/s is outside [0, " + format_number(limits::kMaxSpeed_mps) +
+                                     "]");
     }
   }
 

@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
     for (const auto& entry : fs::directory_iterator(dir))
       if (entry.path().extension() == ".yaml") copy_seed("scenario", entry.path());
   for (const fs::path& file : {source / "config/default.yaml", source / "config/paper.yaml",
-                              source / "tests/data/config/two_mistakes.yaml"})
+                               source / "tests/data/config/two_mistakes.yaml"})
     copy_seed("config", file);
 
   // ALOFT_MISSION: every shipped scenario.

@@ -21,11 +21,11 @@ using aloft::Rng;
 
 // Tokens that stress YAML's structure, its scalars and the loader's number and key handling.
 constexpr std::array<std::string_view, 40> kTokens = {
-    ":",      ": ",      "- ",     "-",      "[",       "]",        "{",       "}",
-    ",",      "&a ",     "*a",     "!!str ", "!!map ",  "'",        "\"",      "\n",
-    "  ",     "\t",      "#",      "? ",     "|\n",     ">\n",      "~",       "null",
-    ".nan",   ".inf",    "-.inf",  "1e999",  "-1",      "0",        "0x10",    "1e-400",
-    "[0, 0]", "[]",      "{}",     "---\n",  "...\n",   "\xff\xfe", "name: x", "agents: []"};
+    ":",      ": ",   "- ",    "-",      "[",      "]",        "{",       "}",
+    ",",      "&a ",  "*a",    "!!str ", "!!map ", "'",        "\"",      "\n",
+    "  ",     "\t",   "#",     "? ",     "|\n",    ">\n",      "~",       "null",
+    ".nan",   ".inf", "-.inf", "1e999",  "-1",     "0",        "0x10",    "1e-400",
+    "[0, 0]", "[]",   "{}",    "---\n",  "...\n",  "\xff\xfe", "name: x", "agents: []"};
 
 std::vector<std::string> split_lines(const std::string& text) {
   std::vector<std::string> lines;
@@ -98,7 +98,8 @@ int main(int argc, char** argv) {
   const long iterations = iterations_from(argc, argv);
   std::vector<std::string> bases;
   for (const char* name : {"default", "harbour", "crossroads"}) {
-    bases.push_back(read_file(std::string(ALOFT_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml"));
+    bases.push_back(
+        read_file(std::string(ALOFT_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml"));
     if (bases.back().empty()) {
       std::cerr << "cannot read the shipped scenario " << name << ".yaml\n";
       return 1;
@@ -128,7 +129,8 @@ int main(int argc, char** argv) {
     } catch (const std::exception& exception) {
       ++failures;
       std::cerr << "mutant " << n << ": parse_scenario threw: " << exception.what() << '\n'
-                << "---- text ----\n" << text << "\n--------------\n";
+                << "---- text ----\n"
+                << text << "\n--------------\n";
     }
     if (failures >= 5) break;
   }

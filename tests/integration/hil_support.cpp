@@ -1,22 +1,21 @@
 #include "hil_support.hpp"
 
-#include <algorithm>
-#include <csignal>
 #include <fcntl.h>
-#include <fstream>
 #include <pthread.h>
 #include <sched.h>
-#include <sstream>
-#include <stdexcept>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
+#include <algorithm>
+#include <csignal>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 
 namespace aloft::hil {
 
 double wall_now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 std::int64_t udp_receive_buffer_drops() {
@@ -24,8 +23,10 @@ std::int64_t udp_receive_buffer_drops() {
   std::string header, values;
   for (std::string line; std::getline(snmp, line);) {
     if (line.rfind("Udp: ", 0) != 0) continue;
-    if (header.empty()) header = line;
-    else values = line;
+    if (header.empty())
+      header = line;
+    else
+      values = line;
   }
   std::istringstream names(header), numbers(values);
   std::string name, number;

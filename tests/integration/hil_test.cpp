@@ -17,8 +17,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <csignal>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -43,11 +43,11 @@ std::string scenario(const std::string& name) {
 }
 
 // `extra`: more of aloftd's arguments, after these (e.g. "--set", "filter.particles=1000").
-std::unique_ptr<ChildProcess> start_daemon(int port, double scale, int seed,
-                                           const std::string& tag,
+std::unique_ptr<ChildProcess> start_daemon(int port, double scale, int seed, const std::string& tag,
                                            const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> argv{ALOFTD_PATH, "--lcm-url", url_of(port), "--time-scale",
-                                std::to_string(scale), "--seed", std::to_string(seed)};
+  std::vector<std::string> argv{ALOFTD_PATH,         "--lcm-url",           url_of(port),
+                                "--time-scale",      std::to_string(scale), "--seed",
+                                std::to_string(seed)};
   argv.insert(argv.end(), extra.begin(), extra.end());
   return std::make_unique<ChildProcess>(argv, kWork + "/" + tag + "-aloftd");
 }
@@ -55,9 +55,8 @@ std::unique_ptr<ChildProcess> start_daemon(int port, double scale, int seed,
 std::unique_ptr<ChildProcess> start_sim(int port, double rate, const std::string& file,
                                         const std::string& tag,
                                         const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> argv{ALOFT_SIM_PATH, "--scenario", file,
-                                "--rate",       std::to_string(rate),
-                                "--lcm-url",    url_of(port)};
+  std::vector<std::string> argv{ALOFT_SIM_PATH,       "--scenario", file,        "--rate",
+                                std::to_string(rate), "--lcm-url",  url_of(port)};
   argv.insert(argv.end(), extra.begin(), extra.end());
   return std::make_unique<ChildProcess>(argv, kWork + "/" + tag + "-sim");
 }
@@ -90,10 +89,11 @@ bool nominal_and_flying(const BusProbe& probe, double after_sim_s) {
 // deadline (0.5 s of mission time, 50 ms of CPU).
 std::vector<double> bench_values(int repeats) {
   const std::string csv = kWork + "/bench-default.csv";
-  ChildProcess bench({ALOFT_BENCH_PATH, "--scenario", scenario("default"), "--repeats",
-                      std::to_string(repeats), "--sd", "measured", "--budget", "0.5", "--set",
-                      "cost_scale=10", "--set", "plan_while_flying=true", "--jobs", "1", "-q", "--csv", csv},
-                     kWork + "/bench");
+  ChildProcess bench(
+      {ALOFT_BENCH_PATH, "--scenario", scenario("default"), "--repeats", std::to_string(repeats),
+       "--sd", "measured", "--budget", "0.5", "--set", "cost_scale=10", "--set",
+       "plan_while_flying=true", "--jobs", "1", "-q", "--csv", csv},
+      kWork + "/bench");
   EXPECT_EQ(bench.wait(300.0), 0) << bench.stderr_text();
   std::ifstream in(csv);
   std::string header, line;
@@ -129,7 +129,8 @@ double rank_sum_z(const std::vector<double>& a, const std::vector<double>& b) {
   return (u - n * m / 2.0) / std::sqrt(n * m * (n + m + 1.0) / 12.0);
 }
 
-// The normal's 99.5 % quantile: a two-sided 1 % test, so a CI run fails by chance once in a hundred.
+// The normal's 99.5 % quantile: a two-sided 1 % test, so a CI run fails by chance once in a
+// hundred.
 constexpr double kZ995 = 2.576;
 
 TEST(Hil, AMissionFliesToItsEndAndTheDaemonAgreesWithTheBench) {
@@ -253,7 +254,8 @@ TEST(Hil, DaemonRestartedMidFlightLearnsTheTargetsAlreadyClassified) {
         return score && score->classified_targets >= 1;
       },
       60.0))
-      << "no target classified; daemon:\n" << daemon->stderr_text();
+      << "no target classified; daemon:\n"
+      << daemon->stderr_text();
   daemon->send(SIGKILL);
   ASSERT_TRUE(daemon->wait(5.0));
   const double restarted = wall_now_s();
@@ -310,10 +312,12 @@ TEST(Hil, GarbageOnEveryInputChannelIsCountedAndTheDaemonKeepsFlying) {
   for (int k = 0; k < 1000; ++k) {
     for (const auto& [channel, good_shape] : valid_looking) {
       std::vector<std::uint8_t> bytes;
-      if (k % 3 == 0) bytes = random_bytes(engine);
+      if (k % 3 == 0)
+        bytes = random_bytes(engine);
       else if (k % 3 == 1)
         bytes.assign(good_shape.begin(), good_shape.begin() + good_shape.size() / 2);
-      else bytes = good_shape;
+      else
+        bytes = good_shape;
       probe.publish_raw(channel, bytes);
     }
     std::this_thread::sleep_for(std::chrono::microseconds(500));
@@ -357,10 +361,12 @@ TEST(Hil, GarbageCommandsAreRefusedAndCountedByTheSim) {
   const std::int64_t drops_before = udp_receive_buffer_drops();
   for (int k = 0; k < 300; ++k) {
     std::vector<std::uint8_t> bytes;
-    if (k % 3 == 0) bytes = random_bytes(engine);
+    if (k % 3 == 0)
+      bytes = random_bytes(engine);
     else if (k % 3 == 1)
       bytes.assign(well_formed.begin(), well_formed.begin() + well_formed.size() / 2);
-    else bytes = well_formed;
+    else
+      bytes = well_formed;
     probe.publish_raw("ALOFT_COMMAND", bytes);
     std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
@@ -451,8 +457,7 @@ TEST(Hil, OnASignedBusForgedAndReplayedMessagesAreDroppedAndCountedAndTheMission
   // A genuine signed state, replayed below once newer ones have come.
   const std::optional<std::vector<std::uint8_t>> captured = probe.last_vehicle_bytes();
   ASSERT_TRUE(captured);
-  ASSERT_TRUE(BusProbe::wait_for(
-      [&] { return probe.last_vehicle_bytes() != captured; }, 5.0));
+  ASSERT_TRUE(BusProbe::wait_for([&] { return probe.last_vehicle_bytes() != captured; }, 5.0));
 
   vehicle_state_t finished{};
   finished.mode = vehicle_state_t::MODE_FINISHED;
@@ -477,10 +482,12 @@ TEST(Hil, OnASignedBusForgedAndReplayedMessagesAreDroppedAndCountedAndTheMission
   const auto counted = [&](const status_t& s) {
     return s.bus_unsigned + s.bus_bad_signature + s.bus_replayed;
   };
-  BusProbe::wait_for([&] {
-    const auto s = last_status(probe);
-    return s && counted(s->status) >= 3 * kEach;
-  }, 10.0);
+  BusProbe::wait_for(
+      [&] {
+        const auto s = last_status(probe);
+        return s && counted(s->status) >= 3 * kEach;
+      },
+      10.0);
   const status_t after = last_status(probe)->status;
   const std::int64_t lost = udp_receive_buffer_drops() - drops_before;
   EXPECT_LE(after.bus_unsigned, kEach);
@@ -493,8 +500,7 @@ TEST(Hil, OnASignedBusForgedAndReplayedMessagesAreDroppedAndCountedAndTheMission
   const double attacked_s = wall_now_s();
   for (const TimedStatus& seen : probe.statuses()) {
     if (seen.wall_s < attack_s || seen.wall_s > attacked_s) continue;
-    EXPECT_NE(seen.status.failsafe_code, status_t::FAILSAFE_FINISHED)
-        << seen.status.failsafe_state;
+    EXPECT_NE(seen.status.failsafe_code, status_t::FAILSAFE_FINISHED) << seen.status.failsafe_state;
   }
 
   ASSERT_EQ(sim->wait(120.0), 0) << sim->stderr_text();
@@ -560,13 +566,13 @@ TEST(Hil, EstimatorJitterWhileThePlannerIsBusyIsReportedAndWithinTwoMilliseconds
 // plans said after 15 s of uptime, and what the machine did meanwhile.
 struct ScaleReading {
   double p99_ms = -1.0, max_ms = -1.0, uptime_s = 0.0;
-  double rate_hz = 0.0;          // the estimator's, the mean over the statuses from 5 s of uptime on
-  std::int64_t overruns = -1;    // the estimator's, since start
-  double machine_late_ms = 0.0;  // the StallWatch's worst over the same run
-  double deadline_ms = 0.0;      // the planner's, as the last status reports it
+  double rate_hz = 0.0;        // the estimator's, the mean over the statuses from 5 s of uptime on
+  std::int64_t overruns = -1;  // the estimator's, since start
+  double machine_late_ms = 0.0;     // the StallWatch's worst over the same run
+  double deadline_ms = 0.0;         // the planner's, as the last status reports it
   double status_used_max_ms = 0.0;  // the largest planner_time_used_ms of any status
   double status_used_last_ms = 0.0;
-  std::vector<double> plan_ms;      // every ALOFT_PLAN's plan_time_ms, in order
+  std::vector<double> plan_ms;  // every ALOFT_PLAN's plan_time_ms, in order
   double plan_deadline_max_ms = 0.0, plan_deadline_min_ms = 0.0;
   int deepest = 0, deadline_stops = 0;
 };
@@ -592,7 +598,8 @@ std::optional<ScaleReading> read_at_scale(int attempt) {
   double rate_sum = 0.0;
   int rates = 0;
   for (const TimedStatus& s : statuses) {
-    reading.status_used_max_ms = std::max(reading.status_used_max_ms, s.status.planner_time_used_ms);
+    reading.status_used_max_ms =
+        std::max(reading.status_used_max_ms, s.status.planner_time_used_ms);
     for (const thread_status_t& t : s.status.threads) {
       if (t.name != "estimator") continue;
       if (s.status.uptime_s >= 5.0) {
@@ -619,7 +626,9 @@ std::optional<ScaleReading> read_at_scale(int attempt) {
   return reading;
 }
 
-TEST(Hil, SixteenAgentsOfAThousandParticlesKeepTheEstimatorWithinAMillisecondAndThePlannerInsideItsDeadline) {
+TEST(
+    Hil,
+    SixteenAgentsOfAThousandParticlesKeepTheEstimatorWithinAMillisecondAndThePlannerInsideItsDeadline) {
   // Issue 13, part 5: "aloftd with 16 agents × 1000 particles keeps its 10 Hz estimator (jitter
   // p99 <= 1 ms on a quiet machine) and plans inside its deadline".
   //
@@ -660,12 +669,11 @@ TEST(Hil, SixteenAgentsOfAThousandParticlesKeepTheEstimatorWithinAMillisecondAnd
     std::cout << "16 agents x 1000 particles, " << r->uptime_s << " s: estimator jitter p99 "
               << r->p99_ms << " ms, max " << r->max_ms << " ms, rate " << r->rate_hz
               << " Hz, overruns " << r->overruns << "; the machine's worst wake "
-              << r->machine_late_ms << " ms late; " << r->plan_ms.size() << " plans, "
-              << median_ms << " ms median, " << most_ms << " ms most (first "
-              << r->plan_ms.front() << " ms), deepest " << r->deepest << ", "
-              << r->deadline_stops << " stopped by the deadline; status time used "
-              << r->status_used_last_ms << " ms (most " << r->status_used_max_ms << ") of "
-              << r->deadline_ms << " ms\n";
+              << r->machine_late_ms << " ms late; " << r->plan_ms.size() << " plans, " << median_ms
+              << " ms median, " << most_ms << " ms most (first " << r->plan_ms.front()
+              << " ms), deepest " << r->deepest << ", " << r->deadline_stops
+              << " stopped by the deadline; status time used " << r->status_used_last_ms
+              << " ms (most " << r->status_used_max_ms << ") of " << r->deadline_ms << " ms\n";
     // The planner, judged in every run.
     const double allowed_ms = kDeadline_ms + kPlannerAllowance_ms + r->machine_late_ms;
     EXPECT_EQ(r->deadline_ms, kDeadline_ms);

@@ -12,13 +12,13 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 #include <regex>
 #include <string>
-#include <unistd.h>
 
 namespace aloft::hil {
 namespace {
@@ -41,8 +41,7 @@ std::string url_for(int port) { return "udpm://239.255.76.67:" + std::to_string(
 class View {
  public:
   View(const std::vector<std::string>& extra, const std::string& name) {
-    std::vector<std::string> argv{ALOFT_VIEW_PATH, "--http", "127.0.0.1:0", "--max-runtime",
-                                  "300"};
+    std::vector<std::string> argv{ALOFT_VIEW_PATH, "--http", "127.0.0.1:0", "--max-runtime", "300"};
     argv.insert(argv.end(), extra.begin(), extra.end());
     process_ = std::make_unique<ChildProcess>(argv, kWork + "/" + name);
     const std::regex serving("serving http://127\\.0\\.0\\.1:([0-9]+)/");
@@ -117,8 +116,8 @@ std::vector<json> read_events(int port, std::size_t count, double timeout_s) {
     return updates.size() < count;
   });
   if (updates.size() < count) {
-    std::fprintf(stderr, "GET /events on port %d: %zu updates of %zu (%s)\n", port,
-                 updates.size(), count, httplib::to_string(result.error()).c_str());
+    std::fprintf(stderr, "GET /events on port %d: %zu updates of %zu (%s)\n", port, updates.size(),
+                 count, httplib::to_string(result.error()).c_str());
   }
   return updates;
 }
@@ -172,10 +171,10 @@ TEST(View, GarbageOnTheBusIsCountedAndThePageKeepsGoing) {
   View view({"--lcm-url", url}, "view-garbage");
   ASSERT_GT(view.port(), 0);
   BusProbe bus(url);
-  const std::vector<std::string> channels{"ALOFT_MISSION", "ALOFT_VEHICLE_STATE",
-                                          "ALOFT_DETECTIONS", "ALOFT_BELIEF", "ALOFT_PLAN",
-                                          "ALOFT_STATUS", "ALOFT_SCORE", "ALOFT_COMMAND",
-                                          "ALOFT_CLASSIFICATION"};
+  const std::vector<std::string> channels{
+      "ALOFT_MISSION", "ALOFT_VEHICLE_STATE", "ALOFT_DETECTIONS",
+      "ALOFT_BELIEF",  "ALOFT_PLAN",          "ALOFT_STATUS",
+      "ALOFT_SCORE",   "ALOFT_COMMAND",       "ALOFT_CLASSIFICATION"};
   // Random bytes, an empty message, and a valid vehicle state on every other channel.
   std::vector<std::uint8_t> noise(300);
   for (std::size_t i = 0; i < noise.size(); ++i) noise[i] = static_cast<std::uint8_t>(i * 37 + 11);
@@ -233,8 +232,8 @@ TEST(View, KeepsWorkingWhileTheDaemonAndTheSimRestart) {
   const std::string scenario = kSource + "/config/scenarios/default.yaml";
   const auto start_daemon = [&](const std::string& name) {
     return std::make_unique<ChildProcess>(
-        std::vector<std::string>{ALOFTD_PATH, "--lcm-url", url, "--time-scale", "10",
-                                 "--log-level", "warn"},
+        std::vector<std::string>{ALOFTD_PATH, "--lcm-url", url, "--time-scale", "10", "--log-level",
+                                 "warn"},
         kWork + "/" + name);
   };
   const auto start_sim = [&](const std::string& name) {
@@ -315,8 +314,8 @@ TEST(View, ReplaysALogWithPauseAndSeek) {
   // Playing at 10x reaches the end within a second or so, and pauses there.
   ASSERT_EQ(control("action=speed&speed=10"), 200);
   ASSERT_EQ(control("action=play"), 200);
-  EXPECT_TRUE(view.wait_state([](const json& j) { return !j["replay"]["playing"].get<bool>(); },
-                              5.0));
+  EXPECT_TRUE(
+      view.wait_state([](const json& j) { return !j["replay"]["playing"].get<bool>(); }, 5.0));
   EXPECT_NEAR(view.state()["vehicle"]["position"][0].get<double>(), 200.0, 1e-9);
   // Bad requests are refused with a reason.
   EXPECT_EQ(control("action=seek&position_s=nan"), 400);

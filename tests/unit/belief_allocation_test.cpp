@@ -44,7 +44,8 @@ TEST(BeliefEstimatorAllocation, TicksAllocateNothingEvenWhenResampling) {
     cameras.push_back(Camera::omnidirectional(centre, 60.0));
     std::vector<std::optional<Vec2>> detections;
     for (const AgentTruth& truth : world.truth) {
-      detections.push_back(model.draw(cameras.back(), estimator.sight_blockers(), truth.position, sensor));
+      detections.push_back(
+          model.draw(cameras.back(), estimator.sight_blockers(), truth.position, sensor));
     }
     frames.push_back(std::move(detections));
   }

@@ -5,8 +5,8 @@
 #include "aloft/core/random.hpp"
 #include "aloft/sim/simulator.hpp"
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include <cstdint>
 #include <cstdio>
@@ -29,7 +29,8 @@ Scenario sweep_scenario(std::uint64_t seed) {
   mission.name = "belief-sweep";
   mission.duration_s = 1000.0;
   mission.vehicle.start = {100.0, 100.0};
-  mission.obstacles.push_back({Polygon({{120, 120}, {135, 120}, {135, 135}, {120, 135}}), true, true});
+  mission.obstacles.push_back(
+      {Polygon({{120, 120}, {135, 120}, {135, 135}, {120, 135}}), true, true});
   mission.roads = RoadNetwork({"w", "m", "e", "s", "n"},
                               {{20, 70}, {100, 70}, {180, 70}, {100, 10}, {100, 130}},
                               {{0, 1}, {1, 2}, {1, 3}, {1, 4}});
@@ -77,7 +78,8 @@ bool inside_radial_region(const ParticleSet& particles, const Vec2& truth) {
   const double truth_sq = (truth - mean).squaredNorm();
   double closer = 0.0;
   for (std::size_t i = 0; i < particles.size(); ++i) {
-    if ((Vec2(particles.x[i], particles.y[i]) - mean).squaredNorm() < truth_sq) closer += particles.weight[i];
+    if ((Vec2(particles.x[i], particles.y[i]) - mean).squaredNorm() < truth_sq)
+      closer += particles.weight[i];
   }
   return closer <= 0.95;
 }
@@ -122,9 +124,10 @@ TEST(BeliefEpisode, TruthInsideNinetyFivePercentRegionsOnNinetyPercentOfVisibleT
   // over a sweep, ~40 ticks, the pooled fraction's sampling sd is about 1 %).
   Coverage free_agent, road_agent;
   for (std::uint64_t seed = 1; seed <= 200; ++seed) run_episode(seed, 30.0, free_agent, road_agent);
-  std::printf("free agent: %d visible ticks, %.4f covered; road agent: %d visible ticks, %.4f covered\n",
-              free_agent.visible_ticks, free_agent.fraction(), road_agent.visible_ticks,
-              road_agent.fraction());
+  std::printf(
+      "free agent: %d visible ticks, %.4f covered; road agent: %d visible ticks, %.4f covered\n",
+      free_agent.visible_ticks, free_agent.fraction(), road_agent.visible_ticks,
+      road_agent.fraction());
   RecordProperty("free_coverage", std::to_string(free_agent.fraction()));
   RecordProperty("road_coverage", std::to_string(road_agent.fraction()));
   ASSERT_GT(free_agent.visible_ticks, 10000);

@@ -4,8 +4,8 @@
 #include "aloft/core/random.hpp"
 #include "aloft/world/random_world.hpp"
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include <cmath>
 #include <limits>
@@ -20,7 +20,8 @@ namespace {
 
 Mission two_agent_mission() {
   Mission mission;
-  mission.roads = RoadNetwork({"a", "b", "c"}, {{0, 100}, {100, 100}, {100, 200}}, {{0, 1}, {1, 2}});
+  mission.roads =
+      RoadNetwork({"a", "b", "c"}, {{0, 100}, {100, 100}, {100, 200}}, {{0, 1}, {1, 2}});
   AgentSpec danger;
   danger.id = "d1";
   danger.kind = AgentKind::danger;

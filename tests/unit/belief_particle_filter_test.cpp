@@ -34,9 +34,10 @@ AgentSpec free_target(const Vec2& mean, double sigma_m) {
 // A + shaped network: centre c (100, 100), arms 80 m long, plus a dead-end spur.
 Mission road_mission() {
   Mission mission;
-  mission.roads = RoadNetwork({"c", "e", "n", "w", "s", "spur"},
-                              {{100, 100}, {180, 100}, {100, 180}, {20, 100}, {100, 20}, {190, 190}},
-                              {{0, 1}, {0, 2}, {0, 3}, {0, 4}, {1, 5}});
+  mission.roads =
+      RoadNetwork({"c", "e", "n", "w", "s", "spur"},
+                  {{100, 100}, {180, 100}, {100, 180}, {20, 100}, {100, 20}, {190, 190}},
+                  {{0, 1}, {0, 2}, {0, 3}, {0, 4}, {1, 5}});
   return mission;
 }
 
@@ -217,15 +218,16 @@ TEST(BeliefParticleFilterUpdate, CulledWeighingEqualsTheSharedBatchWeighBitForBi
     x[i] = 115.0 + rng.uniform(-spread_m, spread_m);
     y[i] = 100.0 + rng.uniform(-spread_m, spread_m);
   }
-  for (const Camera& camera : {Camera({100.0, 100.0}, 0.3, 1.6, 60.0),
-                               Camera::omnidirectional({100.0, 100.0}, 60.0)}) {
+  for (const Camera& camera :
+       {Camera({100.0, 100.0}, 0.3, 1.6, 60.0), Camera::omnidirectional({100.0, 100.0}, 60.0)}) {
     for (const std::optional<Vec2>& detection :
          {std::optional<Vec2>{}, std::optional<Vec2>{Vec2(115.0, 100.0)},
           std::optional<Vec2>{Vec2(125.0, 103.0)}, std::optional<Vec2>{Vec2(400.0, 400.0)}}) {
       std::vector<double> fast(x.size(), 1.0), reference(x.size(), 1.0);
       weigh_culled(model, camera, blockers, x, y, detection, fast);
       model.weigh(camera, blockers, x, y, detection, reference);
-      for (std::size_t i = 0; i < x.size(); ++i) ASSERT_EQ(fast[i], reference[i]) << "particle " << i;
+      for (std::size_t i = 0; i < x.size(); ++i)
+        ASSERT_EQ(fast[i], reference[i]) << "particle " << i;
     }
   }
 }
@@ -244,7 +246,8 @@ TEST(BeliefParticleFilterUpdate, VisibleStaticAgentIsLocatedWithinTwoMetres) {
   const Vec2 truth(105.0, 95.0);
   for (int tick = 0; tick < 20; ++tick) {
     filter.predict(0.1, filter_rng);
-    filter.update(model, camera, SightBlockers{}, model.draw(camera, SightBlockers{}, truth, sensor_rng));
+    filter.update(model, camera, SightBlockers{},
+                  model.draw(camera, SightBlockers{}, truth, sensor_rng));
     filter.resample_if_degenerate(filter_rng);
   }
   EXPECT_LT((position_moments(filter.particles()).mean - truth).norm(), 2.0);
@@ -292,7 +295,8 @@ TEST(BeliefParticleFilterUpdate, LostAgentRecoversWithoutNaN) {
   EXPECT_NEAR(filter.effective_sample_size(), 500.0, 1e-6) << "all particles equally unlikely";
   for (int tick = 0; tick < 900; ++tick) {
     filter.predict(0.1, filter_rng);
-    filter.update(model, camera, SightBlockers{}, model.draw(camera, SightBlockers{}, truth, sensor_rng));
+    filter.update(model, camera, SightBlockers{},
+                  model.draw(camera, SightBlockers{}, truth, sensor_rng));
     filter.resample_if_degenerate(filter_rng);
     expect_normalised_and_finite(filter.particles());
   }
@@ -406,7 +410,8 @@ TEST(BeliefParticleFilterFromParticles, RunsOnASubsampleAndRejectsMismatches) {
   ParticleSet ragged = full.particles();
   ragged.vx.pop_back();
   EXPECT_THROW(ParticleFilter(agent, motion, ragged, FilterOptions{}), std::invalid_argument);
-  EXPECT_THROW(ParticleFilter(agent, motion, ParticleSet{}, FilterOptions{}), std::invalid_argument);
+  EXPECT_THROW(ParticleFilter(agent, motion, ParticleSet{}, FilterOptions{}),
+               std::invalid_argument);
 }
 
 TEST(BeliefNormaliseWeights, FloorsTinyWeightsAndKeepsRatios) {

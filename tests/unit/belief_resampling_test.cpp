@@ -46,7 +46,8 @@ TEST(BeliefEffectiveSampleSize, MatchesKishFormula) {
 TEST(BeliefSystematicIndices, EachParticleFloorOrCeilOfItsShareAndSorted) {
   Rng rng(11);
   const ParticleSet set = random_free_set(500, rng);
-  for (const std::size_t m : {std::size_t{1}, std::size_t{7}, std::size_t{500}, std::size_t{1999}}) {
+  for (const std::size_t m :
+       {std::size_t{1}, std::size_t{7}, std::size_t{500}, std::size_t{1999}}) {
     std::vector<std::size_t> picks(m);
     systematic_indices(set.weight, rng.uniform(), picks);
     std::vector<int> counts(set.size(), 0);
@@ -79,7 +80,8 @@ TEST(BeliefResample, WeightedMeanKeptWithinMonteCarloError) {
   // Systematic resampling is unbiased (each count has expectation N w_i). Per axis, the multinomial
   // sd of a resampled mean is σ_mult = sqrt(Σ w (x − μ)² / N) (≈ 15 m / √500 = 0.67 m here), and
   // systematic resampling does no worse; so over 200 resamplings the average error per axis has
-  // sd ≤ σ_mult / √200; tolerance 5 of those. Each single resampling stays within 5 σ_mult per axis.
+  // sd ≤ σ_mult / √200; tolerance 5 of those. Each single resampling stays within 5 σ_mult per
+  // axis.
   Rng rng(5);
   AgentSpec agent;
   agent.id = "t";
@@ -117,8 +119,8 @@ TEST(BeliefResample, WeightedMeanKeptWithinMonteCarloError) {
 TEST(BeliefSubsample, SizesWeightsAndCopiesAreRight) {
   Rng rng(21);
   const ParticleSet set = random_free_set(500, rng);
-  for (const std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{5}, std::size_t{500},
-                              std::size_t{2000}}) {
+  for (const std::size_t n :
+       {std::size_t{1}, std::size_t{2}, std::size_t{5}, std::size_t{500}, std::size_t{2000}}) {
     const ParticleSet sample = subsample(set, n, rng);
     ASSERT_EQ(sample.size(), n);
     ASSERT_EQ(sample.x.size(), n);

@@ -23,7 +23,6 @@ using test::over_the_wire;
 
 Mission default_mission() { return test::shipped_scenario("default").mission; }
 
-
 TEST(BridgeCommandMessage, EveryActionSurvivesTheWire) {
   const Mission mission = default_mission();
   const int target = first_target(mission);
@@ -36,8 +35,10 @@ TEST(BridgeCommandMessage, EveryActionSurvivesTheWire) {
     command.camera_heading_rad = 1.25;
     if (action == Action::classify) command.target = target;
     const command_t message = over_the_wire(to_message(command, mission, 5));
-    if (action == Action::classify) EXPECT_EQ(message.target_id, mission.agents[target].id);
-    else EXPECT_EQ(message.target_id, "");
+    if (action == Action::classify)
+      EXPECT_EQ(message.target_id, mission.agents[target].id);
+    else
+      EXPECT_EQ(message.target_id, "");
     const Decoded<Command> back = from_message(message, mission);
     ASSERT_TRUE(back.value) << back.error;
     EXPECT_EQ(back.value->sequence, 41u);

@@ -23,8 +23,8 @@ using test::bytes_of;
 const std::string kLongest(kMaxNameLength, 'n');
 
 TEST(MessageBudget, TheWalkReadsEveryShippedMissionToItsEnd) {
-  for (const char* name : {"default", "crossroads", "harbour", "large-industrial", "large-port",
-                           "large-town"}) {
+  for (const char* name :
+       {"default", "crossroads", "harbour", "large-industrial", "large-port", "large-town"}) {
     const std::vector<std::uint8_t> bytes =
         bytes_of(to_message(test::shipped_scenario(name).mission, 7));
     EXPECT_EQ(check_mission_counts(bytes.data(), bytes.size()).problem, "") << name;
@@ -76,8 +76,7 @@ TEST(MessageBudget, EachBudgetIsTheLargestMessageTheLimitsLetThrough) {
   EXPECT_EQ(static_cast<std::size_t>(detections.getEncodedSize()), kDetectionsBudget_bytes);
   classification_t classification{};
   classification.target_id = kLongest;
-  EXPECT_EQ(static_cast<std::size_t>(classification.getEncodedSize()),
-            kClassificationBudget_bytes);
+  EXPECT_EQ(static_cast<std::size_t>(classification.getEncodedSize()), kClassificationBudget_bytes);
   command_t command{};
   command.waypoints.assign(kMaxWaypoints, waypoint_t{});
   command.num_waypoints = kMaxWaypoints;

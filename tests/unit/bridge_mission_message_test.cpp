@@ -94,8 +94,8 @@ std::string all(const MissionDecodeResult& result) {
 TEST(BridgeMissionMessage, EveryShippedScenarioAndARandomWorldSurviveTheRoundTrip) {
   std::vector<Mission> missions;
   for (const char* name : {"crossroads", "default", "harbour"}) {
-    const ScenarioLoadResult loaded = load_scenario_file(std::string(ALOFT_SOURCE_DIR) +
-                                                         "/config/scenarios/" + name + ".yaml");
+    const ScenarioLoadResult loaded =
+        load_scenario_file(std::string(ALOFT_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml");
     ASSERT_TRUE(loaded.scenario) << name;
     missions.push_back(loaded.scenario->mission);
   }
@@ -146,7 +146,8 @@ TEST(BridgeMissionMessage, RefusesWhatTheMissionCannotHoldWithItsPath) {
   m.roads.node_y_m = {0, 0};
   m.roads.links = {{0, 5}};
   m.roads.num_links = 1;
-  EXPECT_TRUE(has_error(from_message(m), "roads.links: RoadNetwork: link 0 joins node 0 to node 5"));
+  EXPECT_TRUE(
+      has_error(from_message(m), "roads.links: RoadNetwork: link 0 joins node 0 to node 5"));
 }
 
 TEST(BridgeMissionMessage, RefusesAWellFormedButInvalidMissionAsTheScenarioCheckWould) {

@@ -111,9 +111,7 @@ TEST(BridgeMonitorMessages, PlanCarriesTheProblemTheActionsAndTheFigures) {
         EXPECT_EQ(a.kind, plan_action_t::KIND_CLASSIFY);
         EXPECT_EQ(a.target_id, mission.agents[b.target].id);
         break;
-      case ActionKind::finish:
-        EXPECT_EQ(a.kind, plan_action_t::KIND_FINISH);
-        break;
+      case ActionKind::finish: EXPECT_EQ(a.kind, plan_action_t::KIND_FINISH); break;
     }
   };
   expect_action(message.chosen_action, plan.action);
@@ -172,8 +170,10 @@ TEST(BridgeMonitorMessages, PlanCarriesWhatTheReplanChoseAndBought) {
   EXPECT_TRUE(message.kept);
   // Each stop goes out as its own GROWTH_* code.
   const std::pair<GrowthStop, std::int32_t> codes[] = {
-      {GrowthStop::fixed, plan_t::GROWTH_FIXED},   {GrowthStop::value, plan_t::GROWTH_VALUE},
-      {GrowthStop::budget, plan_t::GROWTH_BUDGET}, {GrowthStop::limits, plan_t::GROWTH_LIMITS},
+      {GrowthStop::fixed, plan_t::GROWTH_FIXED},
+      {GrowthStop::value, plan_t::GROWTH_VALUE},
+      {GrowthStop::budget, plan_t::GROWTH_BUDGET},
+      {GrowthStop::limits, plan_t::GROWTH_LIMITS},
       {GrowthStop::deadline, plan_t::GROWTH_DEADLINE}};
   for (const auto& [stop, code] : codes) {
     f.stop = stop;
@@ -304,8 +304,7 @@ TEST(BridgeMonitorMessages, CorruptBeliefsAndPlansAreRefusedNamingTheField) {
   p = good_plan;
   p.chosen_action.kind = plan_action_t::KIND_FLY;
   p.chosen_action.target_node = 0;  // no edge from node 0 to itself
-  EXPECT_EQ(from_message(p, mission).error,
-            "chosen_action.target_node: no edge from node 0 to 0");
+  EXPECT_EQ(from_message(p, mission).error, "chosen_action.target_node: no edge from node 0 to 0");
   p = good_plan;
   p.chosen_action.kind = 9;
   EXPECT_EQ(from_message(p, mission).error, "chosen_action.kind: 9 unknown");

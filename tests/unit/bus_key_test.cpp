@@ -3,15 +3,15 @@
 
 #include <gtest/gtest.h>
 
-#include <cerrno>
-#include <cstdint>
 #include <fcntl.h>
-#include <filesystem>
-#include <fstream>
-#include <string>
 #include <sys/stat.h>
 #include <sys/xattr.h>
 #include <unistd.h>
+#include <cerrno>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
 #include <vector>
 
 namespace aloft::bus {
@@ -56,8 +56,10 @@ TEST_F(KeyFile, Mode0644IsRefusedNamingTheModeAndTheFix) {
   const std::string path = write("bus.key", 32, 0644);
   const KeyLoad loaded = load_bus_key(path);
   EXPECT_FALSE(loaded.key);
-  EXPECT_EQ(loaded.error, path + ": mode 0644 lets others read the bus key; it must be 0600 or "
-                                 "stricter (chmod 600 " + path + ")");
+  EXPECT_EQ(loaded.error, path +
+                              ": mode 0644 lets others read the bus key; it must be 0600 or "
+                              "stricter (chmod 600 " +
+                              path + ")");
 }
 
 TEST_F(KeyFile, GroupReadableIsRefused) {
@@ -127,8 +129,11 @@ TEST_F(KeyFile, ASystemdCredentialReadableByThisUserThroughAnAclIsTaken) {
   // entry; stat then shows the ACL's mask as the group's bits (0440). Here the entry names this
   // process's user.
   const std::string path = write("credential", 32, 0400);
-  if (!set_acl(path, acl({{kUserObj, 4, kNoId}, {kUser, 4, geteuid()}, {kGroupObj, 0, kNoId},
-                          {kMask, 4, kNoId}, {kOther, 0, kNoId}}))) {
+  if (!set_acl(path, acl({{kUserObj, 4, kNoId},
+                          {kUser, 4, geteuid()},
+                          {kGroupObj, 0, kNoId},
+                          {kMask, 4, kNoId},
+                          {kOther, 0, kNoId}}))) {
     GTEST_SKIP() << "no ACLs on " << dir_;
   }
   struct stat st {};
@@ -140,16 +145,22 @@ TEST_F(KeyFile, ASystemdCredentialReadableByThisUserThroughAnAclIsTaken) {
 
 TEST_F(KeyFile, AnAclGrantingAnotherUserOrTheGroupIsRefused) {
   const std::string other = write("other", 32, 0400);
-  if (!set_acl(other, acl({{kUserObj, 4, kNoId}, {kUser, 4, geteuid() + 1}, {kGroupObj, 0, kNoId},
-                           {kMask, 4, kNoId}, {kOther, 0, kNoId}}))) {
+  if (!set_acl(other, acl({{kUserObj, 4, kNoId},
+                           {kUser, 4, geteuid() + 1},
+                           {kGroupObj, 0, kNoId},
+                           {kMask, 4, kNoId},
+                           {kOther, 0, kNoId}}))) {
     GTEST_SKIP() << "no ACLs on " << dir_;
   }
   EXPECT_NE(load_bus_key(other).error.find("its ACL lets another user (uid " +
                                            std::to_string(geteuid() + 1) + ") read it"),
             std::string::npos);
   const std::string group = write("group", 32, 0400);
-  ASSERT_TRUE(set_acl(group, acl({{kUserObj, 4, kNoId}, {kUser, 4, geteuid()},
-                                  {kGroupObj, 4, kNoId}, {kMask, 4, kNoId}, {kOther, 0, kNoId}})));
+  ASSERT_TRUE(set_acl(group, acl({{kUserObj, 4, kNoId},
+                                  {kUser, 4, geteuid()},
+                                  {kGroupObj, 4, kNoId},
+                                  {kMask, 4, kNoId},
+                                  {kOther, 0, kNoId}})));
   EXPECT_NE(load_bus_key(group).error.find("its ACL lets a group read it"), std::string::npos);
 }
 

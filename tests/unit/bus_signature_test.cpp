@@ -92,8 +92,7 @@ TEST(Signature, AnUnsignedMessageIsToldFromAWronglySignedOne) {
   const Verified verified = verify(payload, kChannel, key);
   EXPECT_EQ(verified.check, Check::unsigned_message);
   EXPECT_EQ(verified.payload_size_bytes, payload.size());
-  EXPECT_EQ(verify(std::vector<std::uint8_t>(3, 0), kChannel, key).check,
-            Check::unsigned_message);
+  EXPECT_EQ(verify(std::vector<std::uint8_t>(3, 0), kChannel, key).check, Check::unsigned_message);
 }
 
 TEST(Signature, WithoutAKeyTheTrailerIsCutOffAndAnUnsignedMessageLeftWhole) {
@@ -114,8 +113,8 @@ constexpr std::uint64_t kNow = 300'000'000'000;  // about 2024, in 10 µs
 TEST(ReplayGuard, ANewerMessageOfAStreamIsTakenTheSameOrAnOlderOneRefused) {
   ReplayGuard guard;
   EXPECT_TRUE(guard.accept({1, kNow}, kChannel, kNow));
-  EXPECT_FALSE(guard.accept({1, kNow}, kChannel, kNow));       // replayed
-  EXPECT_FALSE(guard.accept({1, kNow - 1}, kChannel, kNow));   // reordered, older
+  EXPECT_FALSE(guard.accept({1, kNow}, kChannel, kNow));      // replayed
+  EXPECT_FALSE(guard.accept({1, kNow - 1}, kChannel, kNow));  // reordered, older
   EXPECT_TRUE(guard.accept({1, kNow + 1}, kChannel, kNow));
   EXPECT_FALSE(guard.accept({1, kNow}, kChannel, kNow + 10));  // older than the last taken
 }

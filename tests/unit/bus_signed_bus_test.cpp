@@ -82,12 +82,10 @@ TEST(SignedBus, UnsignedWronglySignedAndReplayedMessagesAreDroppedAndCountedByCh
   Loop loop;
   SignedBus daemon = bus_on(loop, key_of(1), kLinkAloftd);
   int delivered = 0;
-  daemon.subscribe(kChannel, [&](const std::string&, const std::uint8_t*, std::size_t) {
-    ++delivered;
-  });
-  daemon.subscribe("ALOFT_MISSION", [&](const std::string&, const std::uint8_t*, std::size_t) {
-    ++delivered;
-  });
+  daemon.subscribe(kChannel,
+                   [&](const std::string&, const std::uint8_t*, std::size_t) { ++delivered; });
+  daemon.subscribe("ALOFT_MISSION",
+                   [&](const std::string&, const std::uint8_t*, std::size_t) { ++delivered; });
   const std::vector<std::uint8_t> forged = bytes_of(finished_at_zero());
   // Unsigned, twice on one channel and once on another.
   loop.lcm.publish(kChannel, forged.data(), static_cast<unsigned>(forged.size()));
@@ -120,9 +118,8 @@ TEST(SignedBus, ASendersTimestampsIncreaseWithinOneTickOfItsClock) {
   SignedBus sender = bus_on(loop, key_of(1), kLinkAloftSim);
   SignedBus receiver = bus_on(loop, key_of(1), kLinkAloftd);
   int delivered = 0;
-  receiver.subscribe(kChannel, [&](const std::string&, const std::uint8_t*, std::size_t) {
-    ++delivered;
-  });
+  receiver.subscribe(kChannel,
+                     [&](const std::string&, const std::uint8_t*, std::size_t) { ++delivered; });
   for (int i = 0; i < 3; ++i) sender.publish(kChannel, finished_at_zero());
   loop.deliver();
   EXPECT_EQ(delivered, 3);
@@ -136,9 +133,8 @@ TEST(SignedBus, ACaptureReplayedToAFreshReceiverAMinuteLaterIsRefused) {
                    {kLinkAloftSim, timestamp_of_unix_us(kNow_us - 61'000'000)});
   SignedBus receiver = bus_on(loop, key_of(1), kLinkAloftd);
   int delivered = 0;
-  receiver.subscribe(kChannel, [&](const std::string&, const std::uint8_t*, std::size_t) {
-    ++delivered;
-  });
+  receiver.subscribe(kChannel,
+                     [&](const std::string&, const std::uint8_t*, std::size_t) { ++delivered; });
   loop.lcm.publish(kChannel, captured.data(), static_cast<unsigned>(captured.size()));
   loop.deliver();
   EXPECT_EQ(delivered, 0);
@@ -152,9 +148,8 @@ TEST(SignedBus, WithoutAKeyItPublishesUnsignedAndStillReadsASignedBus) {
   loop.lcm.subscribeFunction(kChannel, &Loop::on_raw, &loop);
   std::vector<vehicle_state_t> decoded;
   open_bus.subscribe_decoded<vehicle_state_t>(
-      kChannel, [&](const std::string&, const vehicle_state_t& message) {
-        decoded.push_back(message);
-      });
+      kChannel,
+      [&](const std::string&, const vehicle_state_t& message) { decoded.push_back(message); });
   vehicle_state_t state = finished_at_zero();
   state.x_m = 12.5;
   open_bus.publish(kChannel, state);  // unsigned: the encoding as it is

@@ -3,8 +3,8 @@
 // where CLI11's own Range and PositiveNumber let a NaN through.
 #include "command_line.hpp"
 
-#include <CLI/CLI.hpp>
 #include <gtest/gtest.h>
+#include <CLI/CLI.hpp>
 
 #include <string>
 

@@ -61,7 +61,8 @@ TEST(ConfigDefaults, DefaultFileSetsEveryKeyExplicitly) {
   // each key's indentation, is the table's.
   const std::string text = read_text(kDefaultFile);
   for (const ConfigKeyInfo& key : config_keys()) {
-    const std::size_t depth = static_cast<std::size_t>(std::count(key.key.begin(), key.key.end(), '.'));
+    const std::size_t depth =
+        static_cast<std::size_t>(std::count(key.key.begin(), key.key.end(), '.'));
     const std::string leaf = key.key.substr(key.key.find_last_of('.') + 1);
     std::string line_start = "\n";
     line_start.append(2 * depth, ' ').append(leaf).append(":");
@@ -116,7 +117,8 @@ TEST(ConfigDefaults, TableOneValues) {
 TEST(ConfigDefaults, StructsHaveNoFieldsTheTableMisses) {
   // A tripwire: a field added to one of these structs changes its size, and needs a key in
   // lib/config/config.cpp's table, a line in config/default.yaml and a row in config/README.md.
-  EXPECT_EQ(sizeof(PlannerParameters), 168u) << "PlannerParameters changed: give the new field a key";
+  EXPECT_EQ(sizeof(PlannerParameters), 168u)
+      << "PlannerParameters changed: give the new field a key";
   EXPECT_EQ(sizeof(FilterOptions), 24u) << "FilterOptions changed: give the new field a key";
   EXPECT_EQ(config_keys().size(), 58u);
 }
@@ -181,7 +183,8 @@ TEST(ConfigErrors, WrongTypes) {
             "anticipate_deliberation, compute_aware, max_depth, max_n_obs, max_n_pfs, min_n_pg, "
             "deliberation_budget_s, hover_price_per_s, flying_price_per_s, value_change_prior, "
             "replan_worth, max_skipped_replans, reuse_plan, one_point_per_finish_area), got '3'");
-  EXPECT_EQ(only_error("- 1\n").reason, "the top level must be a map of groups (planner:, filter:, ...)");
+  EXPECT_EQ(only_error("- 1\n").reason,
+            "the top level must be a map of groups (planner:, filter:, ...)");
 }
 
 TEST(ConfigErrors, EmptyValueIsNotTheDefault) {
@@ -197,7 +200,8 @@ TEST(ConfigErrors, NonFiniteAndOutOfRange) {
   EXPECT_EQ(only_error("planner:\n  replan_period_s: .nan\n").reason, "must be finite, got .nan");
   EXPECT_EQ(only_error("planner:\n  replan_period_s: 1e999\n").reason,
             "out of the range of a double, got '1e999'");
-  EXPECT_EQ(only_error("planner:\n  replan_period_s: 0\n").reason, "must be > 0 and <= 3600, got 0");
+  EXPECT_EQ(only_error("planner:\n  replan_period_s: 0\n").reason,
+            "must be > 0 and <= 3600, got 0");
   EXPECT_EQ(only_error("planner:\n  n_pg: 0\n").reason, "must be 1 to 1000, got 0");
   EXPECT_EQ(only_error("planner:\n  depth: 0\n").reason, "must be 1 to 20, got 0");
   EXPECT_EQ(only_error("planner:\n  n_obs: -1\n").reason, "must be 1 to 10000, got -1");
@@ -213,7 +217,8 @@ TEST(ConfigErrors, NonFiniteAndOutOfRange) {
   EXPECT_EQ(only_error("daemon:\n  lcm_url: \"a b\"\n").reason,
             "must be printable ASCII without spaces, got 'a b'");
   // The bounds themselves are allowed.
-  const ConfigResult edge = parse_config("filter:\n  resample_fraction: 1\n  max_prior_redraws: 0\n", "t");
+  const ConfigResult edge =
+      parse_config("filter:\n  resample_fraction: 1\n  max_prior_redraws: 0\n", "t");
   ASSERT_TRUE(edge.config.has_value());
   EXPECT_EQ(edge.config->filter.resample_fraction, 1.0);
   EXPECT_EQ(edge.config->filter.max_prior_redraws, 0);
@@ -239,9 +244,10 @@ TEST(ConfigErrors, AbsurdFiniteValuesAreRefusedWithTheirLimit) {
   EXPECT_EQ(only_error("planner:\n  safety_margin_m: 1e12\n").reason,
             "must be >= 0 and <= 1e+05, got 1e+12");
   // The limits themselves are allowed.
-  const ConfigResult edge =
-      parse_config("daemon:\n  estimator_rate_hz: 1000\n  executor_rate_hz: 0.1\n"
-                   "  planner_deadline_s: 2\nfilter:\n  particles: 5000\n", "t");
+  const ConfigResult edge = parse_config(
+      "daemon:\n  estimator_rate_hz: 1000\n  executor_rate_hz: 0.1\n"
+      "  planner_deadline_s: 2\nfilter:\n  particles: 5000\n",
+      "t");
   ASSERT_TRUE(edge.config.has_value());
   EXPECT_EQ(edge.config->daemon.estimator_rate_hz, 1000.0);
 }
@@ -275,23 +281,26 @@ TEST(ConfigErrors, AllErrorsReportedInLineOrder) {
       "daemon:\n  channels:\n    bogus: X\n",
       "all.yaml");
   ASSERT_FALSE(result.config.has_value());
-  EXPECT_EQ(messages(result),
-            (std::vector<std::string>{
-                "all.yaml:2: planner.depth: must be 1 to 20, got 0",
-                "all.yaml:3: planner.n_obs: expected an integer, got 'x'",
-                "all.yaml:5: filter.particles: must be 1 to 5000, got 0",
-                "all.yaml:6: filter.regularize: unknown key 'regularize' (did you mean 'regularise'?)",
-                "all.yaml:9: daemon.channels.bogus: unknown key 'bogus'; known here: mission, "
-                "vehicle_state, detections, classification, command, belief, plan, status, score"}));
+  EXPECT_EQ(
+      messages(result),
+      (std::vector<std::string>{
+          "all.yaml:2: planner.depth: must be 1 to 20, got 0",
+          "all.yaml:3: planner.n_obs: expected an integer, got 'x'",
+          "all.yaml:5: filter.particles: must be 1 to 5000, got 0",
+          "all.yaml:6: filter.regularize: unknown key 'regularize' (did you mean 'regularise'?)",
+          "all.yaml:9: daemon.channels.bogus: unknown key 'bogus'; known here: mission, "
+          "vehicle_state, detections, classification, command, belief, plan, status, score"}));
 }
 
 TEST(ConfigErrors, FileErrorsNameTheFile) {
   const std::string path = std::string(ALOFT_TEST_DATA_DIR) + "/config/two_mistakes.yaml";
   const ConfigResult result = load_config_file(path);
-  EXPECT_EQ(messages(result),
-            (std::vector<std::string>{
-                path + ":3: planner.n_obs: must be 1 to 10000, got 0",
-                path + ":5: simulated_dynamics.sd: expected one of off | counted | measured, got 'yes'"}));
+  EXPECT_EQ(
+      messages(result),
+      (std::vector<std::string>{
+          path + ":3: planner.n_obs: must be 1 to 10000, got 0",
+          path +
+              ":5: simulated_dynamics.sd: expected one of off | counted | measured, got 'yes'"}));
 }
 
 TEST(ConfigErrors, MissingFileAndDirectory) {
@@ -304,10 +313,10 @@ TEST(ConfigErrors, MissingFileAndDirectory) {
 }
 
 TEST(ConfigOverrides, ShortAndLongKeys) {
-  const ConfigResult result = apply_overrides(
-      AloftConfig{}, {"n_obs=3", "planner.depth=2", "sd=off", "channels.plan=P2",
-                      "lcm_url=udpm://239.255.76.67:7701?ttl=0", "regularise=false",
-                      "utility_evaluation_cost_s=2.5e-5", "prune_rule=literal"});
+  const ConfigResult result =
+      apply_overrides(AloftConfig{}, {"n_obs=3", "planner.depth=2", "sd=off", "channels.plan=P2",
+                                      "lcm_url=udpm://239.255.76.67:7701?ttl=0", "regularise=false",
+                                      "utility_evaluation_cost_s=2.5e-5", "prune_rule=literal"});
   ASSERT_TRUE(result.config.has_value()) << ::testing::PrintToString(messages(result));
   const AloftConfig& c = *result.config;
   EXPECT_EQ(c.planner.n_obs, 3);
@@ -340,9 +349,9 @@ TEST(ConfigOverrides, BadValuesNameTheOverride) {
                 "--set depth=abc: planner.depth: expected an integer, got 'abc'",
                 "--set n_ob=3: unknown key 'n_ob' (did you mean 'n_obs'?)",
                 "--set resample_fraction=0: filter.resample_fraction: must be > 0 and <= 1, got 0",
-                "--set sd=yes: simulated_dynamics.sd: expected one of off | counted | measured, got 'yes'",
-                "--set depth: expected KEY=VALUE",
-                "--set =3: expected KEY=VALUE",
+                "--set sd=yes: simulated_dynamics.sd: expected one of off | counted | measured, "
+                "got 'yes'",
+                "--set depth: expected KEY=VALUE", "--set =3: expected KEY=VALUE",
                 "--set channels=X: 'channels' is a group of keys, not a key; give one of its keys",
                 "--set n_pfs=: planner.n_pfs: expected an integer, got ''"}));
 }
@@ -435,13 +444,30 @@ TEST(ConfigRoundTrip, EveryKeyRoundTripsAChangedValue) {
   // Change each key alone through an override, then write and read back: each must survive, and
   // the change must show in the comparison (so no key is left out of operator==).
   const std::vector<std::pair<std::string, std::string>> changes = {
-      {"n_pg", "9"}, {"hill_climb_restarts", "3"}, {"diversity_radius_m", "12.5"},
-      {"prune_alpha", "1.25"}, {"safety_margin_m", "0"}, {"classify_duration_s", "0.5"},
-      {"max_prior_redraws", "4"}, {"plan_while_flying", "true"}, {"arrival_tolerance_m", "0.25"}, {"continue_sequence", "true"},
-      {"estimator_rate_hz", "5"}, {"executor_rate_hz", "50"}, {"planner_deadline_s", "0.2"},
-      {"vehicle_stale_s", "1"}, {"plan_stale_s", "9"}, {"hover_while_planning", "true"},
-      {"mission", "M"}, {"vehicle_state", "V"}, {"detections", "D"}, {"classification", "C"},
-      {"belief", "B"}, {"score", "S"}, {"tau_plan_s", "0.5"}, {"n_pps", "4"}};
+      {"n_pg", "9"},
+      {"hill_climb_restarts", "3"},
+      {"diversity_radius_m", "12.5"},
+      {"prune_alpha", "1.25"},
+      {"safety_margin_m", "0"},
+      {"classify_duration_s", "0.5"},
+      {"max_prior_redraws", "4"},
+      {"plan_while_flying", "true"},
+      {"arrival_tolerance_m", "0.25"},
+      {"continue_sequence", "true"},
+      {"estimator_rate_hz", "5"},
+      {"executor_rate_hz", "50"},
+      {"planner_deadline_s", "0.2"},
+      {"vehicle_stale_s", "1"},
+      {"plan_stale_s", "9"},
+      {"hover_while_planning", "true"},
+      {"mission", "M"},
+      {"vehicle_state", "V"},
+      {"detections", "D"},
+      {"classification", "C"},
+      {"belief", "B"},
+      {"score", "S"},
+      {"tau_plan_s", "0.5"},
+      {"n_pps", "4"}};
   for (const auto& [key, value] : changes) {
     const ConfigResult changed = apply_overrides(AloftConfig{}, {key + "=" + value});
     ASSERT_TRUE(changed.config.has_value()) << key;
@@ -492,10 +518,9 @@ TEST(ConfigRobustness, MutantsOfTheDefaultFileNeverThrow) {
 }
 
 TEST(ConfigExecutor, ExecutorOptionsComeFromTheExecutionAndPlannerGroups) {
-  const ConfigResult result =
-      apply_overrides(AloftConfig{}, {"replan_period_s=3.5", "classify_duration_s=2",
-                                      "arrival_tolerance_m=0.25", "camera_directions=72",
-                                      "continue_sequence=true"});
+  const ConfigResult result = apply_overrides(
+      AloftConfig{}, {"replan_period_s=3.5", "classify_duration_s=2", "arrival_tolerance_m=0.25",
+                      "camera_directions=72", "continue_sequence=true"});
   ASSERT_TRUE(result.config);
   const ExecutorOptions options = executor_options(*result.config);
   EXPECT_EQ(options.replan_period_s, 3.5);

@@ -51,8 +51,10 @@ TEST_F(FileChecks, AFifoIsRefusedWithoutWaitingForAWriter) {
 }
 
 TEST_F(FileChecks, DevicesDirectoriesAndSocketsAreRefused) {
-  EXPECT_EQ(not_regular_file("/dev/zero"), "cannot read: is a character device, not a regular file");
-  EXPECT_EQ(not_regular_file("/dev/null"), "cannot read: is a character device, not a regular file");
+  EXPECT_EQ(not_regular_file("/dev/zero"),
+            "cannot read: is a character device, not a regular file");
+  EXPECT_EQ(not_regular_file("/dev/null"),
+            "cannot read: is a character device, not a regular file");
   EXPECT_EQ(not_regular_file(dir_.string()), "cannot read: is a directory");
   EXPECT_EQ(not_regular_file((dir_ / "none").string()), "cannot open: no such file");
   const std::string socket_path = (dir_ / "socket").string();
@@ -91,14 +93,16 @@ TEST_F(FileChecks, TheLoadersRefuseAFifoWithTheirLocatedMessage) {
 }
 
 // A header as liblcm writes one.
-std::vector<std::uint8_t> header(std::uint32_t sync, std::int32_t channel_bytes, std::int32_t data_bytes) {
+std::vector<std::uint8_t> header(std::uint32_t sync, std::int32_t channel_bytes,
+                                 std::int32_t data_bytes) {
   std::vector<std::uint8_t> bytes;
   const auto put32 = [&](std::uint32_t v) {
-    for (int shift = 24; shift >= 0; shift -= 8) bytes.push_back(static_cast<std::uint8_t>(v >> shift));
+    for (int shift = 24; shift >= 0; shift -= 8)
+      bytes.push_back(static_cast<std::uint8_t>(v >> shift));
   };
   put32(sync);
-  put32(0), put32(7);         // event number 7
-  put32(0), put32(1000000);   // utime 1 s
+  put32(0), put32(7);        // event number 7
+  put32(0), put32(1000000);  // utime 1 s
   put32(static_cast<std::uint32_t>(channel_bytes));
   put32(static_cast<std::uint32_t>(data_bytes));
   return bytes;

@@ -25,21 +25,21 @@ TEST(YamlReadingEditDistance, CountsSingleByteEdits) {
   EXPECT_EQ(edit_distance("abc", ""), 3u);
   EXPECT_EQ(edit_distance("", "abc"), 3u);
   EXPECT_EQ(edit_distance("n_obs", "n_obs"), 0u);
-  EXPECT_EQ(edit_distance("n_ob", "n_obs"), 1u);     // insertion
+  EXPECT_EQ(edit_distance("n_ob", "n_obs"), 1u);  // insertion
   EXPECT_EQ(edit_distance("planer", "planner"), 1u);
-  EXPECT_EQ(edit_distance("sead", "seed"), 1u);      // substitution
+  EXPECT_EQ(edit_distance("sead", "seed"), 1u);  // substitution
   EXPECT_EQ(edit_distance("flaw", "lawn"), 2u);
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
   EXPECT_EQ(edit_distance("sitting", "kitten"), 3u);  // symmetric
-  EXPECT_EQ(edit_distance("ab", "ba"), 2u);          // no transpositions
+  EXPECT_EQ(edit_distance("ab", "ba"), 2u);           // no transpositions
 }
 
 TEST(YamlReadingNearestKey, SuggestsOnlyWithinTwoEdits) {
   constexpr std::array<std::string_view, 3> kKeys = {"speed", "start", "camera_range"};
-  EXPECT_EQ(nearest_key("sped", kKeys), "speed");          // 1 edit
+  EXPECT_EQ(nearest_key("sped", kKeys), "speed");  // 1 edit
   EXPECT_EQ(nearest_key("camera_rang", kKeys), "camera_range");
   EXPECT_EQ(nearest_key("camra_rnge", kKeys), "camera_range");  // 2 edits
-  EXPECT_EQ(nearest_key("camr_rnge", kKeys), std::nullopt);    // 3 edits: noise, not a typo
+  EXPECT_EQ(nearest_key("camr_rnge", kKeys), std::nullopt);     // 3 edits: noise, not a typo
   EXPECT_EQ(nearest_key("xyz", kKeys), std::nullopt);
   EXPECT_EQ(nearest_key("speed", kKeys), "speed");
   EXPECT_EQ(nearest_key("x", std::span<const std::string_view>()), std::nullopt);
@@ -65,9 +65,9 @@ TEST(YamlReadingPrintable, EscapesControlBytes) {
 }
 
 TEST(YamlReadingPrintable, KeepsValidUtf8OnlyWhenAskedTo) {
-  const std::string cafe = "caf\xc3\xa9";                 // 2-byte sequence
-  const std::string euro = "\xe2\x82\xac";                // 3 bytes
-  const std::string emoji = "\xf0\x9f\x9a\x81";           // 4 bytes
+  const std::string cafe = "caf\xc3\xa9";        // 2-byte sequence
+  const std::string euro = "\xe2\x82\xac";       // 3 bytes
+  const std::string emoji = "\xf0\x9f\x9a\x81";  // 4 bytes
   EXPECT_EQ(printable(cafe, NonAscii::keep_utf8), cafe);
   EXPECT_EQ(printable(euro, NonAscii::keep_utf8), euro);
   EXPECT_EQ(printable(emoji, NonAscii::keep_utf8), emoji);
@@ -77,13 +77,13 @@ TEST(YamlReadingPrintable, KeepsValidUtf8OnlyWhenAskedTo) {
 
 TEST(YamlReadingPrintable, EscapesInvalidUtf8InBothModes) {
   for (const NonAscii mode : {NonAscii::keep_utf8, NonAscii::escape}) {
-    EXPECT_EQ(printable("caf\xe9", mode), "caf\\xe9");             // Latin-1, not UTF-8
-    EXPECT_EQ(printable("\xff\xfe", mode), "\\xff\\xfe");          // never a UTF-8 byte
-    EXPECT_EQ(printable("\xc3", mode), "\\xc3");                   // cut short at the end
-    EXPECT_EQ(printable("\xc3(", mode), "\\xc3(");                 // not a continuation byte
-    EXPECT_EQ(printable("\xc0\x80", mode), "\\xc0\\x80");          // overlong lead
-    EXPECT_EQ(printable("\x80", mode), "\\x80");                   // a lone continuation byte
-    EXPECT_EQ(printable("\xe2\x82", mode), "\\xe2\\x82");          // 3-byte lead, 2 bytes
+    EXPECT_EQ(printable("caf\xe9", mode), "caf\\xe9");     // Latin-1, not UTF-8
+    EXPECT_EQ(printable("\xff\xfe", mode), "\\xff\\xfe");  // never a UTF-8 byte
+    EXPECT_EQ(printable("\xc3", mode), "\\xc3");           // cut short at the end
+    EXPECT_EQ(printable("\xc3(", mode), "\\xc3(");         // not a continuation byte
+    EXPECT_EQ(printable("\xc0\x80", mode), "\\xc0\\x80");  // overlong lead
+    EXPECT_EQ(printable("\x80", mode), "\\x80");           // a lone continuation byte
+    EXPECT_EQ(printable("\xe2\x82", mode), "\\xe2\\x82");  // 3-byte lead, 2 bytes
   }
 }
 
@@ -105,9 +105,10 @@ TEST(YamlReadingNumbers, ReadsYamlCoreSchemaFloats) {
     ASSERT_TRUE(read(".nan"));
     EXPECT_TRUE(std::isnan(read(".nan")->value));
     EXPECT_TRUE(std::isnan(read(".NaN")->value));
-    for (std::string_view bad : {"0x10", "\"3\"", "'3'", "", ".", "-", "1e", "1e+", "e3", "1_000",
-                                 "inf", "nan", "-.nan", "+.nan", ".infinity", "1.2.3", " 1", "1 ",
-                                 "++1", "1-2", "--1", "+-.inf"})
+    for (std::string_view bad :
+         {"0x10", "\"3\"", "'3'", "",    ".",     "-",     "1e",        "1e+",
+          "e3",   "1_000", "inf", "nan", "-.nan", "+.nan", ".infinity", "1.2.3",
+          " 1",   "1 ",    "++1", "1-2", "--1",   "+-.inf"})
       EXPECT_FALSE(read(bad)) << bad;
   }
 }
@@ -132,7 +133,8 @@ TEST(YamlReadingNumbers, SaturatesAndFlagsNumbersBeyondADouble) {
 }
 
 TEST(YamlReadingNumbers, KeepsEachReadersSignRule) {
-  // The scenario files' rule skips a '+' and then lets from_chars take a '-'; the config's does not.
+  // The scenario files' rule skips a '+' and then lets from_chars take a '-'; the config's does
+  // not.
   ASSERT_TRUE(parse_real("+-5", SignRule::plus_then_minus));
   EXPECT_EQ(parse_real("+-5", SignRule::plus_then_minus)->value, -5.0);
   EXPECT_FALSE(parse_real("+-5", SignRule::plus_or_minus));
@@ -143,16 +145,16 @@ TEST(YamlReadingNumbers, KeepsEachReadersSignRule) {
 TEST(YamlReadingNumbers, ReadsIntegersWithinTheirType) {
   EXPECT_EQ(parse_integer<int>("42", SignRule::minus_only), 42);
   EXPECT_EQ(parse_integer<int>("-42", SignRule::minus_only), -42);
-  EXPECT_EQ(parse_integer<int>("+42", SignRule::minus_only), std::nullopt);  // scenario files
+  EXPECT_EQ(parse_integer<int>("+42", SignRule::minus_only), std::nullopt);      // scenario files
   EXPECT_EQ(parse_integer<std::int64_t>("+42", SignRule::plus_then_minus), 42);  // config files
   EXPECT_EQ(parse_integer<std::int64_t>("+-42", SignRule::plus_then_minus), -42);
   EXPECT_EQ(parse_integer<std::int64_t>("+-42", SignRule::plus_or_minus), std::nullopt);
   EXPECT_EQ(parse_integer<int>("3000000000", SignRule::minus_only), std::nullopt);  // overflow
   EXPECT_EQ(parse_integer<std::int64_t>("3000000000", SignRule::minus_only), 3000000000);
   EXPECT_EQ(parse_integer<std::int64_t>("9223372036854775808", SignRule::minus_only), std::nullopt);
-  EXPECT_EQ(parse_integer<std::uint64_t>("18446744073709551615", SignRule::minus_only),
-            UINT64_MAX);
-  EXPECT_EQ(parse_integer<std::uint64_t>("18446744073709551616", SignRule::minus_only), std::nullopt);
+  EXPECT_EQ(parse_integer<std::uint64_t>("18446744073709551615", SignRule::minus_only), UINT64_MAX);
+  EXPECT_EQ(parse_integer<std::uint64_t>("18446744073709551616", SignRule::minus_only),
+            std::nullopt);
   EXPECT_EQ(parse_integer<std::uint64_t>("-1", SignRule::minus_only), std::nullopt);
   for (std::string_view bad : {"", "+", "-", "0x10", "1e3", "1.0", "\"3\"", " 1", "1 ", "1_000"})
     EXPECT_EQ(parse_integer<std::int64_t>(bad, SignRule::plus_then_minus), std::nullopt) << bad;
@@ -249,13 +251,15 @@ TEST(YamlReadingMessages, LeavesOutEmptyParts) {
   }
   // Only an empty reason tells the two apart.
   EXPECT_EQ(located_message("f.yaml", 3, "a.b", "", EmptyReason::left_out), "f.yaml:3: a.b");
-  EXPECT_EQ(located_message("f.yaml", 3, "a.b", "", EmptyReason::separator_kept), "f.yaml:3: a.b: ");
+  EXPECT_EQ(located_message("f.yaml", 3, "a.b", "", EmptyReason::separator_kept),
+            "f.yaml:3: a.b: ");
   EXPECT_EQ(located_message("f.yaml", 0, "", "", EmptyReason::left_out), "f.yaml");
   EXPECT_EQ(located_message("f.yaml", 0, "", "", EmptyReason::separator_kept), "f.yaml: ");
 }
 
 TEST(YamlReadingFiles, ReadsAFileOrSaysWhyNot) {
-  EXPECT_EQ(read_capped_file("/nonexistent/x.yaml", "a scenario").problem, "cannot open: no such file");
+  EXPECT_EQ(read_capped_file("/nonexistent/x.yaml", "a scenario").problem,
+            "cannot open: no such file");
   EXPECT_EQ(read_capped_file("/tmp", "a scenario").problem, "cannot read: is a directory");
   // Not a regular file: refused before a byte is read (issue 15: a FIFO blocked aloftd for ever).
   const FileText endless = read_capped_file("/dev/zero", "a config file");

@@ -174,8 +174,10 @@ TEST(DaemonInputs, GarbageOnEveryChannelIsCountedAndChangesNothing) {
         bytes.resize(1 + static_cast<std::size_t>(rng.uniform() * 300));
         for (auto& b : bytes) b = static_cast<std::uint8_t>(rng.uniform() * 256);
       } else if (k % 3 == 1) {
-        if (channel == bus.channels.mission) bytes = bytes_of(bridge::to_message(mission, 1));
-        else bytes = bytes_of(vehicle_at(1, 1));
+        if (channel == bus.channels.mission)
+          bytes = bytes_of(bridge::to_message(mission, 1));
+        else
+          bytes = bytes_of(vehicle_at(1, 1));
         bytes.resize(bytes.size() / 2);
       } else if (channel == bus.channels.mission) {
         mission_t bad = bridge::to_message(mission, 1);
@@ -237,8 +239,7 @@ TEST(DaemonInputs, AVehicleWhoseClockGoesBackBeginsTheMissionAgain) {
   EXPECT_EQ(bus.inputs.vehicle()->state.time_s, 2.0 + kRestartConfirm_s);
   EXPECT_EQ(bus.inputs.counters().vehicle_restarts, 1);
   EXPECT_EQ(bus.inputs.counters().implausible_vehicle_states, 0);
-  EXPECT_NE(bus.inputs.counters().last_restart.find("from 50.00 s to 2.00 s"),
-            std::string::npos);
+  EXPECT_NE(bus.inputs.counters().last_restart.find("from 50.00 s to 2.00 s"), std::string::npos);
   // The 1 Hz mission repeat of the new run is the same mission: no third generation.
   bus.send(bus.channels.mission, bridge::to_message(mission, 2), 0.7);
   EXPECT_EQ(bus.inputs.mission()->generation, 2u);
@@ -257,7 +258,6 @@ TEST(DaemonInputs, AFixedMissionIgnoresTheBusAndAnInvalidOneIsRefused) {
   EXPECT_THROW(fresh.inputs.fix_mission(mission, 0.0), std::invalid_argument);
   EXPECT_EQ(fresh.inputs.mission(), nullptr);
 }
-
 
 // A mission flying for 50 s, the vehicle at (12, 34): where the attacks below begin.
 struct Flying : Bus {
@@ -395,7 +395,6 @@ TEST(DaemonInputs, NewMissionContentIsHeldOffAfterAnInstall) {
   EXPECT_EQ(bus.inputs.counters().missions_held_off, 2 * 499 - 1 - 249);
   EXPECT_EQ(bus.inputs.counters().invalid, 0);
 }
-
 
 TEST(DaemonInputs, AMessageOverItsBudgetIsRefusedUnread) {
   Flying bus;

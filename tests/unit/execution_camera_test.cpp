@@ -82,8 +82,8 @@ TEST(CameraPointing, DangerClusterAtNinetyDegreesIsLookedAtStraight) {
 
 TEST(CameraPointing, LargerRelevanceWinsBetweenDangerAndTarget) {
   World w;
-  w.add(AgentKind::danger, {at(0.0, 30.0)});   // 5 · 10^(−0.75) = 0.889
-  w.add(AgentKind::target, {at(180.0, 20.0)}); // 50 · 10^(−0.4) = 19.9
+  w.add(AgentKind::danger, {at(0.0, 30.0)});    // 5 · 10^(−0.75) = 0.889
+  w.add(AgentKind::target, {at(180.0, 20.0)});  // 50 · 10^(−0.4) = 19.9
   EXPECT_EQ(w.choose().index, 18);
   std::vector<double> r = w.relevance();
   // Single particles: the sums are a single exp each, within rounding of the formula.
@@ -107,11 +107,12 @@ TEST(CameraPointing, FollowedTargetCountsWithItsMagnitude) {
 
 TEST(CameraPointing, ClusterBehindABuildingIsIgnored) {
   World w;
-  w.add(AgentKind::danger, cluster(90.0, 40.0));  // north, 5·10^(−1) = 0.5
-  w.add(AgentKind::danger, cluster(270.0, 50.0)); // south, weaker: 5·10^(−1.25) = 0.28
+  w.add(AgentKind::danger, cluster(90.0, 40.0));   // north, 5·10^(−1) = 0.5
+  w.add(AgentKind::danger, cluster(270.0, 50.0));  // south, weaker: 5·10^(−1.25) = 0.28
   EXPECT_EQ(w.choose().index, 9);
   // A wall across the north between 110 and 120 m.
-  w.blockers = SightBlockers({Polygon({{80.0, 110.0}, {120.0, 110.0}, {120.0, 120.0}, {80.0, 120.0}})});
+  w.blockers =
+      SightBlockers({Polygon({{80.0, 110.0}, {120.0, 110.0}, {120.0, 120.0}, {80.0, 120.0}})});
   const CameraChoice c = w.choose();
   EXPECT_EQ(c.index, 27);
   EXPECT_EQ(w.relevance()[9], 0.0);
@@ -145,10 +146,12 @@ TEST(CameraPointing, FootprintEdgesMatchTheCamera) {
   std::vector<Vec2> points;
   for (int b = 0; b < 72; ++b) points.push_back(at(5.0 * b, 10.0 + 0.5 * b));
   Rng rng(11);
-  for (int i = 0; i < 300; ++i) points.push_back(kVehicle + Vec2(rng.uniform(-70, 70), rng.uniform(-70, 70)));
+  for (int i = 0; i < 300; ++i)
+    points.push_back(kVehicle + Vec2(rng.uniform(-70, 70), rng.uniform(-70, 70)));
   points.push_back(kVehicle);  // the camera's own position is in view of every candidate
   w.add(AgentKind::danger, points);
-  w.blockers = SightBlockers({Polygon({{120.0, 90.0}, {130.0, 90.0}, {130.0, 110.0}, {120.0, 110.0}})});
+  w.blockers =
+      SightBlockers({Polygon({{120.0, 90.0}, {130.0, 90.0}, {130.0, 110.0}, {120.0, 110.0}})});
   const std::vector<double> r = w.relevance();
   const ParticleSet& p = w.belief.agents[0].particles;
   const double a = std::numbers::ln10 / 40.0;
@@ -158,7 +161,8 @@ TEST(CameraPointing, FootprintEdgesMatchTheCamera) {
     double sum = 0.0;
     for (std::size_t j = 0; j < p.size(); ++j) {
       const Vec2 q(p.x[j], p.y[j]);
-      if (camera.visible(q, w.blockers)) sum += p.weight[j] * 5.0 * std::exp(-a * (q - kVehicle).norm());
+      if (camera.visible(q, w.blockers))
+        sum += p.weight[j] * 5.0 * std::exp(-a * (q - kVehicle).norm());
     }
     // The same terms summed in the same order: equal up to nothing; 1e-12 guards the compiler.
     EXPECT_NEAR(r[static_cast<std::size_t>(k)], sum, 1e-12) << "candidate " << k;
@@ -198,7 +202,8 @@ TEST(CameraPointing, BadInputIsRefusedByName) {
   World w;
   w.add(AgentKind::danger, {at(0.0, 10.0)});
   BeliefSnapshot empty;
-  EXPECT_THROW(choose_camera_heading(kVehicle, empty, w.mission, {}, w.blockers), std::invalid_argument);
+  EXPECT_THROW(choose_camera_heading(kVehicle, empty, w.mission, {}, w.blockers),
+               std::invalid_argument);
   EXPECT_THROW(choose_camera_heading(kVehicle, w.belief, w.mission, {true, false}, w.blockers),
                std::invalid_argument);
   EXPECT_THROW(choose_camera_heading(Vec2(NAN, 0.0), w.belief, w.mission, {}, w.blockers),

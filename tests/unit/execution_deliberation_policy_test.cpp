@@ -1,7 +1,7 @@
 // The meta level's "continue without replanning": a T_r tick passes exactly when each of the last
 // three replans that had the flown plan as a candidate gained less over continuing than a replan
-// costs, at most max_skipped_replans in a row, and never for another reason or while no flight is under way;
-// and in a lock-step episode a price that no replan can pay lets ticks pass.
+// costs, at most max_skipped_replans in a row, and never for another reason or while no flight is
+// under way; and in a lock-step episode a price that no replan can pay lets ticks pass.
 #include "aloft/execution/deliberation_policy.hpp"
 
 #include "aloft/execution/episode.hpp"

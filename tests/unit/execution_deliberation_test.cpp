@@ -17,7 +17,7 @@ TEST(Deliberation, CountedTimeIsEachCountTimesItsUnitCost) {
   figures.simulation_steps = 40;
   figures.simulation_particle_steps = 600;
   SimulatedDynamics dynamics;
-  dynamics.utility_evaluation_cost_s = 0.5;   // powers of two: the sums below are exact
+  dynamics.utility_evaluation_cost_s = 0.5;  // powers of two: the sums below are exact
   dynamics.utility_particle_cost_s = 0.25;
   dynamics.simulation_step_cost_s = 2.0;
   dynamics.simulation_particle_cost_s = 0.125;

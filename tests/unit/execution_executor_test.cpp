@@ -86,8 +86,7 @@ TEST(Executor, FliesAnEdgeWithTheSimulatorAndAsksForAReplanOnArrival) {
   bool saw_period = false;
   std::optional<double> arrived_s;
   for (int k = 0; k < 400 && !arrived_s; ++k) {
-    const ExecutorOutput out =
-        executor.tick(sim.time_s(), sim.vehicle_position(), b, progress());
+    const ExecutorOutput out = executor.tick(sim.time_s(), sim.vehicle_position(), b, progress());
     if (k == 0) {
       EXPECT_EQ(out.command.action, Action::fly);
       ASSERT_EQ(out.command.waypoints.size(), 2u);  // the first waypoint (the node left) skipped
@@ -105,8 +104,10 @@ TEST(Executor, FliesAnEdgeWithTheSimulatorAndAsksForAReplanOnArrival) {
         EXPECT_EQ(out.command.action, previous.action);
       } else {
         EXPECT_GT(out.command.sequence, previous.sequence);
-        if (out.command.camera_heading_rad != previous.camera_heading_rad) ++heading_changes;
-        else if (out.command.action == previous.action) ++spurious;
+        if (out.command.camera_heading_rad != previous.camera_heading_rad)
+          ++heading_changes;
+        else if (out.command.action == previous.action)
+          ++spurious;
       }
     }
     if (out.status.replan_reason == ReplanReason::period) saw_period = true;
@@ -135,7 +136,6 @@ TEST(Executor, FliesAnEdgeWithTheSimulatorAndAsksForAReplanOnArrival) {
   EXPECT_GE(heading_changes, 2);
   EXPECT_EQ(spurious, 0);  // no new id without a new heading or action (passing (50, 10) is none)
 }
-
 
 // Review of issue 15: aloftd made a new executor at every new mission, whose ids began at 1
 // again, and the vehicle refused them as going back until its command-loss timeout.
@@ -317,7 +317,7 @@ TEST(Executor, BadPlansAndTicksAreRefusedByName) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("edge 5"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(executor.plan(), good);  // kept
+  EXPECT_EQ(executor.plan(), good);                                                     // kept
   EXPECT_THROW(executor.set_plan(plan_of({classify(0)}), 0.0), std::invalid_argument);  // a danger
   executor.tick(1.0, {10.0, 10.0}, b, progress());
   EXPECT_THROW(executor.tick(0.5, {10.0, 10.0}, b, progress()), std::invalid_argument);

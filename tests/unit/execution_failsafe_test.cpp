@@ -49,7 +49,7 @@ TEST(Failsafe, StaleVehicleStateHoversAndResumesWhenAFreshOneArrives) {
   Failsafe failsafe({0.5, 5.0});
   failsafe.update(flying(10.0));
   FailsafeInputs in = flying(10.49);
-  in.last_vehicle_state_s = 10.0;  // the vehicle's last word
+  in.last_vehicle_state_s = 10.0;                                // the vehicle's last word
   EXPECT_EQ(failsafe.update(in).state, FailsafeState::nominal);  // 0.49 s: not yet
   in.now_s = 10.5;
   FailsafeReport r = failsafe.update(in);  // 0.5 s exactly: stale
@@ -163,9 +163,9 @@ TEST(Failsafe, FinishedIsIdleUntilANewMissionAndLosingTheMissionOutranksAll) {
 
 TEST(Failsafe, RefusesBadThresholdsAndTimes) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (const FailsafeThresholds bad : {FailsafeThresholds{0.0, 5.0}, FailsafeThresholds{0.5, -1.0},
-                                       FailsafeThresholds{nan, 5.0},
-                                       FailsafeThresholds{0.5, HUGE_VAL}}) {
+  for (const FailsafeThresholds bad :
+       {FailsafeThresholds{0.0, 5.0}, FailsafeThresholds{0.5, -1.0}, FailsafeThresholds{nan, 5.0},
+        FailsafeThresholds{0.5, HUGE_VAL}}) {
     EXPECT_THROW(Failsafe{bad}, std::invalid_argument);
   }
   try {

@@ -31,7 +31,8 @@ double exact_distance(const Polygon& polygon, const Vec2& a, const Vec2& b) {
   if (polygon.contains(a) || polygon.contains(b)) return 0.0;
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < polygon.size(); ++i)
-    best = std::min(best, distance_segment_to_segment(a, b, polygon.vertex(i), polygon.edge_end(i)));
+    best =
+        std::min(best, distance_segment_to_segment(a, b, polygon.vertex(i), polygon.edge_end(i)));
   return best;
 }
 
@@ -81,14 +82,15 @@ TEST(CollisionWorld, PointQueriesOnSquareAndUShape) {
   EXPECT_FALSE(world.is_free({5, 20}));  // in the U's left arm
   EXPECT_EQ(world.clearance({105, 105}), 0.0);
   EXPECT_NEAR(world.clearance({113, 105}), 3.0, 1e-9);
-  EXPECT_NEAR(world.clearance({113, 114}), 5.0, 1e-9);  // to the corner (110, 110): a 3-4-5 triangle
-  EXPECT_NEAR(world.clearance({15, 20}), 5.0, 1e-9);    // notch walls at x = 10 and x = 20
+  EXPECT_NEAR(world.clearance({113, 114}), 5.0,
+              1e-9);                                  // to the corner (110, 110): a 3-4-5 triangle
+  EXPECT_NEAR(world.clearance({15, 20}), 5.0, 1e-9);  // notch walls at x = 10 and x = 20
   EXPECT_NEAR(world.clearance({15, 40}), std::hypot(5.0, 10.0), 1e-9);  // to the notch's corners
 }
 
 TEST(CollisionWorld, SegmentQueries) {
   const CollisionWorld world({square(100, 100, 10), u_shape()});
-  EXPECT_FALSE(world.is_segment_free({90, 105}, {120, 105}, 0.0));  // straight through
+  EXPECT_FALSE(world.is_segment_free({90, 105}, {120, 105}, 0.0));   // straight through
   EXPECT_FALSE(world.is_segment_free({102, 102}, {108, 108}, 0.0));  // wholly inside
   EXPECT_FALSE(world.is_segment_free({110, 105}, {120, 105}, 0.0));  // ends on the boundary
   EXPECT_TRUE(world.is_segment_free({90, 112}, {120, 112}, 1.9));    // passes 2 m above

@@ -40,12 +40,12 @@ TEST(LineOfSight, SquareCrossingAndMissing) {
 }
 
 TEST(LineOfSight, GrazingAVertexDoesNotBlock) {
-  EXPECT_TRUE(clear_in(kSquare, {5, 15}, {15, 5}));     // touches only (10, 10)
-  EXPECT_TRUE(clear_in(kSquare, {-5, 5}, {5, -5}));     // touches only (0, 0)
+  EXPECT_TRUE(clear_in(kSquare, {5, 15}, {15, 5}));  // touches only (10, 10)
+  EXPECT_TRUE(clear_in(kSquare, {-5, 5}, {5, -5}));  // touches only (0, 0)
   // The L's two outer notch corners (10, 20) and (20, 10) lie on one line over the notch.
   EXPECT_TRUE(clear_in(kL, {5, 25}, {25, 5}));
-  EXPECT_TRUE(clear_in(kL, {10, 10}, {25, 25}));        // from the reflex vertex out of the notch
-  EXPECT_FALSE(clear_in(kL, {10, 10}, {0, 0}));         // from the reflex vertex into the L
+  EXPECT_TRUE(clear_in(kL, {10, 10}, {25, 25}));  // from the reflex vertex out of the notch
+  EXPECT_FALSE(clear_in(kL, {10, 10}, {0, 0}));   // from the reflex vertex into the L
 }
 
 TEST(LineOfSight, RunningAlongAnEdgeDoesNotBlock) {
@@ -77,16 +77,16 @@ TEST(LineOfSight, ThroughTheUNotch) {
 }
 
 TEST(LineOfSight, EndpointsOnTheBoundaryOrInside) {
-  EXPECT_TRUE(clear_in(kSquare, {-5, 5}, {0, 5}));     // ends on an edge
-  EXPECT_TRUE(clear_in(kSquare, {-5, -5}, {0, 0}));    // ends on a vertex
-  EXPECT_TRUE(clear_in(kSquare, {0, 5}, {-5, 5}));     // starts on an edge, leaves
-  EXPECT_FALSE(clear_in(kSquare, {0, 5}, {5, 5}));     // starts on an edge, goes in
-  EXPECT_FALSE(clear_in(kSquare, {0, 0}, {5, 1}));     // starts on a vertex, goes in
-  EXPECT_FALSE(clear_in(kSquare, {5, 5}, {20, 5}));    // starts inside
-  EXPECT_FALSE(clear_in(kSquare, {20, 5}, {5, 5}));    // ends inside
-  EXPECT_FALSE(clear_in(kSquare, {2, 2}, {8, 3}));     // wholly inside
-  EXPECT_TRUE(clear_in(kSquare, {0, 3}, {0, 7}));      // both ends on one edge
-  EXPECT_FALSE(clear_in(kSquare, {0, 3}, {10, 7}));    // ends on opposite edges
+  EXPECT_TRUE(clear_in(kSquare, {-5, 5}, {0, 5}));   // ends on an edge
+  EXPECT_TRUE(clear_in(kSquare, {-5, -5}, {0, 0}));  // ends on a vertex
+  EXPECT_TRUE(clear_in(kSquare, {0, 5}, {-5, 5}));   // starts on an edge, leaves
+  EXPECT_FALSE(clear_in(kSquare, {0, 5}, {5, 5}));   // starts on an edge, goes in
+  EXPECT_FALSE(clear_in(kSquare, {0, 0}, {5, 1}));   // starts on a vertex, goes in
+  EXPECT_FALSE(clear_in(kSquare, {5, 5}, {20, 5}));  // starts inside
+  EXPECT_FALSE(clear_in(kSquare, {20, 5}, {5, 5}));  // ends inside
+  EXPECT_FALSE(clear_in(kSquare, {2, 2}, {8, 3}));   // wholly inside
+  EXPECT_TRUE(clear_in(kSquare, {0, 3}, {0, 7}));    // both ends on one edge
+  EXPECT_FALSE(clear_in(kSquare, {0, 3}, {10, 7}));  // ends on opposite edges
 }
 
 TEST(LineOfSight, ZeroLengthSegmentIsAPoint) {
@@ -114,9 +114,9 @@ TEST(LineOfSight, StarTips) {
   // The highest tip, at 72 degrees, reaches y = 10 sin 72 = 9.51.
   EXPECT_TRUE(clear_in(polygon, {-20, 9.6}, {20, 9.6}));
   EXPECT_FALSE(clear_in(polygon, {-20, 9.4}, {20, 9.4}));
-  EXPECT_FALSE(clear_in(polygon, {-20, 0}, {20, 0}));   // through the centre
-  EXPECT_FALSE(clear_in(polygon, {9, -5}, {9, 5}));     // through the +x tip only
-  EXPECT_TRUE(clear_in(polygon, {10, -5}, {10, 5}));    // grazes the +x tip (10, 0)
+  EXPECT_FALSE(clear_in(polygon, {-20, 0}, {20, 0}));  // through the centre
+  EXPECT_FALSE(clear_in(polygon, {9, -5}, {9, 5}));    // through the +x tip only
+  EXPECT_TRUE(clear_in(polygon, {10, -5}, {10, 5}));   // grazes the +x tip (10, 0)
 }
 
 TEST(LineOfSight, SeveralPolygonsAndFastPathInterior) {
@@ -124,11 +124,11 @@ TEST(LineOfSight, SeveralPolygonsAndFastPathInterior) {
   const double s = std::numbers::sqrt2;
   const SightBlockers blockers({Polygon({{s, s}, {10 + s, s}, {10 + s, 10 + s}, {s, 10 + s}}),
                                 Polygon({{50 + s, s}, {60 + s, s}, {55 + s, 10 + s}})});
-  EXPECT_FALSE(blockers.clear({3.3, 4.1}, {7.7, 8.9}));     // wholly inside the first
-  EXPECT_FALSE(blockers.clear({53.3, 3.1}, {56.7, 5.9}));   // wholly inside the second
-  EXPECT_TRUE(blockers.clear({20.3, 3.1}, {40.7, 8.9}));    // between them
-  EXPECT_FALSE(blockers.clear({20.3, 3.1}, {70.7, 4.9}));   // through the second
-  EXPECT_TRUE(blockers.clear({3.3, 12.1}, {57.7, 12.9}));   // over both
+  EXPECT_FALSE(blockers.clear({3.3, 4.1}, {7.7, 8.9}));    // wholly inside the first
+  EXPECT_FALSE(blockers.clear({53.3, 3.1}, {56.7, 5.9}));  // wholly inside the second
+  EXPECT_TRUE(blockers.clear({20.3, 3.1}, {40.7, 8.9}));   // between them
+  EXPECT_FALSE(blockers.clear({20.3, 3.1}, {70.7, 4.9}));  // through the second
+  EXPECT_TRUE(blockers.clear({3.3, 12.1}, {57.7, 12.9}));  // over both
 }
 
 Polygon random_star(Rng& rng, const Vec2& center, double max_radius_m) {

@@ -13,7 +13,8 @@ namespace {
 
 const std::vector<Vec2> kSquare{{0, 0}, {10, 0}, {10, 10}, {0, 10}};
 const std::vector<Vec2> kL{{0, 0}, {20, 0}, {20, 10}, {10, 10}, {10, 20}, {0, 20}};
-const std::vector<Vec2> kU{{0, 0}, {30, 0}, {30, 30}, {20, 30}, {20, 10}, {10, 10}, {10, 30}, {0, 30}};
+const std::vector<Vec2> kU{{0, 0},   {30, 0},  {30, 30}, {20, 30},
+                           {20, 10}, {10, 10}, {10, 30}, {0, 30}};
 
 std::vector<Vec2> star(int points, double outer_m, double inner_m) {
   std::vector<Vec2> v;
@@ -37,7 +38,11 @@ TEST(PolygonValidate, AcceptsSimplePolygons) {
   EXPECT_FALSE(Polygon::validate(kL));
   EXPECT_FALSE(Polygon::validate(kU));
   EXPECT_FALSE(Polygon::validate(star(5, 10, 4)));
-  EXPECT_FALSE(Polygon::validate({{0, 0}, {10, 0}, {0, 10}, }));
+  EXPECT_FALSE(Polygon::validate({
+      {0, 0},
+      {10, 0},
+      {0, 10},
+  }));
   // Clockwise is fine too.
   EXPECT_FALSE(Polygon::validate({{0, 0}, {0, 10}, {10, 10}, {10, 0}}));
   // A collinear vertex (straight angle) on an edge is allowed.
@@ -71,14 +76,14 @@ TEST(Polygon, StoresCounterClockwiseWithAreaAndBounds) {
 
 TEST(Polygon, ContainsStrictAndClosed) {
   const Polygon u(kU);
-  EXPECT_TRUE(u.contains_strictly({5, 20}));     // left arm
-  EXPECT_FALSE(u.contains({15, 20}));            // notch
-  EXPECT_FALSE(u.contains({15, 31}));            // above the notch
-  EXPECT_TRUE(u.contains({15, 10}));             // notch floor: boundary
+  EXPECT_TRUE(u.contains_strictly({5, 20}));  // left arm
+  EXPECT_FALSE(u.contains({15, 20}));         // notch
+  EXPECT_FALSE(u.contains({15, 31}));         // above the notch
+  EXPECT_TRUE(u.contains({15, 10}));          // notch floor: boundary
   EXPECT_FALSE(u.contains_strictly({15, 10}));
-  EXPECT_TRUE(u.contains({20, 30}));             // a vertex
+  EXPECT_TRUE(u.contains({20, 30}));  // a vertex
   EXPECT_FALSE(u.contains_strictly({20, 30}));
-  EXPECT_TRUE(u.contains({30, 15}));             // on the right edge
+  EXPECT_TRUE(u.contains({30, 15}));  // on the right edge
   EXPECT_FALSE(u.contains({30.000001, 15}));
   // Ray from the point along +x passes exactly through the vertices (20, 10) and (30, 10)... no:
   // the horizontal through y = 10 from x = 5 meets vertex (10, 10) and the notch floor.
@@ -126,7 +131,7 @@ TEST(PolygonTriangulate, TilesConvexAndConcavePolygons) {
 
 TEST(PolygonTriangulate, HandlesCollinearVertices) {
   // A straight-angle vertex may be used (n - 2 triangles) or left on a triangle's edge.
-  const std::vector<Vec2> square_with_midpoints{{0, 0}, {5, 0}, {10, 0}, {10, 5},
+  const std::vector<Vec2> square_with_midpoints{{0, 0},   {5, 0},  {10, 0}, {10, 5},
                                                 {10, 10}, {5, 10}, {0, 10}, {0, 5}};
   const auto triangles = Polygon(square_with_midpoints).triangulate();
   EXPECT_LE(triangles.size(), 6u);

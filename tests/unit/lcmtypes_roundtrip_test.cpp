@@ -19,8 +19,8 @@
 #include "aloft/road_link_t.hpp"
 #include "aloft/road_network_t.hpp"
 #include "aloft/score_t.hpp"
-#include "aloft/sim/command.hpp"
 #include "aloft/sensor_spec_t.hpp"
+#include "aloft/sim/command.hpp"
 #include "aloft/status_t.hpp"
 #include "aloft/thread_status_t.hpp"
 #include "aloft/vehicle_spec_t.hpp"
@@ -701,11 +701,11 @@ constexpr std::size_t kFingerprintBytes = 8;
 template <typename Message>
 class LcmType : public ::testing::Test {};
 
-using AllTypes = ::testing::Types<
-    vehicle_spec_t, sensor_spec_t, obstacle_t, finish_area_t, road_link_t, road_network_t,
-    agent_spec_t, mission_t, vehicle_state_t, detection_t, detections_t, classification_t,
-    waypoint_t, command_t, agent_belief_t, belief_t, plan_action_t, plan_edge_t, plan_t,
-    thread_status_t, status_t, score_t>;
+using AllTypes = ::testing::Types<vehicle_spec_t, sensor_spec_t, obstacle_t, finish_area_t,
+                                  road_link_t, road_network_t, agent_spec_t, mission_t,
+                                  vehicle_state_t, detection_t, detections_t, classification_t,
+                                  waypoint_t, command_t, agent_belief_t, belief_t, plan_action_t,
+                                  plan_edge_t, plan_t, thread_status_t, status_t, score_t>;
 TYPED_TEST_SUITE(LcmType, AllTypes);
 
 TYPED_TEST(LcmType, RoundTripKeepsEveryField) {
@@ -761,7 +761,7 @@ TYPED_TEST(LcmType, AnotherTypesMessageFails) {
   // A well-formed message of another type: right layout rules, wrong fingerprint.
   Distinct d;
   const Bytes other = TypeParam::getHash() == mission_t::getHash() ? encode(sample_score(d))
-                                                                    : encode(sample_mission(d));
+                                                                   : encode(sample_mission(d));
   EXPECT_LT(decode<TypeParam>(other, other.size()), 0);
 }
 

@@ -94,7 +94,8 @@ TEST(ComputeAware, ABudgetBetweenTwoDepthsStopsAtTheShallowerOne) {
     c.parameters.deliberation_budget_s = 0.5 * (spent_s[k - 1] + spent_s[k]);
     const Plan plan = c.plan();
     EXPECT_EQ(plan.figures.depth_reached, k);
-    EXPECT_TRUE(plan.figures.stop == GrowthStop::budget || plan.figures.stop == GrowthStop::deadline);
+    EXPECT_TRUE(plan.figures.stop == GrowthStop::budget ||
+                plan.figures.stop == GrowthStop::deadline);
     EXPECT_LE(plan.figures.deliberation_s, c.parameters.deliberation_budget_s + 1e-12);
   }
 }
@@ -174,9 +175,9 @@ TEST(ComputeAware, RefusesANegativeUnitCostByName) {
 TEST(SearchSession, AnIterationIsForwardSearchAtThatDepth) {
   const Case c(6);
   Rng planner_rng(3);
-  const Plan plan = replan(*c.context, c.parameters, *c.belief, c.mission.vehicle.start,
-                           c.belief->time_s, c.progress, Deadline::never(), planner_rng,
-                           Deepening::never);
+  const Plan plan =
+      replan(*c.context, c.parameters, *c.belief, c.mission.vehicle.start, c.belief->time_s,
+             c.progress, Deadline::never(), planner_rng, Deepening::never);
   SearchRoot root;
   Rng draw(9);
   for (const AgentBelief& agent : c.belief->agents) {
@@ -192,8 +193,8 @@ TEST(SearchSession, AnIterationIsForwardSearchAtThatDepth) {
     options.n_obs = 2;
     options.deepening = Deepening::never;
     Rng a(31);
-    const SearchResult whole = forward_search(model, plan.problem, root, options,
-                                              Deadline::never(), a);
+    const SearchResult whole =
+        forward_search(model, plan.problem, root, options, Deadline::never(), a);
     PlanFigures figures;
     SearchSession session(model, plan.problem, options, Deadline::never(), figures);
     const SearchIteration iteration = session.run(root, depth, 2, Rng(31));

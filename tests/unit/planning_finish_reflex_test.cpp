@@ -25,8 +25,8 @@ TEST(FinishReflex, FliesToTheBestReachableAreaAndIsWorthItsRewardLessTheFlight) 
     for (const FinishArea& area : mission.finish_areas) {
       const auto path = context.path_planner().plan(start, goal_inside(area.area, start, 2.0));
       if (!path) continue;
-      best = std::max(best, area.reward - mission.time_cost_per_s * path->length_m /
-                                              mission.vehicle.speed_mps);
+      best = std::max(
+          best, area.reward - mission.time_cost_per_s * path->length_m / mission.vehicle.speed_mps);
     }
     EXPECT_DOUBLE_EQ(reflex->value, best);
     bool inside = false;

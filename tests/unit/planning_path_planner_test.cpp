@@ -50,7 +50,8 @@ double exact_distance(const Polygon& polygon, const Vec2& a, const Vec2& b) {
   if (polygon.contains(a) || polygon.contains(b)) return 0.0;
   double best = kInfinity;
   for (std::size_t i = 0; i < polygon.size(); ++i)
-    best = std::min(best, distance_segment_to_segment(a, b, polygon.vertex(i), polygon.edge_end(i)));
+    best =
+        std::min(best, distance_segment_to_segment(a, b, polygon.vertex(i), polygon.edge_end(i)));
   return best;
 }
 
@@ -206,7 +207,8 @@ class ExactReference {
     const Vec2 delta = circles_[j].center - circles_[i].center;
     const double distance_m = delta.norm();
     const double axis_rad = std::atan2(delta.y(), delta.x());
-    for (const double side : {1.0, -1.0}) add_piece(i, axis_rad + side * kPi / 2, j, axis_rad + side * kPi / 2);
+    for (const double side : {1.0, -1.0})
+      add_piece(i, axis_rad + side * kPi / 2, j, axis_rad + side * kPi / 2);
     if (distance_m <= 2.0 * radius_m_) return;
     const double beta_rad = std::acos(2.0 * radius_m_ / distance_m);
     for (const double side : {1.0, -1.0})
@@ -215,7 +217,8 @@ class ExactReference {
 
   // The two tangents from a free point (node `end`) to circle c; their points are recorded in
   // `added` (circle, angle, node) for linking by arcs.
-  void add_point_tangents(int end, std::size_t c, std::vector<std::pair<std::size_t, std::pair<double, int>>>& added) {
+  void add_point_tangents(int end, std::size_t c,
+                          std::vector<std::pair<std::size_t, std::pair<double, int>>>& added) {
     const Vec2 p = positions_[end];
     const Vec2 delta = p - circles_[c].center;
     const double distance_m = delta.norm();
@@ -377,7 +380,8 @@ TEST(PathPlanner, NoPathThroughAGapNarrowerThanTwiceTheMargin) {
   EXPECT_FALSE(planner.plan({20, 50}, {80, 50}));
   EXPECT_FALSE(planner.plan({80, 90}, {20, 10}));
   // A 5 m gap (> 4 m) lets the straight line through.
-  const Mission wide = mission_with({rectangle(49, 0, 51, 47.5), rectangle(49, 52.5, 51, 100)}, bounds);
+  const Mission wide =
+      mission_with({rectangle(49, 0, 51, 47.5), rectangle(49, 52.5, 51, 100)}, bounds);
   const auto path = PathPlanner(wide, kMargin_m).plan({20, 50}, {80, 50});
   ASSERT_TRUE(path);
   EXPECT_DOUBLE_EQ(path->length_m, 60.0);
@@ -423,7 +427,7 @@ TEST(PathPlanner, NothingWhenAnEndIsNotFree) {
     EXPECT_FALSE(planner.plan(free, bad)) << bad.transpose();
     EXPECT_FALSE(planner.plan(bad, free)) << bad.transpose();
   }
-  EXPECT_TRUE(planner.is_free({12.0, 0}));  // exactly the margin away counts as free
+  EXPECT_TRUE(planner.is_free({12.0, 0}));   // exactly the margin away counts as free
   EXPECT_TRUE(planner.is_free({100, 100}));  // the bounds are closed
 }
 
@@ -447,7 +451,8 @@ TEST(PathPlanner, RejectsBadInputNamingIt) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message([&] { PathPlanner(mission, -1.0); }).find("safety_margin_m"), std::string::npos);
+  EXPECT_NE(message([&] { PathPlanner(mission, -1.0); }).find("safety_margin_m"),
+            std::string::npos);
   EXPECT_NE(message([&] { PathPlanner(mission, std::nan("")); }).find("safety_margin_m"),
             std::string::npos);
   EXPECT_NE(message([&] { PathPlanner(mission, 2.0, {0.0}); }).find("max_corner_step_rad"),

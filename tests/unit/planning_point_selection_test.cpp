@@ -15,13 +15,19 @@ Polygon square(double x0, double y0, double x1, double y1) {
 }
 
 AgentSpec danger(double c_max = 5.0, double cost_radius_m = 40.0) {
-  return {.id = "d", .kind = AgentKind::danger, .c_max_per_s = c_max,
-          .cost_radius_m = cost_radius_m, .prior = {}};
+  return {.id = "d",
+          .kind = AgentKind::danger,
+          .c_max_per_s = c_max,
+          .cost_radius_m = cost_radius_m,
+          .prior = {}};
 }
 
 AgentSpec target(double reward = 50.0, double radius_m = 50.0) {
-  return {.id = "t", .kind = AgentKind::target, .reward = reward,
-          .classification_radius_m = radius_m, .prior = {}};
+  return {.id = "t",
+          .kind = AgentKind::target,
+          .reward = reward,
+          .classification_radius_m = radius_m,
+          .prior = {}};
 }
 
 Mission mission_of(std::vector<AgentSpec> agents, double size_m = 200.0) {
@@ -62,8 +68,8 @@ double utility_with_sight(const Mission& mission, const std::vector<ParticleSet>
   for (const Obstacle& obstacle : mission.obstacles) {
     if (obstacle.blocks_sight) blockers.push_back(obstacle.polygon);
   }
-  return expected_point_utility(mission, SightBlockers(blockers), particles,
-                                nothing_done(mission), p);
+  return expected_point_utility(mission, SightBlockers(blockers), particles, nothing_done(mission),
+                                p);
 }
 
 const Vec2 kP{50.0, 50.0};
@@ -104,8 +110,8 @@ TEST(PlanningPointUtility, UnclassifiedTargetAtKnownDistance) {
   // R_cl − (R_cl / Cl_R) · d = 50 − 30.
   EXPECT_DOUBLE_EQ(utility(mission, {particles_at({kP + k30m})}, nothing_done(mission), kP), 20.0);
   // d = Cl_R exactly is outside (d < Cl_R in (2)).
-  EXPECT_DOUBLE_EQ(
-      utility(mission, {particles_at({kP + 2.5 * k20m})}, nothing_done(mission), kP), 0.0);
+  EXPECT_DOUBLE_EQ(utility(mission, {particles_at({kP + 2.5 * k20m})}, nothing_done(mission), kP),
+                   0.0);
 }
 
 TEST(PlanningPointUtility, ClassifiedTargetIsWorthNothing) {
@@ -139,9 +145,8 @@ TEST(PlanningPointUtility, WeightedMeanOverParticlesSummedOverAgents) {
   const Mission mission = mission_of({danger(5.0, 40.0), target(50.0, 50.0)});
   // Danger: weights 1 and 3 (unnormalised) at d = 20 (−2.5) and d = 0 (−5): (−2.5 − 15) / 4.
   // Target: one particle at d = 30 (20) and one out of range (0), equal weights: 10.
-  const std::vector<ParticleSet> particles{
-      particles_at({kP + k20m, kP}, {1.0, 3.0}),
-      particles_at({kP + k30m, kP + Vec2(100.0, 0.0)})};
+  const std::vector<ParticleSet> particles{particles_at({kP + k20m, kP}, {1.0, 3.0}),
+                                           particles_at({kP + k30m, kP + Vec2(100.0, 0.0)})};
   EXPECT_DOUBLE_EQ(utility(mission, particles, nothing_done(mission), kP), -4.375 + 10.0);
 }
 
@@ -185,8 +190,7 @@ TEST(PlanningDiversityPenalty, FirstPointInAFinishAreaIsNotPenalised) {
   const std::vector<Vec2> with_one_inside{kP + Vec2(15.0, 0.0), {150.0, 150.0}};
   EXPECT_DOUBLE_EQ(diversity_penalty(areas, parameters, with_one_inside, kP), -10.0);
   // And a point outside every area is penalised whatever the others are.
-  EXPECT_DOUBLE_EQ(diversity_penalty(areas, parameters, {{Vec2(90.0, 50.0)}}, {75.0, 50.0}),
-                   -10.0);
+  EXPECT_DOUBLE_EQ(diversity_penalty(areas, parameters, {{Vec2(90.0, 50.0)}}, {75.0, 50.0}), -10.0);
 }
 
 // ---- finish_area_neighbour ---------------------------------------------------------------
@@ -410,11 +414,19 @@ TEST(PlanningSelectPoints, RefusesBadParameters) {
 Mission courtyard_mission() {
   Mission mission = mission_of({target(50.0, 50.0), danger(5.0, 40.0)});
   mission.vehicle.start = {10.0, 10.0};
-  mission.obstacles.push_back(
-      {Polygon({{60.0, 60.0}, {140.0, 60.0}, {140.0, 99.0}, {135.0, 99.0}, {135.0, 65.0},
-                {65.0, 65.0}, {65.0, 135.0}, {135.0, 135.0}, {135.0, 101.0}, {140.0, 101.0},
-                {140.0, 140.0}, {60.0, 140.0}}),
-       true, true});
+  mission.obstacles.push_back({Polygon({{60.0, 60.0},
+                                        {140.0, 60.0},
+                                        {140.0, 99.0},
+                                        {135.0, 99.0},
+                                        {135.0, 65.0},
+                                        {65.0, 65.0},
+                                        {65.0, 135.0},
+                                        {135.0, 135.0},
+                                        {135.0, 101.0},
+                                        {140.0, 101.0},
+                                        {140.0, 140.0},
+                                        {60.0, 140.0}}),
+                               true, true});
   mission.finish_areas.push_back({Box{{170.0, 170.0}, {190.0, 190.0}}, 30.0});
   return mission;
 }
@@ -460,9 +472,8 @@ TEST(PlanningSelectPointsWithPlanner, PointsAreFreeAndReachableNeverInTheSealedC
                                return reachable;
                              }};
   Rng rng(1), same(1);
-  const PointSelectionResult pieces =
-      select_points(mission, context.sight_blockers(), counting, parameters, particles, progress,
-                    start, rng);
+  const PointSelectionResult pieces = select_points(mission, context.sight_blockers(), counting,
+                                                    parameters, particles, progress, start, rng);
   EXPECT_GT(refused, 0);
   EXPECT_EQ(pieces.points,
             select_points(context, parameters, particles, progress, start, same).points);

@@ -135,8 +135,10 @@ TEST(PlanningPrunePaths, DefaultRuleNeverChangesWhatIsReachable) {
     // Some pairs without a path, and some paths longer than the straight line.
     for (int a = 0; a < n; ++a) {
       for (int b = a + 1; b < n; ++b) {
-        if (rng.bernoulli(0.1)) lengths[a][b] = lengths[b][a] = kNone;
-        else if (rng.bernoulli(0.3)) lengths[a][b] = lengths[b][a] = lengths[a][b] * 1.3;
+        if (rng.bernoulli(0.1))
+          lengths[a][b] = lengths[b][a] = kNone;
+        else if (rng.bernoulli(0.3))
+          lengths[a][b] = lengths[b][a] = lengths[a][b] * 1.3;
       }
     }
     const Removed none(n, std::vector<bool>(n, false));
@@ -255,8 +257,8 @@ TEST(PlanningGenerateProblemWithPlanner, PathsAroundABuildingPrunedByTheirLength
       {Polygon({{80.0, 60.0}, {120.0, 60.0}, {120.0, 140.0}, {80.0, 140.0}}), true, true});
   const PathPlanner planner(mission, 2.0);
   // The agent west of the building, points east of it, north of it and beside the agent.
-  const std::vector<Vec2> nodes{{40.0, 100.0}, {160.0, 100.0}, {100.0, 170.0}, {40.0, 120.0},
-                                {160.0, 30.0}};
+  const std::vector<Vec2> nodes{
+      {40.0, 100.0}, {160.0, 100.0}, {100.0, 170.0}, {40.0, 120.0}, {160.0, 30.0}};
   const Problem problem = generate_problem(nodes, planner, 1.1);
   EXPECT_EQ(problem.planned_paths, 20);  // every pair has a path in this open world
   Lengths lengths(nodes.size(), std::vector<double>(nodes.size(), kNone));

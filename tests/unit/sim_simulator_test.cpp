@@ -85,14 +85,10 @@ Command tour_command(int step) {
   const std::uint64_t sequence = static_cast<std::uint64_t>(step / 100);
   const double heading = 0.3 * static_cast<double>(sequence);
   switch (sequence % 4) {
-    case 0:
-      return fly(sequence, {{30, 30}, {140, 10}, {150, 150}}, heading);
-    case 1:
-      return action(sequence, Action::classify, heading, 2);
-    case 2:
-      return fly(sequence, {{20, 190}, {10, 10}}, heading);
-    default:
-      return action(sequence, Action::hover, heading);
+    case 0: return fly(sequence, {{30, 30}, {140, 10}, {150, 150}}, heading);
+    case 1: return action(sequence, Action::classify, heading, 2);
+    case 2: return fly(sequence, {{20, 190}, {10, 10}}, heading);
+    default: return action(sequence, Action::hover, heading);
   }
 }
 

@@ -87,7 +87,9 @@ TEST(MissionLimits, OneMoreOfAnyCountIsRefused) {
   };
   const std::vector<Case> cases = {
       {"obstacles", "65 obstacles is more than the limit of 64",
-       [](Mission& m) { m.obstacles.push_back({Polygon({{1, 9990}, {2, 9990}, {2, 9991}})}); }},
+       [](Mission& m) {
+         m.obstacles.push_back({Polygon({{1, 9990}, {2, 9990}, {2, 9991}})});
+       }},
       {"obstacles", "more than the limit of " + std::to_string(limits::kMaxTotalVertices),
        [](Mission& m) {
          auto v = m.obstacles[1].polygon.vertices();
@@ -107,7 +109,8 @@ TEST(MissionLimits, OneMoreOfAnyCountIsRefused) {
     Mission mission = largest;
     c.grow(mission);
     const auto errors = validate_mission(mission);
-    EXPECT_TRUE(has_error(errors, c.key_path, c.reason)) << c.key_path << "\n" << all_messages(errors);
+    EXPECT_TRUE(has_error(errors, c.key_path, c.reason)) << c.key_path << "\n"
+                                                         << all_messages(errors);
   }
 }
 
@@ -121,7 +124,8 @@ TEST(MissionLimits, ARoadNetworkPastItsBoundsIsRefused) {
     if (n > 0) links.emplace_back(static_cast<int>(n - 1), static_cast<int>(n));
   }
   for (int from = 0; links.size() <= limits::kMaxRoadLinks; ++from) {
-    for (int to = from + 2; to < static_cast<int>(names.size()) && links.size() <= limits::kMaxRoadLinks; ++to)
+    for (int to = from + 2;
+         to < static_cast<int>(names.size()) && links.size() <= limits::kMaxRoadLinks; ++to)
       links.emplace_back(from, to);
   }
   Scenario scenario = make_random_world(1);
@@ -142,22 +146,32 @@ struct Field {
 
 std::vector<Field> bounded_fields() {
   return {
-      {"duration_s", "is outside (0, 86400]", [](Scenario& s, double v) { s.mission.duration_s = v; }},
-      {"world.max", "is outside ±1e+06 m", [](Scenario& s, double v) { s.mission.bounds.max.x() = v; }},
-      {"agent.speed", "is outside (0, 100]", [](Scenario& s, double v) { s.mission.vehicle.speed_mps = v; }},
+      {"duration_s", "is outside (0, 86400]",
+       [](Scenario& s, double v) { s.mission.duration_s = v; }},
+      {"world.max", "is outside ±1e+06 m",
+       [](Scenario& s, double v) { s.mission.bounds.max.x() = v; }},
+      {"agent.speed", "is outside (0, 100]",
+       [](Scenario& s, double v) { s.mission.vehicle.speed_mps = v; }},
       {"agent.camera_range", "is outside (0, 10000]",
        [](Scenario& s, double v) { s.mission.vehicle.camera_range_m = v; }},
-      {"costs.time_per_s", "is outside [0, 1e+06]", [](Scenario& s, double v) { s.mission.time_cost_per_s = v; }},
-      {"sensor.rate_hz", "is outside (0, 1000]", [](Scenario& s, double v) { s.mission.sensor.rate_hz = v; }},
-      {"sensor.alpha", "is outside (0, 1000]", [](Scenario& s, double v) { s.mission.sensor.alpha_per_m = v; }},
+      {"costs.time_per_s", "is outside [0, 1e+06]",
+       [](Scenario& s, double v) { s.mission.time_cost_per_s = v; }},
+      {"sensor.rate_hz", "is outside (0, 1000]",
+       [](Scenario& s, double v) { s.mission.sensor.rate_hz = v; }},
+      {"sensor.alpha", "is outside (0, 1000]",
+       [](Scenario& s, double v) { s.mission.sensor.alpha_per_m = v; }},
       {"finish_areas[0].reward", "is outside (0, 1e+06]",
        [](Scenario& s, double v) { s.mission.finish_areas[0].reward = v; }},
-      {"agents[0].max_speed", "is outside (0, 100]", [](Scenario& s, double v) { s.mission.agents[0].max_speed_mps = v; }},
-      {"agents[0].accel_sigma", "is outside (0, 100]", [](Scenario& s, double v) { s.mission.agents[0].accel_sigma = v; }},
-      {"agents[0].c_max", "is outside [-1e+06, 1e+06]", [](Scenario& s, double v) { s.mission.agents[0].c_max_per_s = v; }},
+      {"agents[0].max_speed", "is outside (0, 100]",
+       [](Scenario& s, double v) { s.mission.agents[0].max_speed_mps = v; }},
+      {"agents[0].accel_sigma", "is outside (0, 100]",
+       [](Scenario& s, double v) { s.mission.agents[0].accel_sigma = v; }},
+      {"agents[0].c_max", "is outside [-1e+06, 1e+06]",
+       [](Scenario& s, double v) { s.mission.agents[0].c_max_per_s = v; }},
       {"agents[0].cost_radius", "is outside (0, 100000]",
        [](Scenario& s, double v) { s.mission.agents[0].cost_radius_m = v; }},
-      {"agents[2].reward", "is outside (0, 1e+06]", [](Scenario& s, double v) { s.mission.agents[2].reward = v; }},
+      {"agents[2].reward", "is outside (0, 1e+06]",
+       [](Scenario& s, double v) { s.mission.agents[2].reward = v; }},
       {"agents[2].classification_radius", "is outside (0, 100000]",
        [](Scenario& s, double v) { s.mission.agents[2].classification_radius_m = v; }},
       {"agents[2].lambda_max", "is outside (0, 1e+06]",
@@ -179,7 +193,8 @@ TEST(MissionLimits, AnAbsurdFiniteValueIsRefusedInEveryField) {
     const auto errors = validate_scenario(scenario);
     EXPECT_TRUE(has_error(errors, field.key_path, "1e+300 " + field.reason) ||
                 has_error(errors, field.key_path, field.reason))
-        << field.key_path << "\n" << all_messages(errors);
+        << field.key_path << "\n"
+        << all_messages(errors);
   }
 }
 
@@ -188,14 +203,16 @@ TEST(MissionLimits, AWorldOfATrillionMetresOrWiderThan100KmIsRefused) {
   scenario.mission.bounds.min = Vec2(-1e12, -1e12);
   EXPECT_TRUE(has_error(validate_scenario(scenario), "world.min", "is outside ±1e+06 m"));
   scenario.mission.bounds.min = Vec2(-2e5, 0.0);
-  EXPECT_TRUE(has_error(validate_scenario(scenario), "world",
-                        "more than the limit of 100000 m on a side"));
+  EXPECT_TRUE(
+      has_error(validate_scenario(scenario), "world", "more than the limit of 100000 m on a side"));
 }
 
 TEST(MissionLimits, TheYamlPathNamesTheLineAndTheBound) {
   const ScenarioLoadResult result = parse_scenario(
-      "aloft_scenario: 1\nname: n\nworld: {min: [0, 0], max: [200, 200]}\nagent: {start: [10, 10]}\n"
-      "agents:\n  - {id: t1, kind: target, motion: free,\n     prior: {mean: [50, 50], sigma: 1e300},"
+      "aloft_scenario: 1\nname: n\nworld: {min: [0, 0], max: [200, 200]}\nagent: {start: [10, "
+      "10]}\n"
+      "agents:\n  - {id: t1, kind: target, motion: free,\n     prior: {mean: [50, 50], sigma: "
+      "1e300},"
       " truth: {position: [50, 50]}}\n",
       "t.yaml");
   ASSERT_EQ(result.errors.size(), 1u) << all_messages(result.errors);

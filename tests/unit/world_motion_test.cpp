@@ -241,8 +241,8 @@ FreeStates varied_states(const FreeMotion& motion, std::size_t n, Rng& rng, doub
     if (cluster_m == 0.0) {
       return Vec2(rng.uniform(b.min.x(), b.max.x()), rng.uniform(b.min.y(), b.max.y()));
     }
-    return b.clamp(centre + Vec2(rng.uniform(-cluster_m, cluster_m),
-                                 rng.uniform(-cluster_m, cluster_m)));
+    return b.clamp(centre +
+                   Vec2(rng.uniform(-cluster_m, cluster_m), rng.uniform(-cluster_m, cluster_m)));
   };
   for (std::size_t i = 0; i < n; ++i) {
     if (i % 50 == 0) {
@@ -332,10 +332,9 @@ TEST(FreeMotion, FastPathMatchesTheFullAlgorithmBitForBit) {
     bool touches = !(b.x() > 0.0 && b.x() < 100.0 && b.y() > 0.0 && b.y() < 100.0);
     for (const Polygon& polygon : no_fly) {
       const Box& box = polygon.bounds();
-      touches = touches || (std::max(a.x(), b.x()) >= box.min.x() &&
-                            std::min(a.x(), b.x()) <= box.max.x() &&
-                            std::max(a.y(), b.y()) >= box.min.y() &&
-                            std::min(a.y(), b.y()) <= box.max.y());
+      touches = touches ||
+                (std::max(a.x(), b.x()) >= box.min.x() && std::min(a.x(), b.x()) <= box.max.x() &&
+                 std::max(a.y(), b.y()) >= box.min.y() && std::min(a.y(), b.y()) <= box.max.y());
     }
     clear += touches ? 0 : 1;
   }

@@ -31,7 +31,8 @@ Scenario make_valid_scenario() {
   mission.vehicle.start = {10.0, 10.0};
   mission.obstacles.push_back({Polygon({{50, 50}, {80, 50}, {80, 90}, {50, 90}}), true, true});
   mission.finish_areas.push_back({Box{{170, 170}, {190, 190}}, 30.0});
-  mission.roads = RoadNetwork({"a", "b", "c"}, {{0, 100}, {100, 100}, {200, 100}}, {{0, 1}, {1, 2}});
+  mission.roads =
+      RoadNetwork({"a", "b", "c"}, {{0, 100}, {100, 100}, {200, 100}}, {{0, 1}, {1, 2}});
   AgentSpec danger;
   danger.id = "d1";
   danger.motion = MotionKind::road;
@@ -108,7 +109,8 @@ TEST(LoadScenarioSource, RandomSeedOrAFile) {
     const ScenarioLoadResult result = load_scenario_source(bad);
     EXPECT_FALSE(result.scenario) << bad;
     ASSERT_EQ(result.errors.size(), 1u) << bad;
-    EXPECT_EQ(result.errors[0].to_string(), std::string(bad) + ": expected random:SEED with SEED a number");
+    EXPECT_EQ(result.errors[0].to_string(),
+              std::string(bad) + ": expected random:SEED with SEED a number");
   }
   EXPECT_FALSE(load_scenario_source("/nonexistent.yaml").scenario);
 }
@@ -121,8 +123,8 @@ TEST(ValidateScenario, AllowsAFollowedTargetWithNegativeCMax) {
 
 TEST(ValidateScenario, ChecksRoadsAndRoadAgents) {
   Scenario scenario = make_valid_scenario();
-  scenario.mission.roads = RoadNetwork({"a", "a", "c"}, {{0, 100}, {100, 100}, {200, 300}},
-                                       {{0, 1}, {1, 0}, {2, 2}});
+  scenario.mission.roads =
+      RoadNetwork({"a", "a", "c"}, {{0, 100}, {100, 100}, {200, 300}}, {{0, 1}, {1, 0}, {2, 2}});
   const auto errors = validate_scenario(scenario);
   EXPECT_TRUE(has_error(errors, "roads.nodes.a", "duplicate road node name 'a'"));
   EXPECT_TRUE(has_error(errors, "roads.nodes.c", "outside the world"));
@@ -131,7 +133,8 @@ TEST(ValidateScenario, ChecksRoadsAndRoadAgents) {
   EXPECT_EQ(errors.size(), 4u) << all_messages(errors);
 
   scenario.mission.roads = RoadNetwork();
-  EXPECT_TRUE(has_error(validate_scenario(scenario), "agents[0].motion", "needs a world with roads"));
+  EXPECT_TRUE(
+      has_error(validate_scenario(scenario), "agents[0].motion", "needs a world with roads"));
 }
 
 TEST(ValidateScenario, RejectsNonFiniteAndBadGeometry) {
@@ -142,7 +145,8 @@ TEST(ValidateScenario, RejectsNonFiniteAndBadGeometry) {
   scenario.truth[0].velocity = {std::nan(""), 0.0};
   const auto errors = validate_scenario(scenario);
   EXPECT_TRUE(has_error(errors, "duration_s", "finite"));
-  EXPECT_TRUE(has_error(errors, "obstacles[0].polygon", "intersects itself")) << all_messages(errors);
+  EXPECT_TRUE(has_error(errors, "obstacles[0].polygon", "intersects itself"))
+      << all_messages(errors);
   EXPECT_TRUE(has_error(errors, "finish_areas[0]", "must be below max"));
   EXPECT_TRUE(has_error(errors, "agents[0].truth.velocity", "finite"));
   EXPECT_EQ(errors.size(), 4u) << all_messages(errors);
@@ -260,7 +264,8 @@ agent: {start: [5, 5]}
 agents:
   - {id: d, kind: danger, motion: free, prior: {mean: [50, 50]}, truth: {position: [50, 50]}}
   - {id: t, kind: target, motion: free, prior: {mean: [60, 60]}, truth: {position: [60, 60]}}
-)", "t.yaml");
+)",
+                                                   "t.yaml");
   ASSERT_TRUE(result.scenario) << all_messages(result.errors);
   const Mission& m = result.scenario->mission;
   EXPECT_EQ(result.scenario->seed, 0u);
@@ -280,8 +285,9 @@ agents:
 TEST(ParseScenario, FormatsErrorsAsFileLinePathReason) {
   const auto errors = errors_of(edited({{"cost_radius: 40", "cost_radus: 40"}}));
   ASSERT_EQ(errors.size(), 1u) << all_messages(errors);
-  EXPECT_EQ(errors[0].to_string(),
-            "t.yaml:18: agents[0].cost_radus: unknown key 'cost_radus' (did you mean 'cost_radius'?)");
+  EXPECT_EQ(
+      errors[0].to_string(),
+      "t.yaml:18: agents[0].cost_radus: unknown key 'cost_radus' (did you mean 'cost_radius'?)");
 }
 
 TEST(LoadScenarioFile, ReportsAMissingFileWithoutALine) {
@@ -305,15 +311,15 @@ TEST(LoadScenarioFile, RefusesDevicesAndFilesOverOneMebibyte) {
             "/dev/zero: cannot read: is a character device, not a regular file");
   EXPECT_EQ(load_scenario_file("/dev/null").errors.at(0).to_string(),
             "/dev/null: cannot read: is a character device, not a regular file");
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("aloft_huge_scenario_" + std::to_string(::getpid()));
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("aloft_huge_scenario_" + std::to_string(::getpid()));
   std::ofstream(path) << std::string((std::size_t{1} << 20) + 1, '#');
   const auto huge = load_scenario_file(path.string());
   std::filesystem::remove(path);
   ASSERT_EQ(huge.errors.size(), 1u) << all_messages(huge.errors);
   EXPECT_EQ(huge.errors[0].reason, "the file is larger than 1 MiB; a scenario is a few kilobytes");
-  const std::filesystem::path empty_path =
-      std::filesystem::temp_directory_path() / ("aloft_empty_scenario_" + std::to_string(::getpid()));
+  const std::filesystem::path empty_path = std::filesystem::temp_directory_path() /
+                                           ("aloft_empty_scenario_" + std::to_string(::getpid()));
   std::ofstream{empty_path};
   const auto empty = load_scenario_file(empty_path.string());
   std::filesystem::remove(empty_path);
@@ -326,8 +332,9 @@ TEST(LoadScenarioFile, LocatesErrorsInABlockStyleFile) {
   const std::string path = std::string(ALOFT_TEST_DATA_DIR) + "/scenarios/bad_misspelt_key.yaml";
   const auto result = load_scenario_file(path);
   ASSERT_EQ(result.errors.size(), 2u) << all_messages(result.errors);
-  EXPECT_EQ(result.errors[0].to_string(),
-            path + ":9: agents[0].cost_radus: unknown key 'cost_radus' (did you mean 'cost_radius'?)");
+  EXPECT_EQ(
+      result.errors[0].to_string(),
+      path + ":9: agents[0].cost_radus: unknown key 'cost_radus' (did you mean 'cost_radius'?)");
   EXPECT_EQ(result.errors[1].to_string(), path + ":11: agents[0].prior.sigma: must be > 0, got 0");
 }
 
@@ -341,8 +348,8 @@ TEST(LoadScenarioFile, AcceptsEveryShippedScenario) {
     if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
   }
   std::sort(names.begin(), names.end());
-  for (const char* expected : {"crossroads", "default", "harbour", "large-industrial",
-                               "large-port", "large-town"}) {
+  for (const char* expected :
+       {"crossroads", "default", "harbour", "large-industrial", "large-port", "large-town"}) {
     EXPECT_TRUE(std::binary_search(names.begin(), names.end(), expected)) << expected;
   }
   for (const std::string& name : names) {
@@ -363,7 +370,8 @@ TEST(ParseScenario, ReportsTheParsersOwnLine) {
 }
 
 TEST(ParseScenario, RejectsDeepNestingWithoutExhaustingTheStack) {
-  const std::string deep = "aloft_scenario: 1\nname: " + std::string(5000, '[') + std::string(5000, ']');
+  const std::string deep =
+      "aloft_scenario: 1\nname: " + std::string(5000, '[') + std::string(5000, ']');
   const auto errors = errors_of(deep);
   ASSERT_EQ(errors.size(), 1u) << all_messages(errors);
   EXPECT_EQ(errors[0].line, 2);
@@ -372,16 +380,19 @@ TEST(ParseScenario, RejectsDeepNestingWithoutExhaustingTheStack) {
 
 TEST(ParseScenario, RejectsATopLevelThatIsNotAMap) {
   expect_only_error("- a\n- b\n", 1, "", "the top level must be a map of keys, got a list");
-  expect_only_error("\n\njust text\n", 3, "", "the top level must be a map of keys, got 'just text'");
+  expect_only_error("\n\njust text\n", 3, "",
+                    "the top level must be a map of keys, got 'just text'");
 }
 
 TEST(ParseScenario, RejectsMoreThanOneDocument) {
-  expect_only_error(kBase + "---\nname: second\n", 22, "", "one YAML document, found a second here");
+  expect_only_error(kBase + "---\nname: second\n", 22, "",
+                    "one YAML document, found a second here");
 }
 
 // yaml-cpp 0.7 loops for ever on a ',' outside a flow collection; the loader must not.
 TEST(ParseScenario, RejectsAStrayCommaInsteadOfLooping) {
-  expect_only_error("# comment\n, a\n", 2, "", "invalid YAML: the parser cannot read past this line");
+  expect_only_error("# comment\n, a\n", 2, "",
+                    "invalid YAML: the parser cannot read past this line");
   expect_only_error("- a\n, b\n", 2, "", "invalid YAML: the parser cannot read past this line");
   // Inside a block map yaml-cpp itself reports it.
   expect_only_error(edited({{"costs: {time_per_s: 0.2}", ", costs: {time_per_s: 0.2}"}}), 7, "",
@@ -394,30 +405,33 @@ TEST(ParseScenario, RejectsAnUnsupportedVersion) {
 }
 
 TEST(ParseScenario, RejectsUnknownKeysAtEveryLevelWithSuggestions) {
-  const auto errors = errors_of(edited({{"seed: 7", "sed: 7"},
-                                        {"max: [200, 200]}", "max: [200, 200], mid: [1, 1]}"},
-                                        {"speed: 8.0", "sped: 8.0"},
-                                        {"time_per_s", "time_per_sec"},
-                                        {"gamma: 0.9", "gama: 0.9"},
-                                        {"blocks_sight: true", "block_sight: true"},
-                                        {"reward: 30", "reward: 30, bonus: 1"},
-                                        {"links:", "lnks:"},
-                                        {"sigma: 15}, truth: {position: [100, 100]}",
-                                         "sigma: 15, spread: 1}, truth: {position: [100, 100], speed: 1}"}}));
+  const auto errors =
+      errors_of(edited({{"seed: 7", "sed: 7"},
+                        {"max: [200, 200]}", "max: [200, 200], mid: [1, 1]}"},
+                        {"speed: 8.0", "sped: 8.0"},
+                        {"time_per_s", "time_per_sec"},
+                        {"gamma: 0.9", "gama: 0.9"},
+                        {"blocks_sight: true", "block_sight: true"},
+                        {"reward: 30", "reward: 30, bonus: 1"},
+                        {"links:", "lnks:"},
+                        {"sigma: 15}, truth: {position: [100, 100]}",
+                         "sigma: 15, spread: 1}, truth: {position: [100, 100], speed: 1}"}}));
   EXPECT_EQ(errors.size(), 11u) << all_messages(errors);
   EXPECT_TRUE(has_located(errors, 3, "sed", "unknown key 'sed' (did you mean 'seed'?)"));
   EXPECT_TRUE(has_located(errors, 5, "world.mid", "unknown key 'mid' (did you mean 'min'?)"));
   EXPECT_TRUE(has_located(errors, 6, "agent.sped", "(did you mean 'speed'?)"));
   EXPECT_TRUE(has_located(errors, 7, "costs.time_per_sec", "(did you mean 'time_per_s'?)"));
   EXPECT_TRUE(has_located(errors, 8, "sensor.gama", "(did you mean 'gamma'?)"));
-  EXPECT_TRUE(has_located(errors, 10, "obstacles[0].block_sight", "(did you mean 'blocks_sight'?)"));
+  EXPECT_TRUE(
+      has_located(errors, 10, "obstacles[0].block_sight", "(did you mean 'blocks_sight'?)"));
   EXPECT_TRUE(has_located(errors, 13, "finish_areas[0].bonus", "unknown key 'bonus'"));
   EXPECT_TRUE(has_located(errors, 16, "roads.lnks", "(did you mean 'links'?)"));
   EXPECT_TRUE(has_located(errors, 19, "agents[0].prior.spread", "unknown key 'spread'"));
   EXPECT_TRUE(has_located(errors, 19, "agents[0].truth.speed", "unknown key 'speed'"));
   // No suggestion when nothing is within edit distance 2.
   EXPECT_TRUE(std::none_of(errors.begin(), errors.end(), [](const ScenarioError& e) {
-    return e.key_path == "finish_areas[0].bonus" && e.reason.find("did you mean") != std::string::npos;
+    return e.key_path == "finish_areas[0].bonus" &&
+           e.reason.find("did you mean") != std::string::npos;
   }));
   // The road agent lost its network with the links, and is told so.
   EXPECT_TRUE(has_located(errors, 18, "agents[0].motion", "(roads.links is empty)"));
@@ -439,36 +453,39 @@ TEST(ParseScenario, RejectsMissingRequiredKeys) {
 }
 
 TEST(ParseScenario, RejectsWrongTypes) {
-  const auto errors = errors_of(edited({{"duration_s: 300", "duration_s: abc"},
-                                        {"seed: 7", "seed: '7'"},
-                                        {"start: [10, 10]", "start: 10"},
-                                        {"camera_range: 60", "camera_range: [60]"},
-                                        {"epsilon: 0.01", "epsilon: \"0.01\""},
-                                        {"[80, 90], [50, 90]]", "[80, 90, 1], [50, 90]]"},
-                                        {"blocks_sight: false", "blocks_sight: maybe"},
-                                        {"finish_areas:\n  - {min: [170, 170], max: [190, 190], reward: 30}",
-                                         "finish_areas:\n  {min: [170, 170], max: [190, 190], reward: 30}"},
-                                        {"kind: danger", "kind: dragon"},
-                                        {"motion: free", "motion: [free]"}}));
+  const auto errors =
+      errors_of(edited({{"duration_s: 300", "duration_s: abc"},
+                        {"seed: 7", "seed: '7'"},
+                        {"start: [10, 10]", "start: 10"},
+                        {"camera_range: 60", "camera_range: [60]"},
+                        {"epsilon: 0.01", "epsilon: \"0.01\""},
+                        {"[80, 90], [50, 90]]", "[80, 90, 1], [50, 90]]"},
+                        {"blocks_sight: false", "blocks_sight: maybe"},
+                        {"finish_areas:\n  - {min: [170, 170], max: [190, 190], reward: 30}",
+                         "finish_areas:\n  {min: [170, 170], max: [190, 190], reward: 30}"},
+                        {"kind: danger", "kind: dragon"},
+                        {"motion: free", "motion: [free]"}}));
   EXPECT_EQ(errors.size(), 10u) << all_messages(errors);
   EXPECT_TRUE(has_located(errors, 3, "seed", "expected an integer, got the string '7'"));
   EXPECT_TRUE(has_located(errors, 4, "duration_s", "expected a number, got 'abc'"));
-  EXPECT_TRUE(has_located(errors, 6, "agent.start", "expected a point [x, y] of 2 numbers, got '10'"));
+  EXPECT_TRUE(
+      has_located(errors, 6, "agent.start", "expected a point [x, y] of 2 numbers, got '10'"));
   EXPECT_TRUE(has_located(errors, 6, "agent.camera_range", "expected a number, got a list"));
   EXPECT_TRUE(has_located(errors, 8, "sensor.epsilon", "got the string '0.01'"));
   EXPECT_TRUE(has_located(errors, 10, "obstacles[0].polygon[2]", "got a list of 3"));
   EXPECT_TRUE(has_located(errors, 11, "obstacles[1].blocks_sight", "expected true or false"));
   EXPECT_TRUE(has_located(errors, 13, "finish_areas", "expected a list, got a map"));
-  EXPECT_TRUE(has_located(errors, 18, "agents[0].kind", "expected 'danger' or 'target', got 'dragon'"));
+  EXPECT_TRUE(
+      has_located(errors, 18, "agents[0].kind", "expected 'danger' or 'target', got 'dragon'"));
   EXPECT_TRUE(has_located(errors, 20, "agents[1].motion", "expected a string, got a list"));
 }
 
 TEST(ParseScenario, RejectsNonFiniteNumbers) {
-  const auto errors = errors_of(edited({{"duration_s: 300", "duration_s: .nan"},
-                                        {"speed: 8.0", "speed: .inf"},
-                                        {"[130, 170]]", "[130, -.inf]]"},
-                                        {"truth: {position: [150, 45]}",
-                                         "truth: {position: [150, 45], velocity: [1e999, 0]}"}}));
+  const auto errors = errors_of(edited(
+      {{"duration_s: 300", "duration_s: .nan"},
+       {"speed: 8.0", "speed: .inf"},
+       {"[130, 170]]", "[130, -.inf]]"},
+       {"truth: {position: [150, 45]}", "truth: {position: [150, 45], velocity: [1e999, 0]}"}}));
   EXPECT_EQ(errors.size(), 4u) << all_messages(errors);
   EXPECT_TRUE(has_located(errors, 4, "duration_s", "must be a finite number, got nan"));
   EXPECT_TRUE(has_located(errors, 6, "agent.speed", "must be a finite number, got inf"));
@@ -477,16 +494,16 @@ TEST(ParseScenario, RejectsNonFiniteNumbers) {
 }
 
 TEST(ParseScenario, RejectsNonPositiveRadiiSpeedsSigmasDurationsAndRewards) {
-  const auto errors = errors_of(edited({{"duration_s: 300", "duration_s: 0"},
-                                        {"camera_range: 60", "camera_range: -60"},
-                                        {"reward: 30", "reward: 0"},
-                                        {"cost_radius: 40", "cost_radius: -1"},
-                                        {"sigma: 15}, truth: {position: [100, 100]}",
-                                         "sigma: 0}, truth: {position: [100, 100]}"},
-                                        {"max_speed: 2", "max_speed: 0"},
-                                        {"reward: 50", "reward: -5"},
-                                        {"classification_radius: 50", "classification_radius: 0"},
-                                        {"lambda_max: 0.5", "lambda_max: 0"}}));
+  const auto errors = errors_of(edited(
+      {{"duration_s: 300", "duration_s: 0"},
+       {"camera_range: 60", "camera_range: -60"},
+       {"reward: 30", "reward: 0"},
+       {"cost_radius: 40", "cost_radius: -1"},
+       {"sigma: 15}, truth: {position: [100, 100]}", "sigma: 0}, truth: {position: [100, 100]}"},
+       {"max_speed: 2", "max_speed: 0"},
+       {"reward: 50", "reward: -5"},
+       {"classification_radius: 50", "classification_radius: 0"},
+       {"lambda_max: 0.5", "lambda_max: 0"}}));
   EXPECT_EQ(errors.size(), 9u) << all_messages(errors);
   EXPECT_TRUE(has_located(errors, 4, "duration_s", "must be > 0, got 0"));
   EXPECT_TRUE(has_located(errors, 6, "agent.camera_range", "must be > 0, got -60"));
@@ -505,8 +522,8 @@ TEST(ParseScenario, RejectsAZeroCMaxButAllowsANegativeOne) {
 }
 
 TEST(ParseScenario, RejectsSensorProbabilitiesOutsideTheUnitIntervalAndGammaNotAboveBeta) {
-  auto errors = errors_of(edited({{"p_max: 1.0", "p_max: 1.5"}, {"epsilon: 0.01", "epsilon: 0"},
-                                  {"beta: 0.1", "beta: 1"}}));
+  auto errors = errors_of(edited(
+      {{"p_max: 1.0", "p_max: 1.5"}, {"epsilon: 0.01", "epsilon: 0"}, {"beta: 0.1", "beta: 1"}}));
   EXPECT_EQ(errors.size(), 3u) << all_messages(errors);
   EXPECT_TRUE(has_located(errors, 8, "sensor.p_max", "(0, 1]"));
   EXPECT_TRUE(has_located(errors, 8, "sensor.epsilon", "(0, 1)"));
@@ -517,14 +534,14 @@ TEST(ParseScenario, RejectsSensorProbabilitiesOutsideTheUnitIntervalAndGammaNotA
 
 TEST(ParseScenario, RejectsAWorldWhoseMinIsNotBelowItsMax) {
   // One error only: the points are not all reported against a world the file did not mean.
-  expect_only_error(edited({{"max: [200, 200]}", "max: [200, 0]}"}}), 5, "world", "must be below max");
+  expect_only_error(edited({{"max: [200, 200]}", "max: [200, 0]}"}}), 5, "world",
+                    "must be below max");
 }
 
 TEST(ParseScenario, RejectsSelfIntersectingAndDegeneratePolygons) {
-  const auto errors = errors_of(edited({{"[[50, 50], [80, 50], [80, 90], [50, 90]]",
-                                         "[[50, 50], [80, 90], [80, 50], [50, 80]]"},
-                                        {"[[100, 150], [130, 150], [130, 170]]",
-                                         "[[100, 150], [110, 150], [120, 150]]"}}));
+  const auto errors = errors_of(edited(
+      {{"[[50, 50], [80, 50], [80, 90], [50, 90]]", "[[50, 50], [80, 90], [80, 50], [50, 80]]"},
+       {"[[100, 150], [130, 150], [130, 170]]", "[[100, 150], [110, 150], [120, 150]]"}}));
   EXPECT_EQ(errors.size(), 2u) << all_messages(errors);
   EXPECT_TRUE(has_located(errors, 10, "obstacles[0].polygon", ""));
   EXPECT_TRUE(has_located(errors, 11, "obstacles[1].polygon", ""));
@@ -533,12 +550,13 @@ TEST(ParseScenario, RejectsSelfIntersectingAndDegeneratePolygons) {
 }
 
 TEST(ParseScenario, RejectsPointsAndAreasOutsideTheWorld) {
-  const auto errors = errors_of(edited({{"start: [10, 10]", "start: [-5, 10]"},
-                                        {"[80, 50], [80, 90]", "[250, 50], [80, 90]"},
-                                        {"max: [190, 190]", "max: [210, 190]"},
-                                        {"c: [200, 100]", "c: [200, 201]"},
-                                        {"truth: {position: [100, 100]}", "truth: {position: [100, -1]}"},
-                                        {"mean: [140, 40]", "mean: [140, 400]"}}));
+  const auto errors =
+      errors_of(edited({{"start: [10, 10]", "start: [-5, 10]"},
+                        {"[80, 50], [80, 90]", "[250, 50], [80, 90]"},
+                        {"max: [190, 190]", "max: [210, 190]"},
+                        {"c: [200, 100]", "c: [200, 201]"},
+                        {"truth: {position: [100, 100]}", "truth: {position: [100, -1]}"},
+                        {"mean: [140, 40]", "mean: [140, 400]"}}));
   EXPECT_EQ(errors.size(), 6u) << all_messages(errors);
   EXPECT_TRUE(has_located(errors, 6, "agent.start", "outside the world"));
   EXPECT_TRUE(has_located(errors, 10, "obstacles[0].polygon[1]", "point [250, 50] is outside"));
@@ -552,43 +570,48 @@ TEST(ParseScenario, RejectsAStartInsideANoFlyObstacleOnly) {
   expect_only_error(edited({{"start: [10, 10]", "start: [60, 60]"}}), 6, "agent.start",
                     "inside the no-fly obstacle obstacles[0]");
   // An obstacle that only blocks sight may be flown over, so starting inside it is fine.
-  EXPECT_TRUE(errors_of(edited({{"start: [10, 10]", "start: [60, 60]"},
-                                {"no_fly: true, blocks_sight: true", "no_fly: false, blocks_sight: true"}}))
-                  .empty());
+  EXPECT_TRUE(
+      errors_of(edited({{"start: [10, 10]", "start: [60, 60]"},
+                        {"no_fly: true, blocks_sight: true", "no_fly: false, blocks_sight: true"}}))
+          .empty());
 }
 
 TEST(ParseScenario, RejectsAFinishAreaWhoseMinIsNotBelowItsMax) {
-  expect_only_error(edited({{"min: [170, 170], max: [190, 190]", "min: [170, 190], max: [190, 190]"}}),
-                    13, "finish_areas[0]", "must be below max");
+  expect_only_error(
+      edited({{"min: [170, 170], max: [190, 190]", "min: [170, 190], max: [190, 190]"}}), 13,
+      "finish_areas[0]", "must be below max");
 }
 
 TEST(ParseScenario, RejectsBadRoadLinks) {
-  const auto errors = errors_of(edited({{"[[a, b], [b, c], [b, d]]", "[[a, b], [c, c], [b, x], [b, a], [d]]"}}));
+  const auto errors =
+      errors_of(edited({{"[[a, b], [b, c], [b, d]]", "[[a, b], [c, c], [b, x], [b, a], [d]]"}}));
   EXPECT_EQ(errors.size(), 4u) << all_messages(errors);
   EXPECT_TRUE(has_located(errors, 16, "roads.links[1]", "links node 'c' to itself"));
   EXPECT_TRUE(has_located(errors, 16, "roads.links[2][1]", "unknown road node 'x'"));
   EXPECT_TRUE(has_located(errors, 16, "roads.links[3]", "duplicate link between 'b' and 'a'"));
-  EXPECT_TRUE(has_located(errors, 16, "roads.links[4]", "expected a link [node, node], got a list of 1"));
+  EXPECT_TRUE(
+      has_located(errors, 16, "roads.links[4]", "expected a link [node, node], got a list of 1"));
 }
 
 TEST(ParseScenario, RejectsEmptyRoadNodeNamesAndNonScalarKeys) {
-  const auto errors = errors_of(edited({{"d: [100, 200]}", "d: [100, 200], '': [5, 5]}"},
-                                        {"seed: 7", "[seed]: 7"}}));
+  const auto errors = errors_of(
+      edited({{"d: [100, 200]}", "d: [100, 200], '': [5, 5]}"}, {"seed: 7", "[seed]: 7"}}));
   EXPECT_EQ(errors.size(), 2u) << all_messages(errors);
   EXPECT_TRUE(has_located(errors, 3, "", "a key must be a plain name, got a list"));
   EXPECT_TRUE(has_located(errors, 15, "roads.nodes", "a road node name must be a non-empty name"));
 }
 
 TEST(ParseScenario, EscapesBytesThatAreNotPrintableUtf8InMessages) {
-  const auto errors = errors_of(edited({{"seed: 7", "caf\xe9: 7"}, {"duration_s: 300", "caf\xc3\xa9: 1"}}));
+  const auto errors =
+      errors_of(edited({{"seed: 7", "caf\xe9: 7"}, {"duration_s: 300", "caf\xc3\xa9: 1"}}));
   EXPECT_EQ(errors.size(), 2u) << all_messages(errors);
   EXPECT_TRUE(has_located(errors, 3, "caf\\xe9", "unknown key 'caf\\xe9'"));
   EXPECT_TRUE(has_located(errors, 4, "caf\xc3\xa9", "unknown key 'caf\xc3\xa9'"));
 }
 
 TEST(ParseScenario, DetectsDuplicateMapKeysThatYamlWouldMerge) {
-  const auto errors = errors_of(edited({{"d: [100, 200]}", "d: [100, 200], a: [5, 5]}"},
-                                        {"duration_s: 300", "seed: 8"}}));
+  const auto errors = errors_of(
+      edited({{"d: [100, 200]}", "d: [100, 200], a: [5, 5]}"}, {"duration_s: 300", "seed: 8"}}));
   EXPECT_EQ(errors.size(), 2u) << all_messages(errors);
   EXPECT_TRUE(has_located(errors, 4, "seed", "duplicate key 'seed' (first at line 3)"));
   EXPECT_TRUE(has_located(errors, 15, "roads.nodes.a", "duplicate road node name 'a'"));
@@ -603,15 +626,17 @@ TEST(ParseScenario, RejectsDuplicateAndEmptyIdsAndNames) {
 }
 
 TEST(ParseScenario, RejectsRoadAgentsInAWorldWithoutRoads) {
-  expect_only_error(edited({{"roads:\n  nodes: {a: [0, 100], b: [100, 100], c: [200, 100], d: [100, 200]}\n"
-                             "  links: [[a, b], [b, c], [b, d]]",
-                             "#\n#\n#"}}),
-                    18, "agents[0].motion", "needs a world with roads");
+  expect_only_error(
+      edited({{"roads:\n  nodes: {a: [0, 100], b: [100, 100], c: [200, 100], d: [100, 200]}\n"
+               "  links: [[a, b], [b, c], [b, d]]",
+               "#\n#\n#"}}),
+      18, "agents[0].motion", "needs a world with roads");
 }
 
 TEST(ParseScenario, RejectsKeysOfTheOtherAgentKind) {
-  const auto errors = errors_of(edited({{"max_speed: 3, c_max: 5", "max_speed: 3, reward: 5, c_max: 5"},
-                                        {"max_speed: 2, reward: 50", "max_speed: 2, cost_radius: 9, reward: 50"}}));
+  const auto errors =
+      errors_of(edited({{"max_speed: 3, c_max: 5", "max_speed: 3, reward: 5, c_max: 5"},
+                        {"max_speed: 2, reward: 50", "max_speed: 2, cost_radius: 9, reward: 50"}}));
   EXPECT_EQ(errors.size(), 2u) << all_messages(errors);
   EXPECT_TRUE(has_located(errors, 18, "agents[0].reward",
                           "'reward' applies to targets only, and agents[0] is a danger"));
@@ -632,11 +657,13 @@ std::string circle_polygon(int n) {
 
 TEST(ParseScenario, LimitsPolygonSizesSoHostileFilesStayCheap) {
   const int most = static_cast<int>(limits::kMaxPolygonVertices);
-  expect_only_error(edited({{"[[100, 150], [130, 150], [130, 170]]", circle_polygon(most + 1)}}), 11,
-                    "obstacles[1].polygon",
-                    "at most " + std::to_string(most) + " vertices, got " + std::to_string(most + 1));
+  expect_only_error(
+      edited({{"[[100, 150], [130, 150], [130, 170]]", circle_polygon(most + 1)}}), 11,
+      "obstacles[1].polygon",
+      "at most " + std::to_string(most) + " vertices, got " + std::to_string(most + 1));
   // 4 + `most` vertices before the aliases; the alias that passes the total is reported, once.
-  std::string text = edited({{"[[100, 150], [130, 150], [130, 170]]", "&big " + circle_polygon(most)}});
+  std::string text =
+      edited({{"[[100, 150], [130, 150], [130, 170]]", "&big " + circle_polygon(most)}});
   const std::string more_obstacles = "finish_areas:";
   std::string aliases;
   for (int i = 0; i < 25; ++i) aliases += "  - {polygon: *big, no_fly: false}\n";
@@ -651,10 +678,10 @@ TEST(ParseScenario, LimitsPolygonSizesSoHostileFilesStayCheap) {
 }
 
 TEST(ParseScenario, ReportsAllErrorsOfAFileInLineOrder) {
-  const auto errors = errors_of(edited({{"gamma: 0.9", "gamma: 0.05"},
-                                        {"name: unit", "name: [unit]"},
-                                        {"sigma: 15}, truth: {position: [150, 45]}",
-                                         "sigma: -3}, truth: {position: [150, 45]}"}}));
+  const auto errors = errors_of(edited(
+      {{"gamma: 0.9", "gamma: 0.05"},
+       {"name: unit", "name: [unit]"},
+       {"sigma: 15}, truth: {position: [150, 45]}", "sigma: -3}, truth: {position: [150, 45]}"}}));
   ASSERT_EQ(errors.size(), 3u) << all_messages(errors);
   EXPECT_EQ(errors[0].line, 2);
   EXPECT_EQ(errors[1].line, 8);

@@ -7,9 +7,9 @@ namespace aloft::attack {
 
 const std::vector<std::string>& attack_names() {
   static const std::vector<std::string> names = {
-      "finished-state", "command-flood",  "spoof-classification", "mission-churn",
-      "big-mission",    "many-obstacles", "largest-mission",      "replay",
-      "garbage"};
+      "finished-state",  "command-flood", "spoof-classification",
+      "mission-churn",   "big-mission",   "many-obstacles",
+      "largest-mission", "replay",        "garbage"};
   return names;
 }
 
@@ -151,7 +151,8 @@ std::vector<std::uint8_t> garbage(const std::vector<std::vector<std::uint8_t>>& 
     if (bytes.empty()) return bytes;
     const int changes = std::uniform_int_distribution<int>(1, 8)(engine);
     std::uniform_int_distribution<std::size_t> where(0, bytes.size() - 1);
-    for (int k = 0; k < changes; ++k) bytes[where(engine)] = static_cast<std::uint8_t>(byte(engine));
+    for (int k = 0; k < changes; ++k)
+      bytes[where(engine)] = static_cast<std::uint8_t>(byte(engine));
     return bytes;
   }
   std::vector<std::uint8_t> bytes(std::uniform_int_distribution<std::size_t>(0, max_size)(engine));

@@ -56,8 +56,9 @@ mission_t renamed(const mission_t& mission, std::int64_t serial, std::int64_t ut
 // A mission whose encoding is about size_bytes, all of it obstacles without vertices (6 bytes on
 // the wire each, many times that decoded).
 mission_t padded_mission(const mission_t& mission, std::int64_t size_bytes, std::int64_t utime);
-// The mission with 2 m triangles added until it has `count` obstacles in all, on a grid over its world, away (clearance_m) from
-// the vehicle's start, the agents' priors and the finish areas, so that it stays a valid mission.
+// The mission with 2 m triangles added until it has `count` obstacles in all, on a grid over its
+// world, away (clearance_m) from the vehicle's start, the agents' priors and the finish areas, so
+// that it stays a valid mission.
 mission_t with_many_obstacles(const mission_t& mission, const vehicle_state_t& start, int count,
                               double clearance_m, std::int64_t utime);
 // Random bytes (length uniform in [0, max_size]) or, half the time, a heard message with a few

@@ -1,7 +1,8 @@
-// aloft-attack: a hostile publisher on an aloft bus, for testing the defences (docs/reliability.md).
-// It listens to the bus, waits for the vehicle, then sends one attack of `--attack NAME` and ends
-// when the episode is over, after --duration-s, or on SIGINT/SIGTERM, printing what it sent as one
-// JSON line. One thread. Only for buses you own: it is built to break missions.
+// aloft-attack: a hostile publisher on an aloft bus, for testing the defences
+// (docs/reliability.md). It listens to the bus, waits for the vehicle, then sends one attack of
+// `--attack NAME` and ends when the episode is over, after --duration-s, or on SIGINT/SIGTERM,
+// printing what it sent as one JSON line. One thread. Only for buses you own: it is built to break
+// missions.
 #include "attacks.hpp"
 
 #include "aloft/world/limits.hpp"
@@ -174,8 +175,7 @@ int run(const Options& options, Attack attack) {
 
   const bool needs_mission = attack == Attack::spoof_classification ||
                              attack == Attack::mission_churn || attack == Attack::big_mission ||
-                             attack == Attack::many_obstacles ||
-                             attack == Attack::largest_mission;
+                             attack == Attack::many_obstacles || attack == Attack::largest_mission;
   std::optional<Clock::time_point> first_heard;
   while (!g_stop.load() && !first_heard) {
     bus.handleTimeout(10);
@@ -219,10 +219,11 @@ int run(const Options& options, Attack attack) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"aloft-attack: a hostile publisher on an aloft bus, to test aloftd's and "
-               "aloft-sim's defences (docs/reliability.md). It waits for the vehicle's state, then "
-               "attacks, and ends when the episode is over, after --duration-s or on SIGTERM. "
-               "Only for a bus you own"};
+  CLI::App app{
+      "aloft-attack: a hostile publisher on an aloft bus, to test aloftd's and "
+      "aloft-sim's defences (docs/reliability.md). It waits for the vehicle's state, then "
+      "attacks, and ends when the episode is over, after --duration-s or on SIGTERM. "
+      "Only for a bus you own"};
   aloft::cli::add_version_flag(app, "aloft-attack");
   Options options;
   std::string names;

@@ -90,7 +90,8 @@ std::vector<Eigen::Index> terms_of(unsigned mask) {
 
 Eigen::MatrixXd columns(const Eigen::MatrixXd& x, const std::vector<Eigen::Index>& kept) {
   Eigen::MatrixXd sub(x.rows(), static_cast<Eigen::Index>(kept.size()));
-  for (std::size_t k = 0; k < kept.size(); ++k) sub.col(static_cast<Eigen::Index>(k)) = x.col(kept[k]);
+  for (std::size_t k = 0; k < kept.size(); ++k)
+    sub.col(static_cast<Eigen::Index>(k)) = x.col(kept[k]);
   return sub;
 }
 
@@ -116,7 +117,8 @@ std::optional<CostFit> fit_costs(const CsvTable& table, std::string& error) {
       best_residual = residual;
       best_mask = mask;
       best.setZero();
-      for (std::size_t k = 0; k < kept.size(); ++k) best(kept[k]) = solution(static_cast<Eigen::Index>(k));
+      for (std::size_t k = 0; k < kept.size(); ++k)
+        best(kept[k]) = solution(static_cast<Eigen::Index>(k));
     }
   }
   if (best_mask == 0) {
@@ -138,8 +140,8 @@ std::optional<CostFit> fit_costs(const CsvTable& table, std::string& error) {
   const Eigen::MatrixXd covariance =
       sigma_squared * (sub.transpose() * sub).completeOrthogonalDecomposition().pseudoInverse();
   for (std::size_t k = 0; k < kept.size(); ++k) {
-    fit.standard_error[static_cast<std::size_t>(kept[k])] =
-        std::sqrt(std::max(0.0, covariance(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k))));
+    fit.standard_error[static_cast<std::size_t>(kept[k])] = std::sqrt(
+        std::max(0.0, covariance(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k))));
   }
   const double mean_y = y.mean();
   const double total = (y.array() - mean_y).square().sum();

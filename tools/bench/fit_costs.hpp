@@ -24,8 +24,8 @@ struct CostFit {
   std::array<double, kCostTerms> seconds{};         // per unit of each regressor
   std::array<double, kCostTerms> standard_error{};  // 0 for a term held at 0
   std::array<bool, kCostTerms> held_at_zero{};      // non-negativity made the fit drop it
-  double r_squared = 0.0;        // of the weighted fit
-  double mean_plan_ms = 0.0;     // measured, over all plans
+  double r_squared = 0.0;                           // of the weighted fit
+  double mean_plan_ms = 0.0;                        // measured, over all plans
   double explained_share = 0.0;  // of all measured time, the part the four counted terms give
   std::size_t episodes = 0;
   long long plans = 0;

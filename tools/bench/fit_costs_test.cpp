@@ -17,10 +17,9 @@ CsvTable synthetic(const std::array<double, kCostTerms>& seconds, int episodes) 
   for (int e = 0; e < episodes; ++e) {
     // Counts that vary independently of each other across episodes.
     const double plans = 10 + e % 7;
-    const double counts[kCostTerms] = {plans, plans * (3000 + 400 * (e % 5)),
-                                       plans * (3000 + 400 * (e % 5)) * (3 + 12 * (e % 3)),
-                                       plans * (20 + 30 * (e % 4)),
-                                       plans * (20 + 30 * (e % 4)) * (3 + 27 * ((e / 3) % 3))};
+    const double counts[kCostTerms] = {
+        plans, plans * (3000 + 400 * (e % 5)), plans * (3000 + 400 * (e % 5)) * (3 + 12 * (e % 3)),
+        plans * (20 + 30 * (e % 4)), plans * (20 + 30 * (e % 4)) * (3 + 27 * ((e / 3) % 3))};
     double time_s = 0.0;
     for (std::size_t t = 0; t < kCostTerms; ++t) time_s += counts[t] * seconds[t];
     std::vector<std::string> row = {"measured", format_number(time_s)};

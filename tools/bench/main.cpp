@@ -139,7 +139,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "aloft-bench: runs lock-step episodes (simulator, estimator, planner, executor faster than\n"
       "real time) over random worlds or scenario files for a grid of configurations, and prints\n"
-      "one Markdown row per configuration: worlds (its episodes), mean value, 95 % CI (1.96 sd / sqrt n), mean\n"
+      "one Markdown row per configuration: worlds (its episodes), mean value, 95 % CI (1.96 sd / "
+      "sqrt n), mean\n"
       "plan ms (deliberation as charged, plan-weighted) and mean depth reached."};
   app.set_help_flag("-h,--help", "Print this help and exit");
   aloft::cli::add_version_flag(app, "aloft-bench");
@@ -219,11 +220,11 @@ int main(int argc, char** argv) {
                  "i = (config_id * worlds + world) * repeats + repeat")
       ->type_name("K/M");
   app.add_option("--merge", merge_files,
-                     "Combine shard CSVs (from --csv) into the same summaries; runs nothing")
-          ->type_name("CSV")
-          ->expected(1, -1)
-          ->excludes(worlds_opt)
-          ->excludes(scenario_opt);
+                 "Combine shard CSVs (from --csv) into the same summaries; runs nothing")
+      ->type_name("CSV")
+      ->expected(1, -1)
+      ->excludes(worlds_opt)
+      ->excludes(scenario_opt);
   app.add_option("--paired", paired_files,
                  "Compare two CSVs (from --csv) of one configuration each, flown on the same "
                  "worlds and seeds: the mean per-episode difference A - B and its standard error; "
@@ -259,10 +260,12 @@ int main(int argc, char** argv) {
       "Exit status: 0 success, 2 bad input (usage, config, scenario, CSV) or a failed episode.\n"
       "CSV columns: episode (global index), config_id, config (label), planner, every config key\n"
       "(list_config order), world, world_seed, seed, value and its terms, end, finished,\n"
-      "classified, sim_time_s, plans, plans_applied, mean/max_plan_ms (as charged), deliberation_s\n"
+      "classified, sim_time_s, plans, plans_applied, mean/max_plan_ms (as charged), "
+      "deliberation_s\n"
       "(the model's total before rounding to steps: CPU seconds under measured), mean_depth,\n"
       "utility_evaluations, simulation_steps, utility_particle_terms, simulation_particle_steps\n"
-      "(the counted operations, and the same weighed by the particles each touched), refused_commands.\n"
+      "(the counted operations, and the same weighed by the particles each touched), "
+      "refused_commands.\n"
       "Examples:\n"
       "  aloft-bench --worlds 500 --jobs 2                       # Table 1\n"
       "  aloft-bench --worlds 500 --sweep depth=1,2,3 --set n_obs=1   # Table 2's shape\n"
@@ -297,7 +300,8 @@ int main(int argc, char** argv) {
     return run_merge(merge_files, csv_path, json);
   }
   if (world_count == 0 && scenario_files.empty()) {
-    return fail("nothing to run: give --worlds N, --scenario FILE... or --merge CSV... (see --help)");
+    return fail(
+        "nothing to run: give --worlds N, --scenario FILE... or --merge CSV... (see --help)");
   }
 
   RunPlan plan;

@@ -89,7 +89,8 @@ std::optional<PairedComparison> compare_paired(const CsvTable& a, const std::str
   c.mean_a = sum_a / n;
   c.mean_b = sum_b / n;
   c.mean_difference = sum_d / n;
-  const double variance = std::max(0.0, (sum_dd - n * c.mean_difference * c.mean_difference) / (n - 1.0));
+  const double variance =
+      std::max(0.0, (sum_dd - n * c.mean_difference * c.mean_difference) / (n - 1.0));
   c.standard_error = std::sqrt(variance / n);
   return c;
 }

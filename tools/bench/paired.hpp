@@ -16,8 +16,8 @@ struct PairedComparison {
   std::string label_a, label_b;  // each run's config label
   std::size_t pairs = 0;         // episodes in both
   double mean_a = 0.0, mean_b = 0.0;
-  double mean_difference = 0.0;  // of A − B
-  double standard_error = 0.0;   // of mean_difference: sd of the differences / √pairs
+  double mean_difference = 0.0;            // of A − B
+  double standard_error = 0.0;             // of mean_difference: sd of the differences / √pairs
   std::size_t a_better = 0, b_better = 0;  // episodes where one scored strictly more
 };
 

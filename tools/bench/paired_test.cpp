@@ -24,8 +24,8 @@ CsvTable run_of(const std::string& label, const std::vector<std::vector<std::str
 TEST(BenchPaired, DifferencesAndTheirStandardErrorByHand) {
   // Pairs (w1: 10 vs 7), (w2: 20 vs 21), (w3: 30 vs 26): differences 3, −1, 4, mean 2, sample
   // sd √7 (deviations 1, −3, 2), se √7 / √3. w4 is only in A and is left out.
-  const CsvTable a = run_of("new", {{"w1", "1", "10"}, {"w2", "2", "20"}, {"w3", "3", "30"},
-                                    {"w4", "4", "99"}});
+  const CsvTable a =
+      run_of("new", {{"w1", "1", "10"}, {"w2", "2", "20"}, {"w3", "3", "30"}, {"w4", "4", "99"}});
   const CsvTable b = run_of("old", {{"w3", "3", "26"}, {"w1", "1", "7"}, {"w2", "2", "21"}});
   std::string error;
   const auto c = compare_paired(a, "a.csv", b, "b.csv", error);

@@ -5,6 +5,7 @@
 #include "aloft/planning/deadline.hpp"
 #include "aloft/world/random_world.hpp"
 
+#include <unistd.h>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -14,7 +15,6 @@
 #include <mutex>
 #include <ostream>
 #include <thread>
-#include <unistd.h>
 
 namespace aloft::bench {
 namespace {
@@ -31,13 +31,34 @@ const char* end_name(EpisodeEnd end) {
 std::vector<std::string> header_for(const AloftConfig& config) {
   std::vector<std::string> header = {kColEpisode, "config_id", "config", "planner"};
   for (const ConfigEntry& entry : list_config(config)) header.push_back(entry.key);
-  for (const char* name :
-       {"world", "world_seed", "seed", "value", "time_cost", "danger_cost",
-        "classification_reward", "finish_reward", "end", "finished", "classified", "sim_time_s",
-        "plans", "plans_applied", "mean_plan_ms", "max_plan_ms", "deliberation_s", "mean_depth",
-        "utility_evaluations", "simulation_steps", "utility_particle_terms",
-        "simulation_particle_steps", "refused_commands", "plans_skipped", "plans_kept",
-        "mean_n_obs", "mean_n_pfs", "mean_n_pg"}) {
+  for (const char* name : {"world",
+                           "world_seed",
+                           "seed",
+                           "value",
+                           "time_cost",
+                           "danger_cost",
+                           "classification_reward",
+                           "finish_reward",
+                           "end",
+                           "finished",
+                           "classified",
+                           "sim_time_s",
+                           "plans",
+                           "plans_applied",
+                           "mean_plan_ms",
+                           "max_plan_ms",
+                           "deliberation_s",
+                           "mean_depth",
+                           "utility_evaluations",
+                           "simulation_steps",
+                           "utility_particle_terms",
+                           "simulation_particle_steps",
+                           "refused_commands",
+                           "plans_skipped",
+                           "plans_kept",
+                           "mean_n_obs",
+                           "mean_n_pfs",
+                           "mean_n_pg"}) {
     header.emplace_back(name);
   }
   return header;
@@ -101,8 +122,7 @@ std::optional<PlannerKind> parse_planner(const std::string& name) {
   return std::nullopt;
 }
 
-std::optional<CsvTable> run_bench(const RunPlan& plan, std::ostream& progress,
-                                  std::string& error) {
+std::optional<CsvTable> run_bench(const RunPlan& plan, std::ostream& progress, std::string& error) {
   const long long worlds =
       plan.worlds.empty() ? plan.random_worlds : static_cast<long long>(plan.worlds.size());
   const long long per_config = worlds * plan.repeats;
@@ -124,8 +144,8 @@ std::optional<CsvTable> run_bench(const RunPlan& plan, std::ostream& progress,
   }
 
   CsvTable table;
-  table.header = header_for(plan.configurations.empty() ? AloftConfig{}
-                                                        : plan.configurations.front().config);
+  table.header =
+      header_for(plan.configurations.empty() ? AloftConfig{} : plan.configurations.front().config);
   table.rows.resize(indices.size());
   std::vector<std::string> errors(indices.size());
 
@@ -156,13 +176,14 @@ std::optional<CsvTable> run_bench(const RunPlan& plan, std::ostream& progress,
       const std::uint64_t seed = world.first_seed + r;
       try {
         Scenario scenario;
-        if (plan.worlds.empty()) scenario = make_random_world(world.first_seed);
-        else scenario = world.scenario;
+        if (plan.worlds.empty())
+          scenario = make_random_world(world.first_seed);
+        else
+          scenario = world.scenario;
         if (plan.duration_s > 0.0) scenario.mission.duration_s = plan.duration_s;
         EpisodeOptions options = episode_options(configuration.config);
         options.planner = configuration.planner;
-        const bool measured =
-            options.dynamics.sd == SimulatedDynamicsMode::measured;
+        const bool measured = options.dynamics.sd == SimulatedDynamicsMode::measured;
         if (measured && plan.planning_budget_s > 0.0) {
           options.planning_budget_s = plan.planning_budget_s;
         }
@@ -175,8 +196,7 @@ std::optional<CsvTable> run_bench(const RunPlan& plan, std::ostream& progress,
         table.rows[k] = std::move(row);
       } catch (const std::exception& e) {
         errors[k] = "episode " + std::to_string(i) + " (config '" + configuration.label +
-                    "', world " + world.name + ", seed " + std::to_string(seed) +
-                    "): " + e.what();
+                    "', world " + world.name + ", seed " + std::to_string(seed) + "): " + e.what();
         failed.store(true);
       }
       done.fetch_add(1);
@@ -206,7 +226,7 @@ std::optional<CsvTable> run_bench(const RunPlan& plan, std::ostream& progress,
       const double elapsed = std::chrono::duration<double>(now - start).count();
       // A terminal gets a line redrawn 4 times a second; a log a line every 10 s.
       if (plan.progress && now - last_report >= (tty ? std::chrono::milliseconds(250)
-                                                      : std::chrono::milliseconds(10000))) {
+                                                     : std::chrono::milliseconds(10000))) {
         last_report = now;
         progress << (tty ? "\r" : "") << progress_line(done.load(), total, elapsed)
                  << (tty ? "" : "\n") << std::flush;

@@ -54,10 +54,13 @@ std::optional<std::vector<ConfigSummary>> summarise(CsvTable& table, std::string
   const int plans = table.column(kColPlans);
   const int plan_ms = table.column(kColMeanPlanMs);
   const int depth = table.column(kColMeanDepth);
-  for (const auto& [index, name] :
-       {std::pair{episode, kColEpisode}, {config_id, kColConfigId}, {config, kColConfig},
-        {value, kColValue}, {plans, kColPlans}, {plan_ms, kColMeanPlanMs},
-        {depth, kColMeanDepth}}) {
+  for (const auto& [index, name] : {std::pair{episode, kColEpisode},
+                                    {config_id, kColConfigId},
+                                    {config, kColConfig},
+                                    {value, kColValue},
+                                    {plans, kColPlans},
+                                    {plan_ms, kColMeanPlanMs},
+                                    {depth, kColMeanDepth}}) {
     if (index < 0) {
       error = std::string("no column '") + name + "'";
       return std::nullopt;
@@ -97,8 +100,8 @@ std::optional<std::vector<ConfigSummary>> summarise(CsvTable& table, std::string
     const auto d = parse_number(get(depth));
     if (!id || !v || !n || !ms || !d) {
       const int bad = !id ? config_id : !v ? value : !n ? plans : !ms ? plan_ms : depth;
-      error = "episode " + get(episode) + ": column " + table.header[static_cast<std::size_t>(bad)] +
-              " is not a number ('" + get(bad) + "')";
+      error = "episode " + get(episode) + ": column " +
+              table.header[static_cast<std::size_t>(bad)] + " is not a number ('" + get(bad) + "')";
       return std::nullopt;
     }
     if (!std::isfinite(*v)) {  // an episode's value is always finite: this file was edited
@@ -148,8 +151,8 @@ void print_markdown(const std::vector<ConfigSummary>& summaries, std::ostream& o
       << "|---|---:|---:|---:|---:|---:|\n";
   for (const ConfigSummary& s : summaries) {
     out << "| " << s.label << " | " << s.episodes << " | " << fixed(s.mean_value, 2) << " | ±"
-        << fixed(s.ci95, 2) << " | " << fixed(s.mean_plan_ms, 3) << " | "
-        << fixed(s.mean_depth, 2) << " |\n";
+        << fixed(s.ci95, 2) << " | " << fixed(s.mean_plan_ms, 3) << " | " << fixed(s.mean_depth, 2)
+        << " |\n";
   }
 }
 
@@ -162,8 +165,8 @@ std::string json_line(const std::vector<ConfigSummary>& summaries) {
   return "{\"worlds\": " + std::to_string(s.episodes) +
          ", \"mean_value\": " + json_number(s.mean_value) + ", \"ci95\": " + json_number(s.ci95) +
          ", \"mean_plan_ms\": " + json_number(s.mean_plan_ms) +
-         ", \"mean_depth\": " + json_number(s.mean_depth) + ", \"config\": " +
-         json_string(s.label) + "}";
+         ", \"mean_depth\": " + json_number(s.mean_depth) +
+         ", \"config\": " + json_string(s.label) + "}";
 }
 
 }  // namespace aloft::bench

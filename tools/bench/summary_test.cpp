@@ -11,7 +11,7 @@ namespace {
 
 CsvTable table_of(const std::vector<std::vector<std::string>>& rows) {
   CsvTable table;
-  table.header = {kColEpisode, kColConfigId, kColConfig, kColValue,
+  table.header = {kColEpisode, kColConfigId,   kColConfig,   kColValue,
                   kColPlans,   kColMeanPlanMs, kColMeanDepth};
   table.rows = rows;
   return table;
@@ -49,7 +49,8 @@ TEST(BenchSummary, MeanCiAndPlanWeightedFiguresByHand) {
 
 TEST(BenchSummary, DuplicateEpisodesAndBadCellsAreRefused) {
   std::string error;
-  CsvTable twice = table_of({{"0", "0", "a", "1", "1", "1", "1"}, {"0", "0", "a", "2", "1", "1", "1"}});
+  CsvTable twice =
+      table_of({{"0", "0", "a", "1", "1", "1", "1"}, {"0", "0", "a", "2", "1", "1", "1"}});
   EXPECT_FALSE(summarise(twice, error));
   EXPECT_NE(error.find("0"), std::string::npos) << error;
 

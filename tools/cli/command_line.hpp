@@ -84,8 +84,8 @@ inline std::string default_lcm_url() {
   return url != nullptr && *url != '\0' ? url : kBuiltInLcmUrl;
 }
 
-// Parses the command line. On --help or --version (printed) it returns 0, on a usage error (printed with a
-// hint) kExitBadInput: the status to exit with. Nothing when the program should go on.
+// Parses the command line. On --help or --version (printed) it returns 0, on a usage error (printed
+// with a hint) kExitBadInput: the status to exit with. Nothing when the program should go on.
 inline std::optional<int> parse(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);

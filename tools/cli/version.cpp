@@ -1,5 +1,6 @@
-// The one translation unit that includes the generated aloft/version.hpp (cmake/AloftVersion.cmake):
-// a new commit reconfigures and rebuilds this file, and the programs are only relinked.
+// The one translation unit that includes the generated aloft/version.hpp
+// (cmake/AloftVersion.cmake): a new commit reconfigures and rebuilds this file, and the programs
+// are only relinked.
 #include "version.hpp"
 
 #include "aloft/version.hpp"

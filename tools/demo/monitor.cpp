@@ -21,9 +21,9 @@
 #include "command_line.hpp"
 #include "signed_bus.hpp"
 
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
-#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -56,9 +56,7 @@ struct View {
   std::optional<double> score_at_s;  // sim time of the last score
   bool score_finished = false;       // the last score's: the episode ended with a finish
 
-  void on_mission(const aloft::mission_t& message) {
-    duration_s = message.duration_s;
-  }
+  void on_mission(const aloft::mission_t& message) { duration_s = message.duration_s; }
 
   void on_vehicle(const aloft::vehicle_state_t& message) {
     sim_time_s = message.sim_time_s;
@@ -76,9 +74,7 @@ struct View {
     kept = message.kept != 0;
     ++plans;
   }
-  void on_status(const aloft::status_t& message) {
-    failsafe = message.failsafe_state;
-  }
+  void on_status(const aloft::status_t& message) { failsafe = message.failsafe_state; }
 
   bool over() const { return over_at_s.has_value(); }
   // The episode is over and its final score is in: nothing the line shows changes any more.
@@ -91,7 +87,8 @@ struct View {
   }
 
   void print(bool tty, const std::string& last_field, bool final) const {
-    std::fprintf(stderr, "%s t %6.1f s | score %7.2f | classified %d | plans %ld, d%d o%d %s | %s%s",
+    std::fprintf(stderr,
+                 "%s t %6.1f s | score %7.2f | classified %d | plans %ld, d%d o%d %s | %s%s",
                  tty ? "\r" : "", sim_time_s, value, classified, plans, depth, n_obs,
                  kept ? "kept" : "new", last_field.c_str(), final || !tty ? "\n" : "\033[K");
   }
@@ -100,9 +97,10 @@ struct View {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"aloft-monitor: a live progress line for an aloft bus (tools/aloft demo). It ends "
-               "once the vehicle reports the episode over and its final ALOFT_SCORE has come, "
-               "or on SIGINT/SIGTERM"};
+  CLI::App app{
+      "aloft-monitor: a live progress line for an aloft bus (tools/aloft demo). It ends "
+      "once the vehicle reports the episode over and its final ALOFT_SCORE has come, "
+      "or on SIGINT/SIGTERM"};
   aloft::cli::add_version_flag(app, "aloft-monitor");
   std::string url;
   app.add_option("--lcm-url", url, "LCM URL (default: LCM's)")->type_name("URL");
@@ -120,8 +118,7 @@ int main(int argc, char** argv) {
   aloft::bus::SignedBus bus(lcm, std::move(key), aloft::bus::kLinkAloftMonitor);
   View view;
   bus.subscribe_decoded<aloft::mission_t>(
-      "ALOFT_MISSION",
-      [&](const std::string&, const aloft::mission_t& m) { view.on_mission(m); });
+      "ALOFT_MISSION", [&](const std::string&, const aloft::mission_t& m) { view.on_mission(m); });
   bus.subscribe_decoded<aloft::vehicle_state_t>(
       "ALOFT_VEHICLE_STATE",
       [&](const std::string&, const aloft::vehicle_state_t& m) { view.on_vehicle(m); });

@@ -55,9 +55,9 @@ std::vector<World> make_worlds(std::size_t particles) {
       const double t = k * kTick_s;
       const Vec2 position =
           centre + 50.0 * Vec2(std::cos(angular_rate * t), std::sin(angular_rate * t));
-      Frame frame{Camera(position, 1.0 * t, mission.vehicle.camera_fov_rad,
-                         mission.vehicle.camera_range_m),
-                  {}};
+      Frame frame{
+          Camera(position, 1.0 * t, mission.vehicle.camera_fov_rad, mission.vehicle.camera_range_m),
+          {}};
       for (const AgentTruth& truth : world.scenario.truth) {
         frame.detections.push_back(model.draw(frame.camera, blockers, truth.position, rng));
       }

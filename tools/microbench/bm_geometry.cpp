@@ -53,7 +53,8 @@ void BM_LineOfSight(benchmark::State& state) {
   for (auto _ : state) {
     for (int w = 0; w < kWorlds; ++w) {
       const std::vector<Vec2>& p = f.points[w];
-      for (std::size_t q = 0; q < kQueriesPerWorld; ++q) clear += blockers[w].clear(p[2 * q], p[2 * q + 1]);
+      for (std::size_t q = 0; q < kQueriesPerWorld; ++q)
+        clear += blockers[w].clear(p[2 * q], p[2 * q + 1]);
     }
     queries += kWorlds * kQueriesPerWorld;
     benchmark::DoNotOptimize(clear);
@@ -75,7 +76,8 @@ void BM_SegmentFree(benchmark::State& state) {
   if (reach_m > 0.0) {
     for (auto& p : ends) {
       for (std::size_t q = 0; q < kQueriesPerWorld; ++q)
-        p[2 * q + 1] = p[2 * q] + Vec2(rng.uniform(-reach_m, reach_m), rng.uniform(-reach_m, reach_m));
+        p[2 * q + 1] =
+            p[2 * q] + Vec2(rng.uniform(-reach_m, reach_m), rng.uniform(-reach_m, reach_m));
     }
   }
   std::size_t free = 0, queries = 0;

@@ -103,9 +103,8 @@ void BM_LargestMission_FirstPlan(benchmark::State& state) {
   for (auto _ : state) {
     PlanningContext context(mission, config.planner);
     const Deadline deadline = Deadline::after(clock, config.daemon.planner_deadline_s);
-    benchmark::DoNotOptimize(plan_compute_aware(context, config.planner, *belief,
-                                                mission.vehicle.start, 0.0, progress, {},
-                                                deadline, rng));
+    benchmark::DoNotOptimize(plan_compute_aware(
+        context, config.planner, *belief, mission.vehicle.start, 0.0, progress, {}, deadline, rng));
   }
 }
 BENCHMARK(BM_LargestMission_FirstPlan)->Unit(benchmark::kMillisecond)->Iterations(3);
@@ -138,7 +137,11 @@ void BM_PlanningContextByObstacles(benchmark::State& state) {
   state.SetComplexityN(state.range(0));
 }
 BENCHMARK(BM_PlanningContextByObstacles)
-    ->Arg(16)->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond)->Iterations(1)
+    ->Arg(16)
+    ->Arg(64)
+    ->Arg(256)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
     ->Complexity(benchmark::oNSquared);
 
 }  // namespace

@@ -145,9 +145,7 @@ void plan_under_deadline(benchmark::State& state, const ClockType& clock) {
   if (!gap_ms.empty()) state.counters["gap_p99_ms"] = percentile(gap_ms, 0.99);
   state.counters["depth_reached"] = depth_reached / static_cast<double>(overshoot_ms.size());
 }
-void BM_PlanDeadline(benchmark::State& state) {
-  plan_under_deadline(state, SteadyClock());
-}
+void BM_PlanDeadline(benchmark::State& state) { plan_under_deadline(state, SteadyClock()); }
 BENCHMARK(BM_PlanDeadline)->Unit(benchmark::kMillisecond)->Iterations(200);
 
 // The same on this thread's CPU-time clock: the search's own overshoot, without the scheduler's.

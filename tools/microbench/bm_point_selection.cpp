@@ -58,9 +58,9 @@ void BM_PointUtility(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) {
     const BeliefWorld& world = worlds[k % kWorlds];
-    const double utility = expected_point_utility(world.scenario.mission, *world.sight_blockers,
-                                                  world.particles, world.progress,
-                                                  points[(k / kWorlds) % kQueryPoints]);
+    const double utility =
+        expected_point_utility(world.scenario.mission, *world.sight_blockers, world.particles,
+                               world.progress, points[(k / kWorlds) % kQueryPoints]);
     benchmark::DoNotOptimize(utility);
     ++k;
   }

@@ -100,7 +100,7 @@ ReplanWorld make_replan_world(const Scenario& scenario, const PlannerParameters&
   for (int k = 0; k < 20; ++k) {
     for (std::size_t a = 0; a < scenario.truth.size(); ++a) {
       detections[a] = estimator.observation_model().draw(camera, estimator.sight_blockers(),
-                                                          scenario.truth[a].position, rng);
+                                                         scenario.truth[a].position, rng);
     }
     estimator.tick(kSensorTick_s, camera, detections, rng);
   }
@@ -123,9 +123,9 @@ void run_replans(benchmark::State& state, const std::vector<ReplanWorld>& worlds
          simulation_particle_steps = 0.0, counted_s = 0.0, with_action = 0.0;
   for (auto _ : state) {
     const ReplanWorld& world = worlds[w];
-    const Plan plan = replan(*world.context, parameters, *world.belief,
-                             world.context->mission().vehicle.start, world.belief->time_s,
-                             world.progress, Deadline::never(), rng);
+    const Plan plan =
+        replan(*world.context, parameters, *world.belief, world.context->mission().vehicle.start,
+               world.belief->time_s, world.progress, Deadline::never(), rng);
     benchmark::DoNotOptimize(plan.figures.expected_value);
     utility_evaluations += static_cast<double>(plan.figures.utility_evaluations);
     utility_particle_terms += static_cast<double>(plan.figures.utility_particle_terms);
@@ -153,8 +153,8 @@ void BM_ReplanByAgents(benchmark::State& state) {
   Rng rng(77);
   std::vector<ReplanWorld> worlds;
   for (int w = 0; w < kReplanWorldsPerCount; ++w) {
-    worlds.push_back(make_replan_world(make_large_world(agents, large_world_seed(agents, w)),
-                                       parameters, rng));
+    worlds.push_back(
+        make_replan_world(make_large_world(agents, large_world_seed(agents, w)), parameters, rng));
   }
   run_replans(state, worlds, parameters);
   state.SetComplexityN(agents);
@@ -190,8 +190,8 @@ BENCHMARK_CAPTURE(BM_ReplanLargeScenario, large_town, std::string("large-town.ya
 // ---------------------------------------------------------------------------------------------
 // Estimator
 
-constexpr int kFramesPerWorld = 600;   // 60 s of 10 Hz frames, replayed cyclically
-constexpr int kTicksPerLook = 20;      // the camera dwells 2 s on each agent in turn
+constexpr int kFramesPerWorld = 600;  // 60 s of 10 Hz frames, replayed cyclically
+constexpr int kTicksPerLook = 20;     // the camera dwells 2 s on each agent in turn
 constexpr double kLookDistance_m = 30.0;
 
 struct SensorFrame {
@@ -225,8 +225,8 @@ Camera camera_looking_at(const Mission& mission, const std::vector<Polygon>& no_
   }
   const Vec2 position = fallback.value_or(target);
   const Vec2 to_target = target - position;
-  return Camera(position, std::atan2(to_target.y(), to_target.x()),
-                mission.vehicle.camera_fov_rad, mission.vehicle.camera_range_m);
+  return Camera(position, std::atan2(to_target.y(), to_target.x()), mission.vehicle.camera_fov_rad,
+                mission.vehicle.camera_range_m);
 }
 
 // A world, its estimator and a minute of sensor frames. The camera hops from agent to agent
@@ -255,8 +255,7 @@ EstimatorWorld make_estimator_world(int agents, std::size_t particles) {
   for (int k = 0; k < kFramesPerWorld; ++k) {
     const std::size_t looked_at = static_cast<std::size_t>(k / kTicksPerLook) % agents;
     SensorFrame frame{
-        camera_looking_at(mission, no_fly, blockers, world.scenario.truth[looked_at].position),
-        {}};
+        camera_looking_at(mission, no_fly, blockers, world.scenario.truth[looked_at].position), {}};
     for (const AgentTruth& truth : world.scenario.truth) {
       if (frame.camera.visible(truth.position, blockers)) ++visible;
       frame.detections.push_back(model.draw(frame.camera, blockers, truth.position, rng));
@@ -300,8 +299,7 @@ BENCHMARK(BM_EstimatorTickByAgents)
     ->Complexity(benchmark::oN);
 
 void BM_EstimatorTickByParticles(benchmark::State& state) {
-  tick_estimator(state, static_cast<int>(state.range(0)),
-                 static_cast<std::size_t>(state.range(1)));
+  tick_estimator(state, static_cast<int>(state.range(0)), static_cast<std::size_t>(state.range(1)));
 }
 BENCHMARK(BM_EstimatorTickByParticles)
     ->ArgNames({"agents", "particles"})

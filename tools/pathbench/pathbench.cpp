@@ -18,7 +18,6 @@
 
 #include "command_line.hpp"
 
-#include <CLI/CLI.hpp>
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
@@ -28,11 +27,12 @@
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/util/Console.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <functional>
 #include <memory>
 #include <numbers>
@@ -142,7 +142,8 @@ struct WorldFigures {
 std::vector<Vec2> free_pairs(const PathPlanner& planner, const Box& bounds, Rng& rng, int pairs) {
   std::vector<Vec2> points;
   while (static_cast<int>(points.size()) < 2 * pairs) {
-    const Vec2 p{rng.uniform(bounds.min.x(), bounds.max.x()), rng.uniform(bounds.min.y(), bounds.max.y())};
+    const Vec2 p{rng.uniform(bounds.min.x(), bounds.max.x()),
+                 rng.uniform(bounds.min.y(), bounds.max.y())};
     if (planner.is_free(p)) points.push_back(p);
   }
   return points;
@@ -227,7 +228,8 @@ WorldFigures run_world(const Options& options, std::uint64_t seed, std::vector<S
     prm.setProblemDefinition(problem);
     const Clock::time_point ompl_start = Clock::now();
     const double ompl_cpu_start = process_cpu_us();
-    const ob::PlannerStatus status = prm.solve(ob::timedPlannerTerminationCondition(options.solve_limit_s));
+    const ob::PlannerStatus status =
+        prm.solve(ob::timedPlannerTerminationCondition(options.solve_limit_s));
     sample.ompl_cpu_us = process_cpu_us() - ompl_cpu_start;
     sample.ompl_us = microseconds_since(ompl_start);
     sample.ompl_found = status == ob::PlannerStatus::EXACT_SOLUTION;
@@ -274,8 +276,9 @@ double mean(const std::vector<double>& values) {
   return values.empty() ? 0.0 : sum / static_cast<double>(values.size());
 }
 
-void print_row(const char* name, const std::vector<double>& wall_us, const std::vector<double>& cpu_us,
-               const std::vector<double>& ratios, std::size_t queries) {
+void print_row(const char* name, const std::vector<double>& wall_us,
+               const std::vector<double>& cpu_us, const std::vector<double>& ratios,
+               std::size_t queries) {
   std::printf("| %s | %zu | %.1f | %.1f | %.1f | %.4f | %.4f |\n", name, queries, median(wall_us),
               quantile(wall_us, 0.9), median(cpu_us), mean(ratios),
               ratios.empty() ? 0.0 : *std::max_element(ratios.begin(), ratios.end()));
@@ -311,19 +314,23 @@ void print_table(const std::vector<Sample>& samples, const std::function<bool(co
     ompl_ratio.push_back(s.ompl_m / s.optimum_m);
     simplified_ratio.push_back(s.simplified_m / s.optimum_m);
   }
-  std::printf("\n%s (%zu pairs; OMPL's solve() found no path within the limit for %zu, its "
-              "roadmap alone had none for %zu)\n\n", title, kept, ompl_failed, query_failed);
-  std::printf("| planner | queries | median query µs (wall) | p90 µs (wall) | median µs (CPU) | "
-              "length / optimum, mean | max |\n");
+  std::printf(
+      "\n%s (%zu pairs; OMPL's solve() found no path within the limit for %zu, its "
+      "roadmap alone had none for %zu)\n\n",
+      title, kept, ompl_failed, query_failed);
+  std::printf(
+      "| planner | queries | median query µs (wall) | p90 µs (wall) | median µs (CPU) | "
+      "length / optimum, mean | max |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   print_row("aloft PathPlanner", ours_us, ours_cpu, ours_ratio, kept);
   print_row("OMPL PRM", ompl_us, ompl_cpu, ompl_ratio, kept);
   print_row("OMPL PRM + simplifier", simplified_us, simplified_cpu, simplified_ratio, kept);
   print_row("OMPL PRM roadmap query (no solve thread)", query_us, query_cpu, query_ratio, kept);
-  std::printf("\nMedian query time, OMPL PRM / aloft: %.0fx wall, %.0fx CPU; with the simplifier: "
-              "%.0fx wall, %.0fx CPU\n",
-              median(ompl_us) / median(ours_us), median(ompl_cpu) / median(ours_cpu),
-              median(simplified_us) / median(ours_us), median(simplified_cpu) / median(ours_cpu));
+  std::printf(
+      "\nMedian query time, OMPL PRM / aloft: %.0fx wall, %.0fx CPU; with the simplifier: "
+      "%.0fx wall, %.0fx CPU\n",
+      median(ompl_us) / median(ours_us), median(ompl_cpu) / median(ours_cpu),
+      median(simplified_us) / median(ours_us), median(simplified_cpu) / median(ours_cpu));
   std::printf("Median query time, OMPL roadmap query / aloft: %.0fx wall, %.0fx CPU\n",
               median(query_us) / median(ours_us), median(query_cpu) / median(ours_cpu));
 }
@@ -337,19 +344,21 @@ int run(const Options& options) {
     build_ms.push_back(figures.build_ms);
     milestones.push_back(static_cast<double>(figures.milestones));
   }
-  std::printf("aloft-pathbench: %d worlds (seeds %llu..), %d pairs each, margin %.1f m; OMPL PRM "
-              "roadmap grown %.2f s per world (median %.0f milestones), motion check '%s'%s, "
-              "solve limit %.1f s\n",
-              options.worlds, static_cast<unsigned long long>(options.first_seed), options.pairs,
-              options.margin_m, options.construct_s, median(milestones), options.motion.c_str(),
-              options.motion == "discrete"
-                  ? (" at " + std::to_string(options.resolution_m) + " m").c_str()
-                  : "",
-              options.solve_limit_s);
+  std::printf(
+      "aloft-pathbench: %d worlds (seeds %llu..), %d pairs each, margin %.1f m; OMPL PRM "
+      "roadmap grown %.2f s per world (median %.0f milestones), motion check '%s'%s, "
+      "solve limit %.1f s\n",
+      options.worlds, static_cast<unsigned long long>(options.first_seed), options.pairs,
+      options.margin_m, options.construct_s, median(milestones), options.motion.c_str(),
+      options.motion == "discrete" ? (" at " + std::to_string(options.resolution_m) + " m").c_str()
+                                   : "",
+      options.solve_limit_s);
   std::printf("aloft roadmap build: median %.2f ms per world (wall clock)\n", median(build_ms));
-  print_table(samples, [](const Sample&) { return true; }, "All pairs");
-  print_table(samples, [](const Sample& s) { return !s.straight; },
-              "Pairs whose straight segment is blocked");
+  print_table(
+      samples, [](const Sample&) { return true; }, "All pairs");
+  print_table(
+      samples, [](const Sample& s) { return !s.straight; },
+      "Pairs whose straight segment is blocked");
   return 0;
 }
 
@@ -361,7 +370,8 @@ int main(int argc, char** argv) {
   CLI::App app{"aloft's PathPlanner against OMPL's PRM on the same random worlds"};
   aloft::cli::add_version_flag(app, "aloft-pathbench");
   app.add_option("--worlds", options.worlds, "random worlds")->check(CLI::PositiveNumber);
-  app.add_option("--pairs", options.pairs, "free query pairs per world")->check(CLI::PositiveNumber);
+  app.add_option("--pairs", options.pairs, "free query pairs per world")
+      ->check(CLI::PositiveNumber);
   app.add_option("--first-seed", options.first_seed, "seed of the first world");
   app.add_option("--margin", options.margin_m, "safety margin, m")
       ->check(aloft::cli::finite_non_negative());
@@ -373,7 +383,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"segment", "discrete"}));
   app.add_option("--resolution", options.resolution_m, "discrete motion check step, m")
       ->check(aloft::cli::finite_positive());
-  app.add_option("--repeats", options.repeats, "runs per timed aloft query")->check(CLI::PositiveNumber);
+  app.add_option("--repeats", options.repeats, "runs per timed aloft query")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   return aloft::run(options);
 }

@@ -4,8 +4,8 @@
 #include <cairo-svg.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 
@@ -35,7 +35,8 @@ Format format_of(const std::string& file) {
   if (ends_with(file, ".png")) return Format::png;
   if (ends_with(file, ".svg")) return Format::svg;
   if (ends_with(file, ".pdf")) return Format::pdf;
-  throw std::invalid_argument(file + ": the picture's format comes from its extension: .png, "
+  throw std::invalid_argument(file +
+                              ": the picture's format comes from its extension: .png, "
                               ".svg or .pdf");
 }
 
@@ -49,12 +50,8 @@ Canvas::Canvas(const std::string& file, int width, int height)
     case Format::png:
       surface_ = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
       break;
-    case Format::svg:
-      surface_ = cairo_svg_surface_create(file.c_str(), width, height);
-      break;
-    case Format::pdf:
-      surface_ = cairo_pdf_surface_create(file.c_str(), width, height);
-      break;
+    case Format::svg: surface_ = cairo_svg_surface_create(file.c_str(), width, height); break;
+    case Format::pdf: surface_ = cairo_pdf_surface_create(file.c_str(), width, height); break;
   }
   if (cairo_surface_status(surface_) != CAIRO_STATUS_SUCCESS) {
     const std::string why = cairo_status_to_string(cairo_surface_status(surface_));
@@ -190,9 +187,7 @@ double Canvas::legend(const std::vector<LegendEntry>& entries) {
         cairo_arc(cr_, x + 8, y - 3.5, 6, 0, 2 * std::numbers::pi);
         cairo_stroke(cr_);
         break;
-      case Swatch::triangle:
-        start_marker(Vec2(x + 8, y - 2), entry.colour);
-        break;
+      case Swatch::triangle: start_marker(Vec2(x + 8, y - 2), entry.colour); break;
       case Swatch::point:
         cairo_arc(cr_, x + 8, y - 3.5, 4.5, 0, 2 * std::numbers::pi);
         set_colour({1, 1, 1});

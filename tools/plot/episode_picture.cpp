@@ -85,7 +85,8 @@ void timeline(Canvas& canvas, const EpisodeScene& scene, double top, double bott
   // The daemon's hovering failsafes, as bands behind the terms.
   for (const FailsafeInterval& failsafe : scene.failsafes) {
     const double x0 = x_of(failsafe.begin_s);
-    cairo_rectangle(cr, x0, chart_top, std::max(1.0, x_of(failsafe.end_s) - x0), bottom - chart_top);
+    cairo_rectangle(cr, x0, chart_top, std::max(1.0, x_of(failsafe.end_s) - x0),
+                    bottom - chart_top);
     canvas.set_colour(kFailsafe, 0.35);
     cairo_fill(cr);
   }
@@ -155,7 +156,8 @@ class LogEpisodeReader {
   // The scene; throws std::invalid_argument, naming `log_file`, without a mission or a state.
   EpisodeScene finish(const std::string& log_file) {
     if (!have_mission_) {
-      throw std::invalid_argument(log_file + ": no valid ALOFT_MISSION in the log (an "
+      throw std::invalid_argument(log_file +
+                                  ": no valid ALOFT_MISSION in the log (an "
                                   "lcm-logger file of aloft's bus has one a second)");
     }
     if (!have_vehicle_)

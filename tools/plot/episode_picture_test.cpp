@@ -32,8 +32,7 @@ using testing::kWork;
 using testing::Png;
 
 TEST(PlotEpisode, TheTracedEpisodeIsTheBenchsAndIsDrawn) {
-  const ScenarioLoadResult loaded =
-      load_scenario_file(kScenarios + "default.yaml");
+  const ScenarioLoadResult loaded = load_scenario_file(kScenarios + "default.yaml");
   ASSERT_TRUE(loaded.scenario);
   const EpisodeScene scene = episode_scene(*loaded.scenario, 2);
   // Tracing reads, never draws: the same episode bit for bit.
@@ -58,8 +57,7 @@ TEST(PlotEpisode, TheTracedEpisodeIsTheBenchsAndIsDrawn) {
 }
 
 TEST(PlotEpisode, ADaemonRunIsReadBackFromItsLcmLog) {
-  const ScenarioLoadResult loaded =
-      load_scenario_file(kScenarios + "default.yaml");
+  const ScenarioLoadResult loaded = load_scenario_file(kScenarios + "default.yaml");
   ASSERT_TRUE(loaded.scenario);
   const std::string file = kWork + "/run.lcmlog";
   {
@@ -167,7 +165,8 @@ TEST(PlotLog, AnEventClaimingTwoGibibytesIsReportedNotRead) {
       << event_header(1, 11, 0x7fffffff) << "ALOFT_SCORE" << std::string(64, '\0');
   std::vector<std::string> notes;
   long events = 0;
-  read_log(file, [&](const lcm::LogEvent&) { ++events; }, notes);
+  read_log(
+      file, [&](const lcm::LogEvent&) { ++events; }, notes);
   EXPECT_EQ(events, 1);
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_EQ(notes[0], "the log cannot be read on from byte " + std::to_string(whole) + " of " +
@@ -183,7 +182,8 @@ TEST(PlotLog, AnEventClaimingTwoGibibytesIsReportedNotRead) {
   } catch (const std::invalid_argument& error) {
     const std::string message = error.what();
     EXPECT_NE(message.find(first + ": no valid ALOFT_MISSION"), std::string::npos) << message;
-    EXPECT_NE(message.find("its event 1 claims 11 + 2147483647 bytes"), std::string::npos) << message;
+    EXPECT_NE(message.find("its event 1 claims 11 + 2147483647 bytes"), std::string::npos)
+        << message;
   }
 }
 
@@ -194,7 +194,8 @@ TEST(PlotLog, AFifoADeviceAndADirectoryAreRefusedWithoutBlocking) {
   const auto refusal = [](const std::string& path) {
     std::vector<std::string> notes;
     try {
-      read_log(path, [](const lcm::LogEvent&) {}, notes);
+      read_log(
+          path, [](const lcm::LogEvent&) {}, notes);
     } catch (const std::invalid_argument& error) {
       return std::string(error.what());
     }
@@ -202,7 +203,8 @@ TEST(PlotLog, AFifoADeviceAndADirectoryAreRefusedWithoutBlocking) {
   };
   // Before the fix, the FIFO blocked in fopen and /dev/zero was scanned for ever.
   EXPECT_EQ(refusal(fifo), fifo + ": cannot read: is a FIFO (named pipe), not a regular file");
-  EXPECT_EQ(refusal("/dev/zero"), "/dev/zero: cannot read: is a character device, not a regular file");
+  EXPECT_EQ(refusal("/dev/zero"),
+            "/dev/zero: cannot read: is a character device, not a regular file");
   EXPECT_EQ(refusal(kWork), kWork + ": cannot read: is a directory");
   std::remove(fifo.c_str());
 }

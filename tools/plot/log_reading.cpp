@@ -19,8 +19,8 @@ void SkipCounts::add(const std::string& channel, const std::string& why) {
 
 void SkipCounts::report(std::vector<std::string>& notes) const {
   for (const auto& [channel, count] : counts_) {
-    notes.push_back(channel + ": " + std::to_string(count.n) + " event(s) skipped, the last: " +
-                    count.last);
+    notes.push_back(channel + ": " + std::to_string(count.n) +
+                    " event(s) skipped, the last: " + count.last);
   }
 }
 

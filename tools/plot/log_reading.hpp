@@ -68,7 +68,8 @@ void read_log(const std::string& log_file,
 template <typename Reader>
 auto scene_from_log(const std::string& log_file, Reader& reader) {
   std::vector<std::string> tail;
-  read_log(log_file, [&](const lcm::LogEvent& event) { reader.read(event); }, tail);
+  read_log(
+      log_file, [&](const lcm::LogEvent& event) { reader.read(event); }, tail);
   try {
     auto scene = reader.finish(log_file);
     scene.notes.insert(scene.notes.end(), tail.begin(), tail.end());

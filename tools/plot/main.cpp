@@ -56,16 +56,18 @@ int draw_and_report(const std::string& out, int width, int height, const std::st
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"aloft-plot: pictures of aloft's worlds, replans, episodes and aloft-bench's "
-               "sweeps. The format follows the output file's extension: .png, .svg or .pdf."};
+  CLI::App app{
+      "aloft-plot: pictures of aloft's worlds, replans, episodes and aloft-bench's "
+      "sweeps. The format follows the output file's extension: .png, .svg or .pdf."};
   app.set_help_flag("-h,--help", "Print this help and exit");
   aloft::cli::add_version_flag(app, "aloft-plot");
   app.require_subcommand(1);
   std::string out;  // default: the subcommand's name, .png
   int width = 900, height = 640;
   const auto common = [&](CLI::App* command) {
-    command->add_option("-o,--out", out,
-                        "Output file (.png, .svg or .pdf; default " + command->get_name() + ".png)")
+    command
+        ->add_option("-o,--out", out,
+                     "Output file (.png, .svg or .pdf; default " + command->get_name() + ".png)")
         ->type_name("FILE");
     command->add_option("--width", width, "Width in pixels (PNG) or points (default 900)")
         ->check(CLI::Range(300, 20000));
@@ -74,23 +76,26 @@ int main(int argc, char** argv) {
   };
   std::string scenario;
   CLI::App* world = app.add_subcommand(
-      "world", "The world (Fig. 1): bounds, obstacles, finish areas, roads, agents' priors and "
-               "radii, the start");
+      "world",
+      "The world (Fig. 1): bounds, obstacles, finish areas, roads, agents' priors and "
+      "radii, the start");
   world->add_option("SCENARIO", scenario, "Scenario file, or random:SEED")->required();
   common(world);
   std::uint64_t seed = 0;
   double at_s = 0.0;
   CLI::App* problem = app.add_subcommand(
-      "problem", "One replan (Fig. 2): the belief's particles, the point-utility field, the "
-                 "selected points, the pruned problem graph and the chosen action");
+      "problem",
+      "One replan (Fig. 2): the belief's particles, the point-utility field, the "
+      "selected points, the pruned problem graph and the chosen action");
   auto* problem_scenario =
       problem->add_option("SCENARIO", scenario, "Scenario file, or random:SEED");
   problem->add_option("--seed", seed, "The estimator's and planner's seed (default 0)");
   std::string problem_log;
-  problem->add_option("--log", problem_log,
-                      "Draw one of a daemon run's replans instead, from an lcm-logger file of its "
-                      "bus: the last ALOFT_PLAN at or before --at (default: the first), with the "
-                      "ALOFT_BELIEF sample it was made from")
+  problem
+      ->add_option("--log", problem_log,
+                   "Draw one of a daemon run's replans instead, from an lcm-logger file of its "
+                   "bus: the last ALOFT_PLAN at or before --at (default: the first), with the "
+                   "ALOFT_BELIEF sample it was made from")
       ->type_name("FILE")
       ->excludes(problem_scenario);
   problem->add_option(
@@ -98,40 +103,44 @@ int main(int argc, char** argv) {
       "Sim time of the replan (s, default 0: the prior alone): the belief after hovering at the "
       "start until then; before the mission's end)");
   common(problem);
-  CLI::App* episode = app.add_subcommand(
-      "episode", "One lock-step episode (Table 1, SD counted): the flown track with camera "
-                 "footprints, true and believed agent tracks, the score's terms over time");
+  CLI::App* episode =
+      app.add_subcommand("episode",
+                         "One lock-step episode (Table 1, SD counted): the flown track with camera "
+                         "footprints, true and believed agent tracks, the score's terms over time");
   std::string log_file;
-  auto* episode_scenario =
-      episode->add_option("SCENARIO", scenario,
-                          "Scenario file, or random:SEED (flown in lock-step)");
+  auto* episode_scenario = episode->add_option(
+      "SCENARIO", scenario, "Scenario file, or random:SEED (flown in lock-step)");
   episode->add_option("--seed", seed, "The episode's seed (default 0)");
-  episode->add_option("--log", log_file,
-                      "Draw a daemon run instead, from an lcm-logger file of its bus "
-                      "(tools/aloft demo --record)")
+  episode
+      ->add_option("--log", log_file,
+                   "Draw a daemon run instead, from an lcm-logger file of its bus "
+                   "(tools/aloft demo --record)")
       ->type_name("FILE")
       ->excludes(episode_scenario);
   common(episode);
   std::string csv;
   CLI::App* sweep = app.add_subcommand(
-      "sweep", "aloft-bench results (its --csv) over one swept key as a line with 95 % CIs, or "
-               "over two as a heat map (Fig. 3) or lines over one of them (Table 2)");
+      "sweep",
+      "aloft-bench results (its --csv) over one swept key as a line with 95 % CIs, or "
+      "over two as a heat map (Fig. 3) or lines over one of them (Table 2)");
   sweep->add_option("CSV", csv, "An aloft-bench --csv file")->required();
   std::string lines_over;
-  sweep->add_option("--lines-over", lines_over,
-                    "Draw a two-key sweep as lines over this key, one line per value of the other "
-                    "(default: a heat map)")
+  sweep
+      ->add_option("--lines-over", lines_over,
+                   "Draw a two-key sweep as lines over this key, one line per value of the other "
+                   "(default: a heat map)")
       ->type_name("KEY");
   common(sweep);
-  app.footer("Exit status: 0 success, 2 bad input (usage, scenario, log, CSV, size, format), 1 the "
-             "file could not be written.\n"
-             "Examples: aloft-plot world config/scenarios/harbour.yaml -o harbour.svg"
-             "\n          aloft-plot problem config/scenarios/default.yaml --seed 3 --at 2"
-             "\n          aloft-plot episode --log build/demo/last.lcmlog -o last.pdf"
-             "\n          aloft-plot problem --log build/demo/last.lcmlog --at 20 -o plan20.png"
-             "\n          aloft-plot world random:7 --width 1200 --height 800 -o w7.png"
-             "\n          aloft-plot sweep results/fig3.csv -o fig3.png"
-             "\n          aloft-plot sweep results/table2.csv --lines-over n_obs -o table2.svg");
+  app.footer(
+      "Exit status: 0 success, 2 bad input (usage, scenario, log, CSV, size, format), 1 the "
+      "file could not be written.\n"
+      "Examples: aloft-plot world config/scenarios/harbour.yaml -o harbour.svg"
+      "\n          aloft-plot problem config/scenarios/default.yaml --seed 3 --at 2"
+      "\n          aloft-plot episode --log build/demo/last.lcmlog -o last.pdf"
+      "\n          aloft-plot problem --log build/demo/last.lcmlog --at 20 -o plan20.png"
+      "\n          aloft-plot world random:7 --width 1200 --height 800 -o w7.png"
+      "\n          aloft-plot sweep results/fig3.csv -o fig3.png"
+      "\n          aloft-plot sweep results/table2.csv --lines-over n_obs -o table2.svg");
   if (const std::optional<int> status = aloft::cli::parse(app, argc, argv)) return *status;
   if (out.empty()) out = app.get_subcommands().front()->get_name() + ".png";
 

@@ -135,7 +135,8 @@ inline int expect_buildings_drawn(const Png& image, const Canvas& canvas, const 
   int buildings = 0;
   for (const Obstacle& obstacle : mission.obstacles) {
     if (!(obstacle.no_fly && obstacle.blocks_sight)) continue;
-    EXPECT_GT(image.share_of(canvas, obstacle.polygon, kBuilding), 0.75) << "building " << buildings;
+    EXPECT_GT(image.share_of(canvas, obstacle.polygon, kBuilding), 0.75)
+        << "building " << buildings;
     ++buildings;
   }
   return buildings;

@@ -23,7 +23,7 @@
 namespace aloft::plot {
 namespace {
 
-constexpr int kFieldCells = 70;            // per side of the utility heat map
+constexpr int kFieldCells = 70;                // per side of the utility heat map
 constexpr std::size_t kUtilityParticles = 50;  // per agent, for the field
 constexpr std::size_t kDrawnParticles = 150;   // per agent, as dots
 const Rgb kGraph{0.25, 0.25, 0.25};
@@ -39,7 +39,8 @@ void draw_field(Canvas& canvas, const ProblemScene& scene, const PlanningContext
     particles.push_back(subsample(agent.particles, kUtilityParticles, rng));
   const MissionProgress& progress = scene.progress;
   const Box& b = mission.bounds;
-  const double dx = (b.max.x() - b.min.x()) / kFieldCells, dy = (b.max.y() - b.min.y()) / kFieldCells;
+  const double dx = (b.max.x() - b.min.x()) / kFieldCells,
+               dy = (b.max.y() - b.min.y()) / kFieldCells;
   std::vector<double> values;
   double scale = 1e-9;
   for (int j = 0; j < kFieldCells; ++j) {
@@ -118,10 +119,8 @@ std::string action_words(const ProblemScene& scene) {
   switch (a.kind) {
     case ActionKind::fly:
       return "fly to node " + std::to_string(scene.plan.problem.edges[a.edge].to);
-    case ActionKind::classify:
-      return "classify " + scene.scenario.mission.agents[a.target].id;
-    case ActionKind::finish:
-      return "finish";
+    case ActionKind::classify: return "classify " + scene.scenario.mission.agents[a.target].id;
+    case ActionKind::finish: return "finish";
   }
   return "";
 }
@@ -132,8 +131,10 @@ ProblemScene problem_scene(const Scenario& scenario, std::uint64_t seed, double 
   const double duration_s = scenario.mission.duration_s;
   if (!(at_s >= 0.0 && at_s < duration_s)) {
     char why[160];
-    std::snprintf(why, sizeof why, "--at %g: a replan's time is from 0 to before the mission's "
-                  "end (%g s)", at_s, duration_s);
+    std::snprintf(why, sizeof why,
+                  "--at %g: a replan's time is from 0 to before the mission's "
+                  "end (%g s)",
+                  at_s, duration_s);
     throw std::invalid_argument(why);
   }
   ProblemScene scene;

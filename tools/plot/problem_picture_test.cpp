@@ -2,8 +2,8 @@
 // (belief at the asked time, a plan with an action from node 0) and drawn at the asked size, with
 // the buildings in their colour where they are and the chosen action's colour in it; the SVG
 // has the asked size too.
-#include "picture_test_support.hpp"
 #include "problem_picture.hpp"
+#include "picture_test_support.hpp"
 #include "world_picture.hpp"
 
 #include "aloft/world/scenario_loader.hpp"
@@ -111,8 +111,9 @@ TEST(PlotProblem, ADaemonsReplanIsReadBackFromItsLcmLog) {
     EXPECT_EQ(scene.plan.action.edge, made.plan.action.edge);
     EXPECT_EQ(scene.progress.classified, progress.classified);
     ASSERT_EQ(scene.notes.size(), 1u);
-    EXPECT_EQ(scene.notes[0], "ALOFT_PLAN: 1 event(s) skipped, the last: node_x_m/node_y_m[0]: "
-                              "outside the world or not finite");
+    EXPECT_EQ(scene.notes[0],
+              "ALOFT_PLAN: 1 event(s) skipped, the last: node_x_m/node_y_m[0]: "
+              "outside the world or not finite");
   }
   const std::string picture = kWork + "/replan.png";
   {

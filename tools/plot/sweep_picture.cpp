@@ -16,11 +16,13 @@ const Rgb kInk{0.1, 0.1, 0.1};
 // A colour between dark blue (t = 0) and yellow (t = 1), through teal and green.
 Rgb ramp(double t) {
   t = std::clamp(t, 0.0, 1.0);
-  const Rgb stops[] = {{0.18, 0.10, 0.45}, {0.13, 0.45, 0.55}, {0.30, 0.70, 0.40}, {0.98, 0.90, 0.15}};
+  const Rgb stops[] = {
+      {0.18, 0.10, 0.45}, {0.13, 0.45, 0.55}, {0.30, 0.70, 0.40}, {0.98, 0.90, 0.15}};
   const double x = t * 3.0;
   const int i = std::min(2, static_cast<int>(x));
   const double f = x - i;
-  return {stops[i].r + f * (stops[i + 1].r - stops[i].r), stops[i].g + f * (stops[i + 1].g - stops[i].g),
+  return {stops[i].r + f * (stops[i + 1].r - stops[i].r),
+          stops[i].g + f * (stops[i + 1].g - stops[i].g),
           stops[i].b + f * (stops[i + 1].b - stops[i].b)};
 }
 
@@ -180,9 +182,9 @@ void line_chart(Canvas& canvas, const Sweep& sweep, std::size_t over) {
       cairo_arc(cr, x, y_of(p->mean), 3.5, 0, 2 * std::numbers::pi);
       cairo_fill(cr);
     }
-    legend.push_back({sweep.keys.size() == 2 ? sweep.keys[other] + "=" + series[s]
-                                              : "mean episode value",
-                      colour, Swatch::line});
+    legend.push_back(
+        {sweep.keys.size() == 2 ? sweep.keys[other] + "=" + series[s] : "mean episode value",
+         colour, Swatch::line});
   }
   canvas.text(Vec2(left, canvas.panel_bottom() + 4), sweep.keys[over] + " →", 11.0, kInk);
   canvas.text(Vec2(canvas.panel_left(), canvas.panel_top() + 6), "mean episode value (points)",
@@ -211,9 +213,11 @@ Sweep sweep_of(const std::vector<bench::ConfigSummary>& summaries) {
       throw std::invalid_argument("configuration '" + s.label +
                                   "': its mean or 95 % CI is not finite (values too large?)");
     }
-    if (sweep.points.empty()) sweep.keys = keys;
+    if (sweep.points.empty())
+      sweep.keys = keys;
     else if (keys != sweep.keys)
-      throw std::invalid_argument("configuration '" + s.label + "' sweeps other keys than the first");
+      throw std::invalid_argument("configuration '" + s.label +
+                                  "' sweeps other keys than the first");
     sweep.points.push_back({values, s.mean_value, s.ci95, s.episodes});
   }
   if (sweep.points.empty()) throw std::invalid_argument("the CSV has no episodes");

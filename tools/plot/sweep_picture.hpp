@@ -21,8 +21,8 @@ struct SweepPoint {
 };
 
 struct Sweep {
-  std::vector<std::string> keys;     // one or two
-  std::vector<SweepPoint> points;    // in the bench's configuration order
+  std::vector<std::string> keys;   // one or two
+  std::vector<SweepPoint> points;  // in the bench's configuration order
 };
 
 // Throws std::invalid_argument, saying why, for summaries with no swept key ("base"), labels that

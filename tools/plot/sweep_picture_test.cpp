@@ -2,8 +2,8 @@
 // is refused with why, and a two-key heat map holds its best and worst cells in the colour
 // ramp's two ends; a one-key sweep draws as a line, a two-key one as lines over the key asked,
 // one colour per value of the other; the SVG has the asked size.
-#include "picture_test_support.hpp"
 #include "sweep_picture.hpp"
+#include "picture_test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -79,13 +79,14 @@ TEST(PlotSweep, OneKeyDrawsLinesWithConfidenceBars) {
   const std::string file = kWork + "/sweep-line.png";
   {
     Canvas canvas(file, 640, 480);
-    sweep_picture(canvas, sweep_of({summary("depth=1", 51.9), summary("depth=2", 51.0),
-                                    summary("depth=3", 22.3)}),
-                  "test line");
+    sweep_picture(
+        canvas,
+        sweep_of({summary("depth=1", 51.9), summary("depth=2", 51.0), summary("depth=3", 22.3)}),
+        "test line");
   }
   const Png image(file);
   ASSERT_NO_FATAL_FAILURE(testing::expect_png(image, 640, 480));
-  EXPECT_TRUE(image.has({0.15, 0.40, 0.85}));  // the first series' colour
+  EXPECT_TRUE(image.has({0.15, 0.40, 0.85}));   // the first series' colour
   EXPECT_FALSE(image.has({0.85, 0.35, 0.10}));  // and no second series
 }
 

@@ -1,9 +1,9 @@
 // aloft-plot's world picture and canvas (tools/plot/world_picture.*, canvas.*): each format is
 // written at the size asked, the picture has pixels of each obstacle kind's colour where that
 // obstacle is, and a format or size it cannot draw is refused.
+#include "world_picture.hpp"
 #include "canvas.hpp"
 #include "picture_test_support.hpp"
-#include "world_picture.hpp"
 
 #include "aloft/world/scenario_loader.hpp"
 

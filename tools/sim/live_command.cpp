@@ -3,14 +3,14 @@
 #include "aloft/config/config.hpp"
 #include "aloft/sim/scripted_pilot.hpp"
 #include "aloft/world/scenario_loader.hpp"
-#include "bridge/command_message.hpp"
 #include "bridge/command_intake.hpp"
+#include "bridge/command_message.hpp"
 #include "bridge/mission_message.hpp"
 #include "bridge/sim_messages.hpp"
 #include "signed_bus.hpp"
 
-#include <lcm/lcm-cpp.hpp>
 #include <systemd/sd-daemon.h>
+#include <lcm/lcm-cpp.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -30,8 +30,8 @@ extern "C" void request_stop(int) { g_stop.store(true); }
 // The sim's own hover (on command loss) takes an id aloftd never sends, so that aloftd's next
 // command, even one the sim saw before the loss, is new to the Simulator and taken up again.
 constexpr std::uint64_t kOwnHoverSequence = std::numeric_limits<std::uint64_t>::max();
-constexpr double kStep_s = 0.05;            // the simulator's step, as in the bench
-constexpr double kMissionPeriod_s = 1.0;    // ALOFT_MISSION and ALOFT_SCORE, in sim time
+constexpr double kStep_s = 0.05;          // the simulator's step, as in the bench
+constexpr double kMissionPeriod_s = 1.0;  // ALOFT_MISSION and ALOFT_SCORE, in sim time
 
 std::int64_t utime_now() {
   return std::chrono::duration_cast<std::chrono::microseconds>(
@@ -110,10 +110,9 @@ int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
   const Mission& mission = sim->mission();
   bus::SignedBus bus(lcm, options.bus_key, options.bus_link_id);
   CommandInbox commands(mission);
-  bus.subscribe(channels.command, [&commands](const std::string& channel,
-                                              const std::uint8_t* data, std::size_t size) {
-    commands.on_message(channel, data, size);
-  });
+  bus.subscribe(channels.command,
+                [&commands](const std::string& channel, const std::uint8_t* data,
+                            std::size_t size) { commands.on_message(channel, data, size); });
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
 
@@ -130,10 +129,9 @@ int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
     const score_t message = bridge::to_message(report, utime_now());
     bus.publish(channels.score, message);
   };
-  err << "aloft-sim: flying '" << mission.name << "' at " << options.rate
-      << "x real time on LCM '" << options.lcm_url << "'"
-      << (bus.signing() ? ", signed" : " (no --bus-key: an open bus, any command obeyed)")
-      << "\n";
+  err << "aloft-sim: flying '" << mission.name << "' at " << options.rate << "x real time on LCM '"
+      << options.lcm_url << "'"
+      << (bus.signing() ? ", signed" : " (no --bus-key: an open bus, any command obeyed)") << "\n";
   publish_mission();
   sd_notify(0, "READY=1\nSTATUS=flying the mission");  // a no-op outside systemd
 
@@ -169,8 +167,8 @@ int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err) {
       hovering_on_loss = true;
       commands.lost();
       own_hover.camera_heading_rad = sim->active_command().camera_heading_rad;
-      err << "aloft-sim: no command for " << options.command_timeout_s << " s at "
-          << sim->time_s() << " s: hovering\n";
+      err << "aloft-sim: no command for " << options.command_timeout_s << " s at " << sim->time_s()
+          << " s: hovering\n";
     }
     if (commands.invalid() > last_invalid_reported) {
       err << "aloft-sim: refused " << commands.invalid() - last_invalid_reported

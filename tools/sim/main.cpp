@@ -35,12 +35,13 @@ int main(int argc, char** argv) {
                    ->excludes(check);
   aloft::sim_tool::LiveOptions live;
   auto* scenario =
-      app.add_option("--scenario", live.scenario,
-                     "Fly the scenario live on LCM for aloftd: publish ALOFT_MISSION (at start "
-                     "and 1 Hz), ALOFT_VEHICLE_STATE (20 Hz), ALOFT_DETECTIONS, "
-                     "ALOFT_CLASSIFICATION (each, and all so far again at 1 Hz) and ALOFT_SCORE "
-                     "(1 Hz), obey ALOFT_COMMAND, and at the "
-                     "episode's end print the score as one JSON line on stdout. FILE or random:SEED")
+      app.add_option(
+             "--scenario", live.scenario,
+             "Fly the scenario live on LCM for aloftd: publish ALOFT_MISSION (at start "
+             "and 1 Hz), ALOFT_VEHICLE_STATE (20 Hz), ALOFT_DETECTIONS, "
+             "ALOFT_CLASSIFICATION (each, and all so far again at 1 Hz) and ALOFT_SCORE "
+             "(1 Hz), obey ALOFT_COMMAND, and at the "
+             "episode's end print the score as one JSON line on stdout. FILE or random:SEED")
           ->type_name("FILE|random:SEED")
           ->excludes(check)
           ->excludes(demo);
@@ -76,7 +77,8 @@ int main(int argc, char** argv) {
   }
 
   if (!check_files.empty()) return aloft::sim_tool::run_check(check_files, std::cout, std::cerr);
-  if (!demo_file.empty()) return aloft::sim_tool::run_scripted_demo(demo_file, std::cout, std::cerr);
+  if (!demo_file.empty())
+    return aloft::sim_tool::run_scripted_demo(demo_file, std::cout, std::cerr);
   if (!aloft::bus::load_key_option(bus_options, "aloft-sim", live.bus_key, std::cerr)) return 2;
   live.bus_link_id = static_cast<std::uint8_t>(bus_options.link_id);
   return aloft::sim_tool::run_live(live, std::cout, std::cerr);

@@ -1,6 +1,5 @@
 #include "hub.hpp"
 
-
 namespace aloft::view {
 
 std::vector<std::string> Hub::channel_names() const {
@@ -8,8 +7,7 @@ std::vector<std::string> Hub::channel_names() const {
   return state_.channel_names();
 }
 
-void Hub::feed(const std::string& channel, const void* data, std::size_t size,
-               std::int64_t utime) {
+void Hub::feed(const std::string& channel, const void* data, std::size_t size, std::int64_t utime) {
   std::lock_guard lock(mutex_);
   state_.apply(channel, data, size, utime);
   changed();  // an invalid message changes the health the page shows, too
@@ -85,9 +83,7 @@ nlohmann::json Hub::replay_json() const {
           {"speed", replay_->speed()}};
 }
 
-std::int64_t Hub::clock_utime() const {
-  return replay_ ? replay_->head_utime() : wall_utime_();
-}
+std::int64_t Hub::clock_utime() const { return replay_ ? replay_->head_utime() : wall_utime_(); }
 
 void Hub::changed() {
   ++version_;

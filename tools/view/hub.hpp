@@ -55,8 +55,8 @@ class Hub {
 
  private:
   nlohmann::json replay_json() const;  // with mutex_ held
-  std::int64_t clock_utime() const;                        // with mutex_ held
-  void changed();                                          // with mutex_ held
+  std::int64_t clock_utime() const;    // with mutex_ held
+  void changed();                      // with mutex_ held
 
   std::function<std::int64_t()> wall_utime_;
   mutable std::mutex mutex_;

@@ -43,8 +43,8 @@ LoadedLog load_log(const std::string& path) {
          std::vector<std::uint8_t>(bytes, bytes + std::max<std::int32_t>(0, event->datalen))});
   }
   if (loaded.events.empty()) {
-    loaded.error = path + ": holds no LCM event (" +
-                   (stopped.empty() ? std::string("empty") : stopped) + ")";
+    loaded.error =
+        path + ": holds no LCM event (" + (stopped.empty() ? std::string("empty") : stopped) + ")";
   } else if (!stopped.empty()) {
     loaded.notes.push_back(path + ": " + stopped + "; replayed: the " +
                            std::to_string(loaded.events.size()) + " event(s) before it");

@@ -5,12 +5,12 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <sys/stat.h>
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace aloft::view {
 namespace {
@@ -117,9 +117,9 @@ TEST(LoadLog, AnEventClaimingTwoGibibytesStopsTheReadingWithANote) {
   const auto first_size = std::filesystem::file_size(path);
   {
     // sync, event 1, utime 0, channel 1 byte, data 0x7fffffff bytes; then "C" and 3 bytes.
-    const unsigned char header[] = {0xED, 0xA1, 0xDA, 0x01, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0,
-                                    0,    0,    0,    0,    0, 0, 0, 1, 0x7f, 0xff, 0xff, 0xff,
-                                    'C',  1,    2,    3};
+    const unsigned char header[] = {0xED, 0xA1, 0xDA, 0x01, 0,    0,    0,   0, 0, 0, 0,
+                                    1,    0,    0,    0,    0,    0,    0,   0, 0, 0, 0,
+                                    0,    1,    0x7f, 0xff, 0xff, 0xff, 'C', 1, 2, 3};
     std::ofstream(path, std::ios::binary | std::ios::app)
         .write(reinterpret_cast<const char*>(header), sizeof header);
   }
@@ -138,7 +138,8 @@ TEST(LoadLog, AFifoADeviceAndADirectoryAreRefusedWithoutBlocking) {
   const std::string fifo = temporary("view-log.fifo");
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   // Before the fix the FIFO blocked in fopen, and /dev/zero was scanned for ever.
-  EXPECT_EQ(load_log(fifo).error, fifo + ": cannot read: is a FIFO (named pipe), not a regular file");
+  EXPECT_EQ(load_log(fifo).error,
+            fifo + ": cannot read: is a FIFO (named pipe), not a regular file");
   EXPECT_EQ(load_log("/dev/zero").error,
             "/dev/zero: cannot read: is a character device, not a regular file");
   const std::string directory = std::filesystem::temp_directory_path().string();

@@ -12,12 +12,12 @@
 #include "command_line.hpp"
 #include "signed_bus.hpp"
 
-#include <CLI/CLI.hpp>
 #include <httplib.h>
-#include <lcm/lcm-cpp.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
+#include <lcm/lcm-cpp.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -157,9 +157,8 @@ void serve_events(Hub& hub, httplib::Response& response, std::shared_ptr<spdlog:
       "text/event-stream",
       [&hub, stream](std::size_t, httplib::DataSink& sink) {
         std::this_thread::sleep_until(stream->last_sent + kUpdatePeriod);
-        const std::optional<std::string> update =
-            hub.next_update(stream->seen, std::chrono::duration_cast<std::chrono::milliseconds>(
-                                              kKeepAlive));
+        const std::optional<std::string> update = hub.next_update(
+            stream->seen, std::chrono::duration_cast<std::chrono::milliseconds>(kKeepAlive));
         if (hub.stopped()) {
           sink.done();
           return false;
@@ -229,7 +228,8 @@ int main(int argc, char** argv) {
   std::string lcm_url;
   app.add_option("--lcm-url", lcm_url,
                  "LCM URL to listen on (default: daemon.lcm_url of --config, else "
-                 "$LCM_DEFAULT_URL, else " + std::string(aloft::cli::kBuiltInLcmUrl) + ")")
+                 "$LCM_DEFAULT_URL, else " +
+                     std::string(aloft::cli::kBuiltInLcmUrl) + ")")
       ->type_name("URL");
   std::string log_file;
   app.add_option("--log", log_file, "Replay this lcm-logger file instead of listening to a bus")
@@ -286,9 +286,9 @@ int main(int argc, char** argv) {
   const std::optional<fs::path> root = find_web_root(web_root);
   if (!root) {
     std::cerr << "aloft-view: no index.html in "
-              << (web_root.empty() ? "the installed page folder (share/aloft/view) or "
-                                     ALOFT_VIEW_SOURCE_WEB
-                                   : "'" + web_root + "'")
+              << (web_root.empty()
+                      ? "the installed page folder (share/aloft/view) or " ALOFT_VIEW_SOURCE_WEB
+                      : "'" + web_root + "'")
               << "; give the page's folder with --web-root\n";
     return aloft::cli::kExitBadInput;
   }
@@ -296,7 +296,7 @@ int main(int argc, char** argv) {
   Hub hub(config.daemon.channels, wall_utime);
   std::optional<lcm::LCM> lcm;
   std::optional<aloft::bus::SignedBus> bus;
-  const std::string url = !lcm_url.empty()                   ? lcm_url
+  const std::string url = !lcm_url.empty()                 ? lcm_url
                           : !config.daemon.lcm_url.empty() ? config.daemon.lcm_url
                                                            : aloft::cli::default_lcm_url();
   if (!log_file.empty()) {
@@ -324,8 +324,9 @@ int main(int argc, char** argv) {
     if (verifying) {
       log->info("verifying the bus: only validly signed, fresh messages are shown");
     } else {
-      log->warn("no --bus-key: NOT verifying the bus; anything on it is shown as if true (a "
-                "signed bus is read, its signatures unchecked)");
+      log->warn(
+          "no --bus-key: NOT verifying the bus; anything on it is shown as if true (a "
+          "signed bus is read, its signatures unchecked)");
     }
   }
 
@@ -379,9 +380,10 @@ int main(int argc, char** argv) {
             << (bus ? "live, LCM '" + url + "'" : "replaying " + log_file) << ")" << std::endl;
   log->info("page from {}", root->string());
   if (address->host != "127.0.0.1" && address->host != "localhost" && address->host != "::1") {
-    log->warn("--http {}: the page, /state and /events are open to every machine that can reach "
-              "this address (127.0.0.1 keeps them on this one)",
-              http);
+    log->warn(
+        "--http {}: the page, /state and /events are open to every machine that can reach "
+        "this address (127.0.0.1 keeps them on this one)",
+        http);
   }
   server.listen_after_bind();
   g_signalled.store(true);  // the server stopped on its own: end the watcher too

@@ -97,8 +97,8 @@ const char* growth_stop_name(std::int32_t stop) {
 std::optional<json> mission_json(const mission_t& m) {
   // Every number it shows must be finite: a NaN would also make each copy of the same mission
   // look new (NaN != NaN) and start the view over at every message.
-  if (!finite({m.duration_s, m.bounds_min_x_m, m.bounds_min_y_m, m.bounds_max_x_m,
-               m.bounds_max_y_m, m.vehicle.start_x_m, m.vehicle.start_y_m, m.vehicle.speed_mps,
+  if (!finite({m.duration_s, m.bounds_min_x_m, m.bounds_min_y_m, m.bounds_max_x_m, m.bounds_max_y_m,
+               m.vehicle.start_x_m, m.vehicle.start_y_m, m.vehicle.speed_mps,
                m.vehicle.camera_range_m, m.vehicle.camera_fov_rad, m.time_cost_per_s}) ||
       !(m.bounds_max_x_m > m.bounds_min_x_m) || !(m.bounds_max_y_m > m.bounds_min_y_m)) {
     return std::nullopt;
@@ -113,9 +113,8 @@ std::optional<json> mission_json(const mission_t& m) {
   json areas = json::array();
   for (const finish_area_t& a : m.finish_areas) {
     if (!finite({a.min_x_m, a.min_y_m, a.max_x_m, a.max_y_m, a.reward})) return std::nullopt;
-    areas.push_back({{"min", {a.min_x_m, a.min_y_m}},
-                     {"max", {a.max_x_m, a.max_y_m}},
-                     {"reward", a.reward}});
+    areas.push_back(
+        {{"min", {a.min_x_m, a.min_y_m}}, {"max", {a.max_x_m, a.max_y_m}}, {"reward", a.reward}});
   }
   const road_network_t& roads = m.roads;
   if (!all_finite(roads.node_x_m) || !all_finite(roads.node_y_m)) return std::nullopt;
@@ -143,8 +142,9 @@ std::optional<json> mission_json(const mission_t& m) {
   }
   return json{{"name", m.name},
               {"duration_s", m.duration_s},
-              {"bounds", {{"min", {m.bounds_min_x_m, m.bounds_min_y_m}},
-                          {"max", {m.bounds_max_x_m, m.bounds_max_y_m}}}},
+              {"bounds",
+               {{"min", {m.bounds_min_x_m, m.bounds_min_y_m}},
+                {"max", {m.bounds_max_x_m, m.bounds_max_y_m}}}},
               {"start", {m.vehicle.start_x_m, m.vehicle.start_y_m}},
               {"speed_mps", m.vehicle.speed_mps},
               {"camera_range_m", m.vehicle.camera_range_m},
@@ -253,9 +253,9 @@ ViewState::ViewState(const ChannelNames& channels) : channels_(channels) {
 }
 
 std::vector<std::string> ViewState::channel_names() const {
-  return {channels_.mission, channels_.vehicle_state, channels_.detections,
-          channels_.classification, channels_.command, channels_.belief,
-          channels_.plan, channels_.status, channels_.score};
+  return {channels_.mission,        channels_.vehicle_state, channels_.detections,
+          channels_.classification, channels_.command,       channels_.belief,
+          channels_.plan,           channels_.status,        channels_.score};
 }
 
 bool ViewState::apply(const std::string& channel, const void* data, std::size_t size,
@@ -318,33 +318,25 @@ bool ViewState::decode(const std::string& channel, const void* data, std::size_t
     }
     last_sim_time_s_ = v.sim_time_s;
     add_track_point(v.x_m, v.y_m);
-    vehicle_ = {{"sim_time_s", v.sim_time_s},
-                {"position", {v.x_m, v.y_m}},
-                {"velocity", {v.vx_mps, v.vy_mps}},
-                {"camera_heading_rad", v.camera_heading_rad},
-                {"mode", vehicle_mode_name(v.mode)},
-                {"episode_over", v.episode_over != 0}};
+    vehicle_ = {{"sim_time_s", v.sim_time_s},        {"position", {v.x_m, v.y_m}},
+                {"velocity", {v.vx_mps, v.vy_mps}},  {"camera_heading_rad", v.camera_heading_rad},
+                {"mode", vehicle_mode_name(v.mode)}, {"episode_over", v.episode_over != 0}};
     return true;
   }
   if (channel == channels_.detections) {
     detections_t d;
-    if (!decode_as(data, size, d) ||
-        !finite({d.camera_x_m, d.camera_y_m, d.camera_heading_rad, d.camera_fov_rad,
-                 d.camera_range_m})) {
+    if (!decode_as(data, size, d) || !finite({d.camera_x_m, d.camera_y_m, d.camera_heading_rad,
+                                              d.camera_fov_rad, d.camera_range_m})) {
       return false;
     }
     json seen = json::array();
     for (const detection_t& detection : d.detections) {
       if (!finite({detection.x_m, detection.y_m})) return false;
-      seen.push_back({{"id", detection.agent_id},
-                      {"position", {detection.x_m, detection.y_m}}});
+      seen.push_back({{"id", detection.agent_id}, {"position", {detection.x_m, detection.y_m}}});
     }
-    camera_ = {{"sim_time_s", d.sim_time_s},
-               {"position", {d.camera_x_m, d.camera_y_m}},
-               {"heading_rad", d.camera_heading_rad},
-               {"fov_rad", d.camera_fov_rad},
-               {"range_m", d.camera_range_m},
-               {"detections", seen}};
+    camera_ = {{"sim_time_s", d.sim_time_s},          {"position", {d.camera_x_m, d.camera_y_m}},
+               {"heading_rad", d.camera_heading_rad}, {"fov_rad", d.camera_fov_rad},
+               {"range_m", d.camera_range_m},         {"detections", seen}};
     return true;
   }
   if (channel == channels_.classification) {
@@ -423,8 +415,7 @@ void ViewState::add_track_point(double x, double y) {
     std::vector<std::array<double, 2>> thinned;
     const std::size_t half = track_.size() / 2;
     for (std::size_t i = 0; i < half; i += 2) thinned.push_back(track_[i]);
-    thinned.insert(thinned.end(), track_.begin() + static_cast<std::ptrdiff_t>(half),
-                   track_.end());
+    thinned.insert(thinned.end(), track_.begin() + static_cast<std::ptrdiff_t>(half), track_.end());
     track_ = std::move(thinned);
   }
 }
@@ -434,11 +425,12 @@ void ViewState::clear() { *this = ViewState(channels_); }
 json ViewState::health(std::int64_t now_utime) const {
   json channels = json::object();
   for (const auto& [name, h] : health_) {
-    channels[name] = {{"messages", h.messages},
-                      {"invalid", h.invalid},
-                      {"rate_hz", rate_hz(h.recent_utimes)},
-                      {"age_s", h.last_utime < 0 ? json() : json(static_cast<double>(
-                                                          now_utime - h.last_utime) * 1e-6)}};
+    channels[name] = {
+        {"messages", h.messages},
+        {"invalid", h.invalid},
+        {"rate_hz", rate_hz(h.recent_utimes)},
+        {"age_s",
+         h.last_utime < 0 ? json() : json(static_cast<double>(now_utime - h.last_utime) * 1e-6)}};
   }
   return {{"channels", channels},
           {"invalid_messages", invalid_total_},
@@ -449,18 +441,10 @@ json ViewState::health(std::int64_t now_utime) const {
 json ViewState::update(std::int64_t now_utime) const {
   json track = json::array();
   for (const auto& p : track_) track.push_back({p[0], p[1]});
-  return {{"sequence", sequence_},
-          {"mission_id", mission_id_},
-          {"vehicle", vehicle_},
-          {"track", track},
-          {"camera", camera_},
-          {"belief", belief_},
-          {"plan", plan_},
-          {"command", command_},
-          {"status", status_},
-          {"score", score_},
-          {"classified", classified_},
-          {"health", health(now_utime)}};
+  return {{"sequence", sequence_}, {"mission_id", mission_id_}, {"vehicle", vehicle_},
+          {"track", track},        {"camera", camera_},         {"belief", belief_},
+          {"plan", plan_},         {"command", command_},       {"status", status_},
+          {"score", score_},       {"classified", classified_}, {"health", health(now_utime)}};
 }
 
 json ViewState::state(std::int64_t now_utime) const {

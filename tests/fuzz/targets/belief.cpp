@@ -15,10 +15,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::require(decoded.value.has_value() == decoded.error.empty(),
                 "a value exactly when there is no error");
   if (!decoded.value) return 0;
-  const auto again = bridge::from_message(
-      fuzz::over_the_wire(
-          bridge::to_message(decoded.value->belief, decoded.value->progress, message.utime)),
-      mission);
+  const auto again =
+      bridge::from_message(fuzz::over_the_wire(bridge::to_message(
+                               decoded.value->belief, decoded.value->progress, message.utime)),
+                           mission);
   fuzz::require(again.value.has_value(), "a decoded belief re-encodes: " + again.error);
   return 0;
 }

@@ -51,9 +51,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                   "signed: all but the trailer");
   }
   if (verified.check == bus::Check::valid) {
-    std::vector<std::uint8_t> again(message.begin(),
-                                    message.begin() + static_cast<std::ptrdiff_t>(
-                                                          verified.payload_size_bytes));
+    std::vector<std::uint8_t> again(
+        message.begin(),
+        message.begin() + static_cast<std::ptrdiff_t>(verified.payload_size_bytes));
     bus::append_signature(again, channel, key, verified.fields);
     fuzz::require(std::equal(again.begin(), again.end(), message.begin(), message.end()),
                   "a valid message signs again to the same bytes");
@@ -71,9 +71,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const bus::Verified round = bus::verify(signed_bytes, channel, key);
   fuzz::require(round.check == bus::Check::valid, "what is signed verifies");
   fuzz::require(round.payload_size_bytes == message.size(), "its payload is the input");
-  fuzz::require(round.fields.link_id == fields.link_id &&
-                    round.fields.timestamp == fields.timestamp,
-                "its fields come back");
+  fuzz::require(
+      round.fields.link_id == fields.link_id && round.fields.timestamp == fields.timestamp,
+      "its fields come back");
   signed_bytes[signed_bytes.size() - 1 - size % bus::kTagSize_bytes] ^= 0x01;
   fuzz::require(bus::verify(signed_bytes, channel, key).check == bus::Check::bad_signature,
                 "a flipped tag bit is a bad signature");

@@ -37,15 +37,16 @@ struct AgentBelief {
 // The estimator's belief after a tick; immutable once built, so any number of threads may read one
 // through a std::shared_ptr<const BeliefSnapshot>.
 struct BeliefSnapshot {
-  double time_s = 0.0;      // the estimator's time: the sum of the ticks' dt
-  std::uint64_t ticks = 0;  // ticks taken so far
+  double time_s = 0.0;              // the estimator's time: the sum of the ticks' dt
+  std::uint64_t ticks = 0;          // ticks taken so far
   std::vector<AgentBelief> agents;  // parallel to mission.agents
 };
 
 struct EstimatorCounters {
   std::uint64_t ticks = 0;
   std::uint64_t resamples = 0;
-  // Observations that contradicted a whole belief (weights reset to uniform, see normalise_weights).
+  // Observations that contradicted a whole belief (weights reset to uniform, see
+  // normalise_weights).
   std::uint64_t contradicted_updates = 0;
 };
 

@@ -6,7 +6,8 @@
 //  - with a detection at p', a particle farther than (P_max − ε)/α from p' has likelihood ε whether
 //    visible or not, so its visibility is never computed (a squared-distance test, no sqrt);
 //  - otherwise line of sight is tested only for particles in the camera's range and field of view.
-// The result equals ObservationModel::weigh bit for bit (the tests check it). Stateless; any thread.
+// The result equals ObservationModel::weigh bit for bit (the tests check it). Stateless; any
+// thread.
 #pragma once
 
 #include "aloft/belief/particle_set.hpp"
@@ -21,9 +22,10 @@ namespace aloft {
 
 // weights[i] *= likelihood of `detection` (nothing: no detection) for a state at (x[i], y[i]).
 // All three spans have the same length. `detection` must be finite (the Estimator checks).
-void weigh_culled(const ObservationModel& model, const Camera& camera, const SightBlockers& blockers,
-                  std::span<const double> x, std::span<const double> y,
-                  const std::optional<Vec2>& detection, std::span<double> weights);
+void weigh_culled(const ObservationModel& model, const Camera& camera,
+                  const SightBlockers& blockers, std::span<const double> x,
+                  std::span<const double> y, const std::optional<Vec2>& detection,
+                  std::span<double> weights);
 
 // Normalises weights to sum 1 and floors each at kMinWeight (so no weight becomes subnormal or
 // zero and later multiplications stay fast and finite), computing the effective sample size in

@@ -4,8 +4,8 @@
 // may call them. The caller owns every result; nothing here keeps state between calls.
 //
 // Errors: every problem is reported, one per ConfigError, as `FILE:LINE: key.path: reason` (the
-// format of world/scenario_loader.hpp); an override's problem as `--set KEY=VALUE: key.path: reason`.
-// A result with any error carries no config, so a half-read file is never flown.
+// format of world/scenario_loader.hpp); an override's problem as `--set KEY=VALUE: key.path:
+// reason`. A result with any error carries no config, so a half-read file is never flown.
 #pragma once
 
 #include "aloft/belief/particle_filter.hpp"
@@ -21,9 +21,9 @@ namespace aloft {
 
 // docs/model.md §9: how deliberation time is charged in the bench's lock-step episodes.
 enum class SimulatedDynamicsMode {
-  off,      // deliberation is free (the paper's "SD = no")
-  counted,  // counted operations × unit costs (the paper's model, "SD = yes")
-  measured, // the CPU time the planner really took
+  off,       // deliberation is free (the paper's "SD = no")
+  counted,   // counted operations × unit costs (the paper's model, "SD = yes")
+  measured,  // the CPU time the planner really took
 };
 
 struct SimulatedDynamics {
@@ -86,7 +86,7 @@ struct DaemonSettings {
   // false: keep flying the last plan while the planner thinks; true: hover from snapshot to plan,
   // as the paper's agent does.
   bool hover_while_planning = false;
-  std::string lcm_url;               // empty: LCM's default (LCM_DEFAULT_URL or its built-in)
+  std::string lcm_url;  // empty: LCM's default (LCM_DEFAULT_URL or its built-in)
   ChannelNames channels;
 };
 

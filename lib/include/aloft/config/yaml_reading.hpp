@@ -99,7 +99,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b);
 // edits than that suggest noise rather than a typo.
 std::optional<std::string> nearest_key(std::string_view name,
                                        std::span<const std::string_view> candidates);
-std::optional<std::string> nearest_key(std::string_view name, std::span<const std::string> candidates);
+std::optional<std::string> nearest_key(std::string_view name,
+                                       std::span<const std::string> candidates);
 
 // ---- numbers ----
 

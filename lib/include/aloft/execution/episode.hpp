@@ -152,10 +152,10 @@ struct EpisodeResult {
 struct EpisodeTraceStep {
   double time_s = 0.0;
   Vec2 vehicle{0.0, 0.0};
-  Camera camera;                   // the vehicle's camera then
-  std::vector<Vec2> truth;         // per agent, its true position
-  std::vector<Vec2> belief_mean;   // per agent, the estimator's weighted mean
-  Score score;                     // so far
+  Camera camera;                  // the vehicle's camera then
+  std::vector<Vec2> truth;        // per agent, its true position
+  std::vector<Vec2> belief_mean;  // per agent, the estimator's weighted mean
+  Score score;                    // so far
 };
 struct EpisodeTrace {
   double every_s = 0.5;

@@ -77,8 +77,8 @@ struct ExecutorStatus {
   bool action_complete = false;  // `action` has completed
   bool needs_replan = true;
   ReplanReason replan_reason = ReplanReason::no_plan;
-  bool new_command = false;       // this tick's command has a new sequence id
-  CameraChoice camera;            // the heading chosen this tick
+  bool new_command = false;  // this tick's command has a new sequence id
+  CameraChoice camera;       // the heading chosen this tick
 };
 
 struct ExecutorOutput {
@@ -143,7 +143,7 @@ class Executor {
   bool acting_ = false;              // actions_[current_] is being followed
   bool completed_since_plan_ = false;
   double action_start_s_ = 0.0;
-  std::vector<Vec2> route_;  // fly: the edge's path, its first point the node it left from
+  std::vector<Vec2> route_;        // fly: the edge's path, its first point the node it left from
   std::size_t next_waypoint_ = 0;  // index into route_ of the next point to reach
 
   std::optional<double> last_tick_s_;

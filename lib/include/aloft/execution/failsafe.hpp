@@ -8,9 +8,9 @@
 //   state          action       entered when                         left (resume) when
 //   no_mission     idle         no mission is loaded                 a mission is loaded
 //   finished       idle         the mission reports finished         a new, unfinished mission
-//   vehicle_stale  hover        no vehicle state for vehicle_stale_s a vehicle state younger than it
-//   plan_stale     hover        no plan for plan_stale_s             a plan arrives after entering
-//   nominal        follow_plan  none of the above                    one of the above
+//   vehicle_stale  hover        no vehicle state for vehicle_stale_s a vehicle state younger than
+//   it plan_stale     hover        no plan for plan_stale_s             a plan arrives after
+//   entering nominal        follow_plan  none of the above                    one of the above
 //
 // Rows are tried in order, so a higher row wins when several hold (no mission before everything;
 // a stale vehicle before a stale plan: without the vehicle's position no plan can be followed).
@@ -54,9 +54,9 @@ struct FailsafeThresholds {
 struct FailsafeReport {
   FailsafeState state = FailsafeState::no_mission;
   FailsafeAction action = FailsafeAction::idle;
-  bool changed = false;    // this update entered `state`
-  double since_s = 0.0;    // when `state` was entered
-  std::string reason;      // e.g. "vehicle state 0.8 s old"; empty when nominal
+  bool changed = false;  // this update entered `state`
+  double since_s = 0.0;  // when `state` was entered
+  std::string reason;    // e.g. "vehicle state 0.8 s old"; empty when nominal
 };
 
 class Failsafe {

@@ -188,7 +188,7 @@ struct SearchIteration {
   std::vector<RootActionValue> root_values;  // the root actions completed, in action order
   std::vector<PlanAction> sequence;          // the principal variation (completed only)
   double value = 0.0;                        // the best root action's (completed only)
-  PlanFigures work;   // this iteration's counted operations (nodes, evaluations, steps)
+  PlanFigures work;     // this iteration's counted operations (nodes, evaluations, steps)
   double time_s = 0.0;  // by the deadline's clock (0 without one)
 };
 

@@ -33,16 +33,17 @@ struct PlannerParameters {
   double diversity_penalty = 20.0;   // P_div
   double diversity_radius_m = 30.0;  // r_div
   // §5.2 problem generation.
-  double prune_alpha = 1.1;          // α_prune
+  double prune_alpha = 1.1;  // α_prune
   PruneRule prune_rule = PruneRule::shorter_detours;
-  double safety_margin_m = 2.0;      // kept from no_fly obstacles by every planned path
+  double safety_margin_m = 2.0;  // kept from no_fly obstacles by every planned path
   // §7 forward search.
   double tau_plan_s = 1.0;           // τ_plan: the search's simulation step
   double classify_duration_s = 1.0;  // one classify(ot) action lasts this long (τ_plan by default)
   // aloft's addition, not the paper's: when deliberation is charged and the agent hovers through
   // it, the driver passes its expected length (the last plan's charged time) to the search, which
-  // then plans for the world as it will be when the plan acts (SearchOptions::deliberation_delay_s).
-  // false: the paper's planner, which plans for the moment it began.
+  // then plans for the world as it will be when the plan acts
+  // (SearchOptions::deliberation_delay_s). false: the paper's planner, which plans for the moment
+  // it began.
   bool anticipate_deliberation = true;
 
   // The compute-aware planner (compute_aware.hpp; docs/model.md, "Compute-aware planning"):
@@ -52,10 +53,10 @@ struct PlannerParameters {
   // outweighs its price; n_pg is the most points, min_n_pg the fewest; the current plan's next
   // node is a problem node (continuing is a candidate); and a T_r tick may be let pass.
   bool compute_aware = false;
-  int max_depth = 4;     // deepening stops here
-  int max_n_obs = 8;     // N_obs doubles up to this
-  int max_n_pfs = 20;    // N_pfs doubles (with N_obs) up to this
-  int min_n_pg = 2;      // the fewest points a replan selects when compute is dear
+  int max_depth = 4;   // deepening stops here
+  int max_n_obs = 8;   // N_obs doubles up to this
+  int max_n_pfs = 20;  // N_pfs doubles (with N_obs) up to this
+  int min_n_pg = 2;    // the fewest points a replan selects when compute is dear
   // The most one replan may think, in the time model it runs under (counted seconds, or the
   // deadline's clock, whichever ends first).
   double deliberation_budget_s = 2.0;

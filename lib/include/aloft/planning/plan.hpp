@@ -30,7 +30,7 @@ enum class GrowthStop {
 
 struct PlanFigures {
   int depth_requested = 0;
-  int depth_reached = 0;                  // deepest search iteration that finished
+  int depth_reached = 0;  // deepest search iteration that finished
   std::uint64_t nodes_expanded = 0;
   std::uint64_t utility_evaluations = 0;  // §7.1's first counted operation (point utilities)
   std::uint64_t simulation_steps = 0;     // §7.1's second (τ_plan prediction steps in the search)
@@ -39,17 +39,17 @@ struct PlanFigures {
   // per-particle unit costs multiply (execution/deliberation.hpp).
   std::uint64_t utility_particle_terms = 0;
   std::uint64_t simulation_particle_steps = 0;
-  double time_used_s = 0.0;               // by the deadline's clock (0 without one)
+  double time_used_s = 0.0;  // by the deadline's clock (0 without one)
   bool deadline_hit = false;
-  double expected_value = 0.0;            // the search's estimate for the chosen action
+  double expected_value = 0.0;  // the search's estimate for the chosen action
 
   // What the replan chose and bought. The paper's planner reports its fixed parameters, one
   // iteration per depth searched and stop = fixed.
-  int n_pg_used = 0;      // points selected (asked for; fewer may be found)
+  int n_pg_used = 0;  // points selected (asked for; fewer may be found)
   int n_pps_used = 0;
-  int n_obs_used = 0;     // of the answering iteration
+  int n_obs_used = 0;  // of the answering iteration
   int n_pfs_used = 0;
-  int iterations = 0;     // search iterations run, complete or not
+  int iterations = 0;  // search iterations run, complete or not
   GrowthStop stop = GrowthStop::fixed;
   double deliberation_s = 0.0;  // in the planner's time model (counted seconds or the clock's)
   double selection_s = 0.0;     // of it, point selection's (compute-aware only)

@@ -50,7 +50,8 @@ namespace aloft {
 double expected_point_utility(const Mission& mission, const SightBlockers& sight_blockers,
                               std::span<const ParticleSet> particles,
                               const MissionProgress& progress, const Vec2& p);
-double expected_point_utility(const PlanningContext& context, std::span<const ParticleSet> particles,
+double expected_point_utility(const PlanningContext& context,
+                              std::span<const ParticleSet> particles,
                               const MissionProgress& progress, const Vec2& p);
 
 // U_p: the diversity penalty of p against the points already selected, with §5.1's exception (no
@@ -70,8 +71,8 @@ struct FlightSpace {
 };
 
 struct PointSelectionResult {
-  std::vector<Vec2> points;               // at most n_pg; free and reachable from the start
-  std::uint64_t utility_evaluations = 0;  // the paper's first counted operation (§7.1)
+  std::vector<Vec2> points;                  // at most n_pg; free and reachable from the start
+  std::uint64_t utility_evaluations = 0;     // the paper's first counted operation (§7.1)
   std::uint64_t utility_particle_terms = 0;  // Σ over them of the particles averaged (all agents)
 };
 

@@ -19,21 +19,21 @@
 namespace aloft::limits {
 
 // ---- the world ----
-inline constexpr double kMaxCoordinate_m = 1e6;   // |x|, |y| of every point of a mission
-inline constexpr double kMaxWorldSpan_m = 1e5;    // the world's width and height: 100 km
-inline constexpr double kMaxDuration_s = 86400.0; // a day
+inline constexpr double kMaxCoordinate_m = 1e6;    // |x|, |y| of every point of a mission
+inline constexpr double kMaxWorldSpan_m = 1e5;     // the world's width and height: 100 km
+inline constexpr double kMaxDuration_s = 86400.0;  // a day
 
 // ---- the vehicle and the sensor ----
-inline constexpr double kMaxSpeed_mps = 100.0;        // the vehicle's and every agent's
+inline constexpr double kMaxSpeed_mps = 100.0;  // the vehicle's and every agent's
 inline constexpr double kMaxCameraRange_m = 1e4;
 inline constexpr double kMaxSensorRate_hz = 1000.0;
-inline constexpr double kMaxAlpha_per_m = 1e3;         // the sensor's α
-inline constexpr double kMaxTimeCost_per_s = 1e6;      // c_t
+inline constexpr double kMaxAlpha_per_m = 1e3;     // the sensor's α
+inline constexpr double kMaxTimeCost_per_s = 1e6;  // c_t
 
 // ---- agents ----
-inline constexpr double kMaxAccelSigma_mps2 = 100.0;   // σ_a
-inline constexpr double kMaxRate_per_s = 1e6;          // |C_max|, λ_max
-inline constexpr double kMaxReward = 1e6;              // R_cl, R_fa
+inline constexpr double kMaxAccelSigma_mps2 = 100.0;     // σ_a
+inline constexpr double kMaxRate_per_s = 1e6;            // |C_max|, λ_max
+inline constexpr double kMaxReward = 1e6;                // R_cl, R_fa
 inline constexpr double kMaxRadius_m = kMaxWorldSpan_m;  // C_R, Cl_R
 inline constexpr double kMaxSigma_m = kMaxWorldSpan_m;   // a prior's σ
 
@@ -51,9 +51,9 @@ inline constexpr std::size_t kMaxNameLength = 256;  // the mission's name, agent
 // vertices (one of kMaxPolygonVertices), shaped as sharp stars (the most roadmap nodes for their
 // vertices) and spread over a kMaxWorldSpan_m / 10 world so that most of the roadmap's node pairs
 // must be checked; kMaxAgents agents, half on roads of kMaxRoadNodes nodes and kMaxRoadLinks
-// links; kMaxFinishAreas finish areas; the longest name. It passes validate_mission: it is what aloft-microbench's
-// BM_LargestMission* measure and what world_limits_test proves is accepted, so the bound that is
-// measured is the bound that is enforced. Deterministic (no random draws).
+// links; kMaxFinishAreas finish areas; the longest name. It passes validate_mission: it is what
+// aloft-microbench's BM_LargestMission* measure and what world_limits_test proves is accepted, so
+// the bound that is measured is the bound that is enforced. Deterministic (no random draws).
 Mission largest_valid_mission();
 
 }  // namespace aloft::limits

@@ -32,9 +32,9 @@ namespace aloft {
 //     with the (new) velocity reversed. This keeps the invariant below even in corner cases.
 // Invariant: a state that starts inside the bounds and outside (not on) every no_fly polygon
 // ends so, every step. States that start invalid are the caller's bug and are left as they come.
-// Fast path: a move whose end stays strictly inside the bounds and whose bounding box meets no no_fly
-// polygon's bounding box skips step 2's search and step 3's test, which cannot change it there; the
-// result and the draws are the same as without this shortcut, bit for bit.
+// Fast path: a move whose end stays strictly inside the bounds and whose bounding box meets no
+// no_fly polygon's bounding box skips step 2's search and step 3's test, which cannot change it
+// there; the result and the draws are the same as without this shortcut, bit for bit.
 struct FreeMotion {
   static constexpr int kMaxBounces = 4;
 

@@ -47,9 +47,9 @@ struct RandomWorldOptions {
 //   open) and ≥ 10 m from every finish area (finishing needs a flight);
 // - roads: nodes "n1".. ≥ 3 m clear of no_fly and ≥ 20 m apart, joined by a minimum spanning tree
 //   that takes links keeping 2 m from every obstacle first, then links through restricted zones
-//   or near buildings, then (when no node set of 5 draws avoids it, about 1 world in 2000) through buildings; then 1–3
-//   short extra links that keep 2 m from obstacles, cross no road, pass ≥ 5 m from other nodes and
-//   leave their nodes ≥ 25° from existing roads;
+//   or near buildings, then (when no node set of 5 draws avoids it, about 1 world in 2000) through
+//   buildings; then 1–3 short extra links that keep 2 m from obstacles, cross no road, pass ≥ 5 m
+//   from other nodes and leave their nodes ≥ 25° from existing roads;
 // - agents "d1", "d2", "t1": each on the roads (a uniform link, a uniform point on it) or free with
 //   road_agent_probability, ≥ 1 m clear of no_fly, at rest; priors are truth + N(0, σ²) per axis
 //   clamped into the world; everything else takes docs/model.md's defaults (OTs: v_max = 2 m/s).

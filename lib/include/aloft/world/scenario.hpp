@@ -31,8 +31,8 @@ struct FinishArea {
 // The UAV: a point flying polylines at constant speed, with a camera that points instantly.
 struct VehicleSpec {
   Vec2 start{0.0, 0.0};
-  double speed_mps = 8.0;                             // v
-  double camera_range_m = 60.0;                       // V_max
+  double speed_mps = 8.0;                                   // v
+  double camera_range_m = 60.0;                             // V_max
   double camera_fov_rad = 90.0 * std::numbers::pi / 180.0;  // fov
 };
 
@@ -40,11 +40,11 @@ struct VehicleSpec {
 // (to weigh).
 struct SensorSpec {
   double rate_hz = 10.0;
-  double p_max = 1.0;          // P_max
-  double alpha_per_m = 0.1;    // α
-  double epsilon = 0.01;       // ε: likelihood of a detection of an invisible state
-  double beta = 0.1;           // β: likelihood of no detection of a visible state
-  double gamma = 0.9;          // γ: likelihood of no detection of an invisible state (γ > β)
+  double p_max = 1.0;        // P_max
+  double alpha_per_m = 0.1;  // α
+  double epsilon = 0.01;     // ε: likelihood of a detection of an invisible state
+  double beta = 0.1;         // β: likelihood of no detection of a visible state
+  double gamma = 0.9;        // γ: likelihood of no detection of an invisible state (γ > β)
 };
 
 enum class AgentKind { danger, target };
@@ -60,14 +60,14 @@ struct AgentSpec {
   std::string id;
   AgentKind kind = AgentKind::danger;
   MotionKind motion = MotionKind::free;
-  double max_speed_mps = 3.0;     // v_max: dangers 3, targets 2 by default
-  double accel_sigma = 0.5;       // σ_a, m/s²
+  double max_speed_mps = 3.0;  // v_max: dangers 3, targets 2 by default
+  double accel_sigma = 0.5;    // σ_a, m/s²
   // Dangers.
-  double c_max_per_s = 5.0;       // C_max; negative: a target to be followed
-  double cost_radius_m = 40.0;    // C_R
+  double c_max_per_s = 5.0;     // C_max; negative: a target to be followed
+  double cost_radius_m = 40.0;  // C_R
   // Observation targets.
   double reward = 50.0;                   // R_cl
-  double classification_radius_m = 50.0; // Cl_R
+  double classification_radius_m = 50.0;  // Cl_R
   double lambda_max_per_s = 0.5;          // λ_max
   GaussianPrior prior;
 };
@@ -95,8 +95,8 @@ struct AgentTruth {
 
 struct Scenario {
   Mission mission;
-  std::uint64_t seed = 0;          // drives the simulator's noise
-  std::vector<AgentTruth> truth;   // parallel to mission.agents
+  std::uint64_t seed = 0;         // drives the simulator's noise
+  std::vector<AgentTruth> truth;  // parallel to mission.agents
 };
 
 // The polygons of the mission's obstacles that forbid flight, and those that block line of sight

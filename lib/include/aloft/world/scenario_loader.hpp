@@ -20,7 +20,7 @@ struct ScenarioError {
 };
 
 struct ScenarioLoadResult {
-  std::optional<Scenario> scenario;   // set exactly when errors is empty
+  std::optional<Scenario> scenario;  // set exactly when errors is empty
   std::vector<ScenarioError> errors;
 };
 
