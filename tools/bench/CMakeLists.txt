@@ -78,6 +78,15 @@ set_tests_properties(aloft_bench_help aloft_bench_outputs aloft_bench_scenario_r
   aloft_bench_measured aloft_bench_jobs_identical
   aloft_bench_shards_merge PROPERTIES LABELS tool)
 
+# A sweep through a private single-node Slurm (tools/bench/slurm/test_slurm.sh starts and stops
+# munged, slurmctld and slurmd on ports 16817-16818): 4 shards + the merge equal the one-machine
+# run byte for byte. Skipped (77), saying why, where Slurm cannot start (not root, not installed).
+add_test(NAME bench_slurm_array
+  COMMAND ${PROJECT_SOURCE_DIR}/tools/bench/slurm/test_slurm.sh $<TARGET_FILE:aloft-bench>
+          ${bench_work}/slurm)
+set_tests_properties(bench_slurm_array PROPERTIES LABELS tool SKIP_RETURN_CODE 77 TIMEOUT 600
+  RESOURCE_LOCK slurm_ports)
+
 # reproduce-paper: its usage, a refused part, and one part on two worlds end to end.
 add_test(NAME aloft_reproduce_paper_help COMMAND ${PROJECT_SOURCE_DIR}/tools/bench/reproduce-paper --help)
 set_tests_properties(aloft_reproduce_paper_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: tools/bench/reproduce-paper OUT")
