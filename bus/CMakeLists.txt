@@ -3,9 +3,17 @@
 # program on the bus publishes and subscribes through. libsodium does the HMAC; libaloft stays
 # free of it and of LCM.
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+
+# The one LCM codec (lcm_codec.hpp: encode, and decode with the exact-size rule), header-only and
+# free of liblcm's runtime, so the bridge, the tools, the tests and the fuzz targets all use it.
+add_library(aloft_lcm_codec INTERFACE)
+target_include_directories(aloft_lcm_codec INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(aloft_lcm_codec INTERFACE cxx_std_20)
+
 add_library(aloft_bus STATIC bus_key.cpp signature.cpp signed_bus.cpp)
 target_include_directories(aloft_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(aloft_bus PUBLIC PkgConfig::LCM PRIVATE PkgConfig::SODIUM aloft_options)
+target_link_libraries(aloft_bus PUBLIC PkgConfig::LCM aloft_lcm_codec
+                                PRIVATE PkgConfig::SODIUM aloft_options)
 target_compile_features(aloft_bus PUBLIC cxx_std_20)
 
 # lcm-spy still shows every channel decoded when the bus is signed: lcm_spy_live's check

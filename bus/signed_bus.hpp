@@ -10,12 +10,12 @@
 #pragma once
 
 #include "bus_key.hpp"
+#include "lcm_codec.hpp"
 #include "signature.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
 #include <cstdint>
-#include <exception>
 #include <functional>
 #include <list>
 #include <map>
@@ -78,8 +78,12 @@ class SignedBus {
   int publish_bytes(const std::string& channel, const std::uint8_t* data, std::size_t size);
   template <typename Message>
   int publish(const std::string& channel, const Message& message) {
-    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-    if (message.encode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0) return -1;
+    std::vector<std::uint8_t> bytes;
+    try {
+      bytes = encode(message);
+    } catch (const EncodeError&) {
+      return -1;
+    }
     return publish_bytes(channel, bytes.data(), bytes.size());
   }
 
@@ -89,26 +93,18 @@ class SignedBus {
   // Subscribes `handler` to `channel` (an LCM channel regex, as LCM's subscribe): it gets the
   // payload of every message filter() accepts.
   void subscribe(const std::string& channel, Handler handler);
-  // The same, decoded as Message (its encoding exactly); what does not decode goes to `invalid`
-  // if given.
+  // The same, decoded as Message by lcm_codec.hpp (the payload exactly one encoding); what does
+  // not decode goes to `invalid` if given. The codec never throws, so nothing unwinds through
+  // liblcm's C dispatch from the decoding.
   template <typename Message>
   void subscribe_decoded(const std::string& channel,
                          std::function<void(const std::string&, const Message&)> handler,
                          std::function<void(const std::string&)> invalid = nullptr) {
     subscribe(channel, [handler = std::move(handler), invalid = std::move(invalid)](
                            const std::string& name, const std::uint8_t* payload, std::size_t size) {
-      // Nothing may unwind through liblcm's C dispatch: a decoding that throws (out of memory on
-      // a huge message) is an invalid message.
-      Message message{};
-      const int length = static_cast<int>(size);
-      bool decoded = false;
-      try {
-        decoded = message.decode(payload, 0, length) == length;
-      } catch (const std::exception&) {
-        decoded = false;
-      }
-      if (decoded)
-        handler(name, message);
+      const DecodeResult<Message> decoded = decode<Message>(payload, size);
+      if (decoded.message)
+        handler(name, *decoded.message);
       else if (invalid)
         invalid(name);
     });

@@ -4,7 +4,7 @@ add_library(aloft_bridge STATIC)
 file(GLOB ALOFT_BRIDGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bridge/*.cpp)
 target_sources(aloft_bridge PRIVATE ${ALOFT_BRIDGE_SOURCES})
 target_include_directories(aloft_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(aloft_bridge PUBLIC aloft aloft_lcmtypes PRIVATE aloft_options)
+target_link_libraries(aloft_bridge PUBLIC aloft aloft_lcmtypes aloft_lcm_codec PRIVATE aloft_options)
 
 # aloftd's own pieces (threads, clocks, health), linked by aloftd and tested in tests/unit.
 add_library(aloftd_core STATIC)

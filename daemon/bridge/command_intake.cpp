@@ -2,9 +2,11 @@
 
 #include "bridge/command_message.hpp"
 #include "bridge/message_budget.hpp"
+#include "lcm_codec.hpp"
 
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <utility>
 
 namespace aloft::bridge {
@@ -62,9 +64,12 @@ std::optional<Command> CommandIntake::take(const void* data, int size, double no
     ++counters_.oversized;
     return refuse(counters_.invalid, why);
   }
-  command_t message;
-  if (message.decode(data, 0, size) != size) return refuse(counters_.invalid, "does not decode");
-  Decoded<Command> decoded = from_message(message, mission_);
+  const bus::DecodeResult<command_t> wire =
+      bus::decode<command_t>(data, static_cast<std::size_t>(size));
+  // Memory running out while decoding is a filing failure (file() counts it), as before.
+  if (wire.problem.kind == bus::DecodeProblem::Kind::out_of_memory) throw std::bad_alloc();
+  if (!wire) return refuse(counters_.invalid, wire.reason());
+  Decoded<Command> decoded = from_message(*wire.message, mission_);
   if (!decoded.value) return refuse(counters_.invalid, decoded.error);
   const std::uint64_t sequence = decoded.value->sequence;
   std::optional<std::uint64_t>& last =

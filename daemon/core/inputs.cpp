@@ -7,6 +7,7 @@
 #include "aloft/world/scenario_loader.hpp"
 #include "bridge/message_budget.hpp"
 #include "bridge/mission_message.hpp"
+#include "lcm_codec.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -19,9 +20,16 @@
 namespace aloft::daemon {
 namespace {
 
+// The bytes as exactly one Message (bus/lcm_codec.hpp); a negative size is no bytes at all.
+// Memory running out while decoding is rethrown: file() counts it as an input failure, as it
+// does wherever else filing runs out, not as a message found invalid.
 template <typename Message>
-bool decode(Message& message, const void* data, int size) {
-  return data != nullptr && size >= 0 && message.decode(data, 0, size) == size;
+bus::DecodeResult<Message> decode(const void* data, int size) {
+  bus::DecodeResult<Message> result =
+      size < 0 ? bus::decode<Message>(nullptr, 0)
+               : bus::decode<Message>(data, static_cast<std::size_t>(size));
+  if (result.problem.kind == bus::DecodeProblem::Kind::out_of_memory) throw std::bad_alloc();
+  return result;
 }
 
 // An encoded mission_t with its utime (after the fingerprint) zeroed: the content, to compare.
@@ -176,8 +184,9 @@ void DaemonInputs::file_mission(const void* data, int size, double now_s) {
   if (content == mission_bytes_) return;  // the same mission again
   // Read and checked even within the hold-off (its budget bounds the work), so that what is
   // refused as invalid is counted as such and only a valid mission counts as held off.
-  mission_t message;
-  if (!decode(message, data, size)) return invalid(channels_.mission, "does not decode");
+  const bus::DecodeResult<mission_t> wire = decode<mission_t>(data, size);
+  if (!wire) return invalid(channels_.mission, wire.reason());
+  const mission_t& message = *wire.message;
   bridge::MissionDecodeResult decoded = bridge::from_message(message);
   if (!decoded.mission) {
     std::string reason = decoded.errors.empty() ? "invalid" : decoded.errors.front();
@@ -223,8 +232,9 @@ void DaemonInputs::install(Mission mission, double now_s) {
 
 void DaemonInputs::file_vehicle(const LoadedMission& mission, const void* data, int size,
                                 double now_s) {
-  vehicle_state_t message;
-  if (!decode(message, data, size)) return invalid(channels_.vehicle_state, "does not decode");
+  const bus::DecodeResult<vehicle_state_t> wire = decode<vehicle_state_t>(data, size);
+  if (!wire) return invalid(channels_.vehicle_state, wire.reason());
+  const vehicle_state_t& message = *wire.message;
   bridge::Decoded<bridge::VehicleState> decoded = bridge::from_message(message, mission.mission);
   if (!decoded.value) return invalid(channels_.vehicle_state, decoded.error);
   const bridge::VehicleState& state = *decoded.value;
@@ -312,16 +322,18 @@ void DaemonInputs::accept_vehicle(const bridge::VehicleState& state, double now_
 }
 
 void DaemonInputs::file_detections(const LoadedMission& mission, const void* data, int size) {
-  detections_t message;
-  if (!decode(message, data, size)) return invalid(channels_.detections, "does not decode");
+  const bus::DecodeResult<detections_t> wire = decode<detections_t>(data, size);
+  if (!wire) return invalid(channels_.detections, wire.reason());
+  const detections_t& message = *wire.message;
   bridge::Decoded<SensorFrame> decoded = bridge::from_message(message, mission.mission);
   if (!decoded.value) return invalid(channels_.detections, decoded.error);
   frames_.push(std::move(*decoded.value));
 }
 
 void DaemonInputs::file_classification(const LoadedMission& mission, const void* data, int size) {
-  classification_t message;
-  if (!decode(message, data, size)) return invalid(channels_.classification, "does not decode");
+  const bus::DecodeResult<classification_t> wire = decode<classification_t>(data, size);
+  if (!wire) return invalid(channels_.classification, wire.reason());
+  const classification_t& message = *wire.message;
   bridge::Decoded<ClassificationEvent> decoded = bridge::from_message(message, mission.mission);
   if (!decoded.value) return invalid(channels_.classification, decoded.error);
   const std::lock_guard lock(mutex_);

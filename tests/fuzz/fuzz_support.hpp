@@ -1,19 +1,22 @@
 // What the fuzz targets in targets/ share: the fixed mission that decoders are checked against
 // (the shipped crossroads scenario: roads, road and free agents, a target, obstacles and finish
 // areas, so every check after a decoder runs), LCM decoding as aloftd and aloft-view do it (the
-// message must use every byte), and the way a target reports a broken property (abort, which
-// libFuzzer and the replay driver both report as a failure). Single-threaded, like libFuzzer.
+// one codec, bus/lcm_codec.hpp: the message must use every byte), and the way a target reports a
+// broken property (abort, which libFuzzer and the replay driver both report as a failure).
+// Single-threaded, like libFuzzer.
 #pragma once
 
 #include "aloft/world/scenario.hpp"
 #include "aloft/world/scenario_loader.hpp"
 
-#include <climits>
+#include "lcm_codec.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace aloft::fuzz {
@@ -40,21 +43,22 @@ inline const Scenario& crossroads() {
 
 inline const Mission& mission() { return crossroads().mission; }
 
-// True when `data` is exactly one encoding of Message.
+// True when `data` is exactly one encoding of Message, then in `message`.
 template <typename Message>
 bool decode_all(Message& message, const std::uint8_t* data, std::size_t size) {
-  static const std::uint8_t nothing = 0;  // an empty file's data() may be null
-  if (size > static_cast<std::size_t>(INT_MAX)) return false;
-  const int length = static_cast<int>(size);
-  return message.decode(data != nullptr ? data : &nothing, 0, length) == length;
+  bus::DecodeResult<Message> decoded = bus::decode<Message>(data, size);
+  if (!decoded) return false;
+  message = std::move(*decoded.message);
+  return true;
 }
 
 template <typename Message>
 std::vector<std::uint8_t> encoded(const Message& message) {
-  const int size = message.getEncodedSize();
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
-  require(message.encode(bytes.data(), 0, size) == size, "an encoding fills its size");
-  return bytes;
+  try {
+    return bus::encode(message);
+  } catch (const bus::EncodeError& error) {
+    broken(std::string("an encoding fills its size: ") + error.what());
+  }
 }
 
 // What a decoder's encoder made of its own output must decode again.

@@ -99,12 +99,16 @@ std::string ChildProcess::stderr_text() const { return read_all(err_file_); }
 
 BusProbe::BusProbe(const std::string& url) : bus_(url) {
   if (!bus_.good()) throw std::runtime_error("BusProbe: LCM did not start on " + url);
-  bus_.subscribe("ALOFT_VEHICLE_STATE", &BusProbe::on_vehicle, this);
-  bus_.subscribe("ALOFT_STATUS", &BusProbe::on_status, this);
-  bus_.subscribe("ALOFT_SCORE", &BusProbe::on_score, this);
-  bus_.subscribe("ALOFT_BELIEF", &BusProbe::on_belief, this);
-  bus_.subscribe("ALOFT_COMMAND", &BusProbe::on_command, this);
-  bus_.subscribe("ALOFT_PLAN", &BusProbe::on_plan, this);
+  bus_.subscribeFunction("ALOFT_VEHICLE_STATE",
+                         &BusProbe::on_decoded<vehicle_state_t, &BusProbe::on_vehicle>, this);
+  bus_.subscribeFunction("ALOFT_STATUS", &BusProbe::on_decoded<status_t, &BusProbe::on_status>,
+                         this);
+  bus_.subscribeFunction("ALOFT_SCORE", &BusProbe::on_decoded<score_t, &BusProbe::on_score>, this);
+  bus_.subscribeFunction("ALOFT_BELIEF", &BusProbe::on_decoded<belief_t, &BusProbe::on_belief>,
+                         this);
+  bus_.subscribeFunction("ALOFT_COMMAND", &BusProbe::on_decoded<command_t, &BusProbe::on_command>,
+                         this);
+  bus_.subscribeFunction("ALOFT_PLAN", &BusProbe::on_decoded<plan_t, &BusProbe::on_plan>, this);
   bus_.subscribe("ALOFT_VEHICLE_STATE", &BusProbe::on_vehicle_bytes, this);
   thread_ = std::thread([this] {
     while (!stop_.load()) bus_.handleTimeout(20);
@@ -116,37 +120,36 @@ BusProbe::~BusProbe() {
   thread_.join();
 }
 
-void BusProbe::on_vehicle(const lcm::ReceiveBuffer*, const std::string&,
-                          const vehicle_state_t* message) {
+void BusProbe::on_vehicle(const vehicle_state_t& message) {
   const std::lock_guard lock(mutex_);
-  vehicles_.push_back({{wall_now_s()}, *message});
+  vehicles_.push_back({{wall_now_s()}, message});
 }
-void BusProbe::on_status(const lcm::ReceiveBuffer*, const std::string&, const status_t* message) {
+void BusProbe::on_status(const status_t& message) {
   const std::lock_guard lock(mutex_);
-  statuses_.push_back({{wall_now_s()}, *message});
+  statuses_.push_back({{wall_now_s()}, message});
 }
-void BusProbe::on_score(const lcm::ReceiveBuffer*, const std::string&, const score_t* message) {
+void BusProbe::on_score(const score_t& message) {
   const std::lock_guard lock(mutex_);
-  score_ = *message;
+  score_ = message;
 }
-void BusProbe::on_belief(const lcm::ReceiveBuffer*, const std::string&, const belief_t* message) {
+void BusProbe::on_belief(const belief_t& message) {
   const std::lock_guard lock(mutex_);
-  belief_ = TimedBelief{{wall_now_s()}, *message};
+  belief_ = TimedBelief{{wall_now_s()}, message};
 }
-void BusProbe::on_command(const lcm::ReceiveBuffer*, const std::string&, const command_t*) {
+void BusProbe::on_command(const command_t&) {
   const std::lock_guard lock(mutex_);
   last_command_s_ = wall_now_s();
 }
 
-void BusProbe::on_plan(const lcm::ReceiveBuffer*, const std::string&, const plan_t* message) {
+void BusProbe::on_plan(const plan_t& message) {
   TimedPlan plan;
   plan.wall_s = wall_now_s();
-  plan.sequence = message->sequence;
-  plan.plan_time_ms = message->plan_time_ms;
-  plan.deadline_ms = message->deadline_ms;
-  plan.depth_reached = message->depth_reached;
-  plan.n_points = message->n_points;
-  plan.growth_stop = message->growth_stop;
+  plan.sequence = message.sequence;
+  plan.plan_time_ms = message.plan_time_ms;
+  plan.deadline_ms = message.deadline_ms;
+  plan.depth_reached = message.depth_reached;
+  plan.n_points = message.n_points;
+  plan.growth_stop = message.growth_stop;
   const std::lock_guard lock(mutex_);
   plans_.push_back(plan);
 }

@@ -10,6 +10,8 @@
 #include "aloft/status_t.hpp"
 #include "aloft/vehicle_state_t.hpp"
 
+#include "lcm_codec.hpp"
+#include "signature.hpp"
 #include "signed_bus.hpp"
 
 #include <lcm/lcm-cpp.hpp>
@@ -91,12 +93,21 @@ class BusProbe {
   static bool wait_for(const std::function<bool()>& condition, double timeout_s);
 
  private:
-  void on_vehicle(const lcm::ReceiveBuffer*, const std::string&, const vehicle_state_t* message);
-  void on_status(const lcm::ReceiveBuffer*, const std::string&, const status_t* message);
-  void on_score(const lcm::ReceiveBuffer*, const std::string&, const score_t* message);
-  void on_belief(const lcm::ReceiveBuffer*, const std::string&, const belief_t* message);
-  void on_command(const lcm::ReceiveBuffer*, const std::string&, const command_t* message);
-  void on_plan(const lcm::ReceiveBuffer*, const std::string&, const plan_t* message);
+  // Each message as aloft's programs read it: a signature trailer cut off (unchecked), then
+  // exactly one encoding of Message (bus/lcm_codec.hpp); what does not decode is ignored.
+  template <typename Message, void (BusProbe::*On)(const Message&)>
+  static void on_decoded(const lcm::ReceiveBuffer* buffer, const std::string&, BusProbe* self) {
+    const auto* data = static_cast<const std::uint8_t*>(buffer->data);
+    const bus::DecodeResult<Message> decoded =
+        bus::decode<Message>(data, bus::payload_size_bytes({data, buffer->data_size}));
+    if (decoded) (self->*On)(*decoded.message);
+  }
+  void on_vehicle(const vehicle_state_t& message);
+  void on_status(const status_t& message);
+  void on_score(const score_t& message);
+  void on_belief(const belief_t& message);
+  void on_command(const command_t& message);
+  void on_plan(const plan_t& message);
   void on_vehicle_bytes(const lcm::ReceiveBuffer* buffer, const std::string&);
 
   lcm::LCM bus_;

@@ -3,6 +3,7 @@
 // Times: the daemon runs at --time-scale R against a sim at --rate R, so R daemon (and sim)
 // seconds pass per wall second; a bound in sim seconds is checked as wall seconds × R.
 #include "hil_support.hpp"
+#include "lcm_codec.hpp"
 
 #include "aloft/classification_t.hpp"
 #include "aloft/command_t.hpp"
@@ -280,9 +281,7 @@ std::vector<std::uint8_t> random_bytes(std::mt19937& engine) {
 
 template <typename Message>
 std::vector<std::uint8_t> bytes_of(const Message& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  return bytes;
+  return bus::encode(message);
 }
 
 TEST(Hil, GarbageOnEveryInputChannelIsCountedAndTheDaemonKeepsFlying) {

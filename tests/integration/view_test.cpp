@@ -3,6 +3,7 @@
 // and the view keeps going; clients that vanish are forgotten; aloftd and aloft-sim may restart
 // under it; a recorded log replays with pause and seek.
 #include "hil_support.hpp"
+#include "lcm_codec.hpp"
 
 #include "aloft/mission_t.hpp"
 #include "aloft/score_t.hpp"
@@ -30,9 +31,7 @@ const std::string kWork = VIEW_WORK_DIR;
 
 template <typename T>
 std::vector<std::uint8_t> encoded(const T& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  return bytes;
+  return bus::encode(message);
 }
 
 std::string url_for(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }

@@ -1,16 +1,22 @@
 // The vehicle side's command gate (daemon/bridge/command_intake.*): aloftd's stream is taken, a
 // flood far above its rate is refused whole until it stops, sequences going back within a stream
-// are refused until a command loss, and oversized or broken messages are counted unread.
+// are refused until a command loss, oversized or broken messages are counted unread, and a
+// command with a trailing byte is refused as aloft-sim reads it off a signed bus.
 #include "bridge/command_intake.hpp"
 
 #include "bridge/command_message.hpp"
 #include "bridge/message_budget.hpp"
 
+#include "signed_bus.hpp"
+#include "support/bus_keys.hpp"
 #include "support/lcm_wire.hpp"
 #include "support/shipped_scenario.hpp"
 
 #include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -100,6 +106,40 @@ TEST(BridgeCommandIntake, BrokenAndOversizedMessagesAreCountedUnread) {
   EXPECT_FALSE(vehicle.intake.file(nullptr, 0, 0.0));
   EXPECT_EQ(vehicle.intake.counters().invalid, 3);
   EXPECT_TRUE(vehicle.send(1, 0.1));
+}
+
+// aloft-sim's live mode as it wires the intake (tools/sim/live_command.cpp): SignedBus cuts a
+// signed command's trailer and the intake takes the payload only when it is exactly one command_t
+// (bus/lcm_codec.hpp). A command signed with one byte more after its encoding is let through by
+// the bus (its signature is good) and refused by the intake for that byte.
+TEST(BridgeCommandIntake, AsAloftSimWiresItACommandWithATrailingByteIsRefused) {
+  lcm::LCM lcm("memq://");
+  ASSERT_TRUE(lcm.good());
+  const bus::BusKey key = bus::test::key_of(3);
+  bus::SignedBus daemon(lcm, key, bus::kLinkAloftd);
+  bus::SignedBus sim(lcm, key, bus::kLinkAloftSim);
+  Vehicle vehicle;
+  std::vector<Command> taken;
+  sim.subscribe(
+      "ALOFT_COMMAND", [&](const std::string&, const std::uint8_t* data, std::size_t size) {
+        if (std::optional<Command> command = vehicle.intake.file(data, static_cast<int>(size), 0.0))
+          taken.push_back(*command);
+      });
+  Command command;
+  command.sequence = 5;
+  command.action = Action::fly;
+  command.waypoints = {{50.0, 50.0}};
+  std::vector<std::uint8_t> bytes = bytes_of(to_message(command, vehicle.mission, 1));
+  ASSERT_EQ(daemon.publish_bytes("ALOFT_COMMAND", bytes.data(), bytes.size()), 0);
+  bytes.push_back(0);
+  ASSERT_EQ(daemon.publish_bytes("ALOFT_COMMAND", bytes.data(), bytes.size()), 0);
+  while (lcm.handleTimeout(0) > 0) {
+  }
+  EXPECT_EQ(sim.counts().total.accepted, 2);  // both validly signed
+  ASSERT_EQ(taken.size(), 1u);                // the signed one without its trailer
+  EXPECT_EQ(taken[0].sequence, 5u);
+  EXPECT_EQ(vehicle.intake.counters().invalid, 1);
+  EXPECT_EQ(vehicle.intake.counters().last_refusal, "1 trailing byte after a command_t");
 }
 
 }  // namespace

@@ -163,9 +163,7 @@ TEST(MessageBudget, TheWalkAgreesWithTheDecoderOnMutatedMissions) {
     }
     if (k % 5 == 0) bytes.resize(static_cast<std::size_t>(rng.uniform() * bytes.size()));
     const CountCheck check = check_mission_counts(bytes.data(), bytes.size());
-    mission_t message;
-    if (message.decode(bytes.data(), 0, static_cast<int>(bytes.size())) ==
-        static_cast<int>(bytes.size())) {
+    if (bus::decode<mission_t>(bytes)) {
       ++decoded_whole;
       // Whole and within the bounds, or a count or name over them: never "malformed".
       EXPECT_TRUE(check.problem.empty() || check.over_limit) << k << ": " << check.problem;

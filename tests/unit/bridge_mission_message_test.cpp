@@ -167,13 +167,15 @@ TEST(BridgeMissionMessage, RefusesAWellFormedButInvalidMissionAsTheScenarioCheck
 
 TEST(BridgeMissionMessage, GarbageBytesDoNotDecode) {
   const mission_t message = valid_message();
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  mission_t decoded;
-  // Truncated, and with a wrong fingerprint: LCM's decode says so with a negative count.
-  EXPECT_LT(decoded.decode(bytes.data(), 0, static_cast<int>(bytes.size() / 2)), 0);
+  std::vector<std::uint8_t> bytes = bus::encode(message);
+  // Truncated, and with a wrong fingerprint: the codec refuses both and says which.
+  const bus::DecodeResult<mission_t> half = bus::decode<mission_t>(bytes.data(), bytes.size() / 2);
+  EXPECT_FALSE(half);
+  EXPECT_EQ(half.problem.kind, bus::DecodeProblem::Kind::malformed) << half.reason();
   bytes[0] ^= 0xFF;
-  EXPECT_LT(decoded.decode(bytes.data(), 0, static_cast<int>(bytes.size())), 0);
+  const bus::DecodeResult<mission_t> other = bus::decode<mission_t>(bytes);
+  EXPECT_FALSE(other);
+  EXPECT_EQ(other.problem.kind, bus::DecodeProblem::Kind::wrong_fingerprint) << other.reason();
 }
 
 }  // namespace

@@ -107,9 +107,9 @@ TEST(BridgeSimMessages, AValueInitialisedMessageDecodesItsDoubles) {
   state.time_s = 3.25;
   state.position = {12.0, 34.0};
   const std::vector<std::uint8_t> bytes = bytes_of(to_message(state, 9));
-  vehicle_state_t decoded{};
-  ASSERT_EQ(decoded.decode(bytes.data(), 0, static_cast<int>(bytes.size())),
-            static_cast<int>(bytes.size()));
+  const bus::DecodeResult<vehicle_state_t> wire = bus::decode<vehicle_state_t>(bytes);
+  ASSERT_TRUE(wire) << wire.reason();
+  const vehicle_state_t& decoded = *wire.message;
   EXPECT_EQ(decoded.sim_time_s, 3.25);
   EXPECT_EQ(decoded.x_m, 12.0);
 }

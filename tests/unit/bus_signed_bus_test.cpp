@@ -21,11 +21,7 @@ using test::key_of;
 constexpr std::int64_t kNow_us = 1'700'000'000'000'000;  // 2023-11-14
 const std::string kChannel = "ALOFT_VEHICLE_STATE";
 
-std::vector<std::uint8_t> bytes_of(const vehicle_state_t& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  return bytes;
-}
+std::vector<std::uint8_t> bytes_of(const vehicle_state_t& message) { return encode(message); }
 
 // One memq:// LCM: what is published on it comes back to its own subscriptions.
 struct Loop {
@@ -175,9 +171,14 @@ TEST(SignedBus, ADecodedSubscriptionReportsWhatDoesNotDecode) {
       [&](const std::string& channel) { invalid.push_back(channel); });
   const std::vector<std::uint8_t> garbage = {1, 2, 3};
   bus.publish_bytes(kChannel, garbage.data(), garbage.size());  // validly signed garbage
+  // A state and one byte more, validly signed: not exactly one encoding (bus/lcm_codec.hpp).
+  std::vector<std::uint8_t> longer = bytes_of(finished_at_zero());
+  longer.push_back(0);
+  bus.publish_bytes(kChannel, longer.data(), longer.size());
+  bus.publish(kChannel, finished_at_zero());
   loop.deliver();
-  EXPECT_EQ(good, 0);
-  EXPECT_EQ(invalid, std::vector<std::string>{kChannel});
+  EXPECT_EQ(good, 1);
+  EXPECT_EQ(invalid, (std::vector<std::string>{kChannel, kChannel}));
 }
 
 TEST(SignedBus, DropsAreDescribedByChannelSinceTheLastCounts) {

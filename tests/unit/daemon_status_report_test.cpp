@@ -4,6 +4,7 @@
 #include "core/status_report.hpp"
 
 #include "aloft/plan_t.hpp"
+#include "lcm_codec.hpp"
 
 #include <gtest/gtest.h>
 
@@ -46,11 +47,9 @@ TEST(StatusReport, EveryFieldSurvivesTheWire) {
   report.missions_held_off = 24;
   report.missions_installed = 25;
   const status_t message = to_message(report, 99);
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  status_t back;
-  ASSERT_EQ(back.decode(bytes.data(), 0, static_cast<int>(bytes.size())),
-            static_cast<int>(bytes.size()));
+  const bus::DecodeResult<status_t> wire = bus::decode<status_t>(bus::encode(message));
+  ASSERT_TRUE(wire) << wire.reason();
+  const status_t& back = *wire.message;
   EXPECT_EQ(back.utime, 99);
   ASSERT_EQ(back.num_threads, 2);
   EXPECT_EQ(back.threads[0].name, "estimator");

@@ -39,13 +39,6 @@ struct Outgoing {
   std::vector<std::uint8_t> bytes;
 };
 
-template <typename Message>
-std::vector<std::uint8_t> encode(const Message& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  return bytes;
-}
-
 vehicle_state_t finished_at_start(const vehicle_state_t& latest, std::int64_t utime);
 command_t hover_command(const vehicle_state_t& latest, std::int64_t sequence, std::int64_t utime);
 // One per target agent of the mission, at the vehicle's time.

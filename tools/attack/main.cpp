@@ -9,6 +9,8 @@
 #include "bridge/mission_message.hpp"
 
 #include "command_line.hpp"
+#include "lcm_codec.hpp"
+#include "signature.hpp"
 
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
@@ -82,13 +84,14 @@ struct Ears {
     const auto* data = static_cast<const std::uint8_t*>(buffer->data);
     std::vector<std::uint8_t> bytes(data, data + buffer->data_size);
     if (sampled[channel]++ < 4) samples.push_back(bytes);
+    // What it hears may be signed: the payload before the trailer, which it cannot check.
+    const std::size_t payload_bytes = aloft::bus::payload_size_bytes(bytes);
     if (channel == "ALOFT_MISSION" && !mission) {
-      aloft::mission_t message;
-      if (message.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) >= 0)
-        mission = message;
+      mission = aloft::bus::decode<aloft::mission_t>(data, payload_bytes).message;
     } else if (channel == "ALOFT_VEHICLE_STATE") {
-      aloft::vehicle_state_t message;
-      if (message.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) < 0) return;
+      auto decoded = aloft::bus::decode<aloft::vehicle_state_t>(data, payload_bytes);
+      if (!decoded) return;
+      const aloft::vehicle_state_t& message = *decoded.message;
       vehicle = message;
       episode_over = episode_over || message.episode_over;
       if (capturing) captured.emplace_back(seconds_since(start), std::move(bytes));
@@ -106,7 +109,7 @@ class Mouth {
   }
   template <typename Message>
   void say(const std::string& channel, const Message& message) {
-    say(channel, aloft::attack::encode(message));
+    say(channel, aloft::bus::encode(message));
   }
   std::int64_t sent() const { return sent_; }
   std::int64_t bytes() const { return bytes_; }

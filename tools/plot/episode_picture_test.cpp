@@ -9,13 +9,20 @@
 
 #include "aloft/config/config.hpp"
 #include "aloft/status_t.hpp"
+#include "aloft/vehicle_state_t.hpp"
 #include "aloft/world/scenario_loader.hpp"
 #include "bridge/mission_message.hpp"
 #include "bridge/sim_messages.hpp"
+#include "bus_key.hpp"
+#include "lcm_codec.hpp"
+#include "signature.hpp"
+#include "signed_bus.hpp"
 
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <array>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -113,7 +120,8 @@ TEST(PlotEpisode, ADaemonRunIsReadBackFromItsLcmLog) {
   EXPECT_EQ(scene.notes[0], "1 event(s) before the first valid ALOFT_MISSION, not drawn");
   scene.notes.erase(scene.notes.begin());
   EXPECT_EQ(scene.notes[0],
-            "ALOFT_SCORE: 1 event(s) skipped, the last: does not decode as its type");
+            "ALOFT_SCORE: 1 event(s) skipped, the last: 5 bytes, too few for a score_t's "
+            "fingerprint");
   EXPECT_EQ(scene.notes[1].rfind("ALOFT_VEHICLE_STATE: 1 event(s) skipped, the last: ", 0), 0u)
       << scene.notes[1];
   EXPECT_EQ(scene.notes[2],
@@ -207,6 +215,55 @@ TEST(PlotLog, AFifoADeviceAndADirectoryAreRefusedWithoutBlocking) {
             "/dev/zero: cannot read: is a character device, not a regular file");
   EXPECT_EQ(refusal(kWork), kWork + ": cannot read: is a directory");
   std::remove(fifo.c_str());
+}
+
+// A signed bus's log: read_log cuts each record's trailer (bus/signature.hpp) and the codec then
+// takes the payload exactly; a record with a byte more after its trailer has no trailer to cut and
+// is skipped for its trailing bytes.
+TEST(PlotLog, SignedRecordsDecodeWithoutTheirTrailer) {
+  const std::string file = kWork + "/signed.lcmlog";
+  std::array<std::uint8_t, bus::kKeySize_bytes> key_bytes{};
+  key_bytes.fill(7);
+  const bus::BusKey key(key_bytes);
+  bridge::VehicleState state;
+  state.time_s = 1.5;
+  state.position = {12.0, 34.0};
+  const std::vector<std::uint8_t> payload = bus::encode(bridge::to_message(state, 1));
+  std::vector<std::uint8_t> signed_bytes = payload;
+  bus::append_signature(signed_bytes, "ALOFT_VEHICLE_STATE", key, {bus::kLinkAloftSim, 1});
+  std::vector<std::uint8_t> longer = signed_bytes;
+  longer.push_back(0);
+  {
+    lcm::LogFile log(file, "w");
+    ASSERT_TRUE(log.good());
+    for (std::vector<std::uint8_t>* bytes : {&signed_bytes, &longer}) {
+      lcm::LogEvent event;
+      event.eventnum = 0;
+      event.timestamp = 0;
+      event.channel = "ALOFT_VEHICLE_STATE";
+      event.datalen = static_cast<std::int32_t>(bytes->size());
+      event.data = bytes->data();
+      ASSERT_EQ(log.writeEvent(&event), 0);
+    }
+  }
+  SkipCounts skipped;
+  std::vector<vehicle_state_t> states;
+  std::vector<std::string> notes;
+  read_log(
+      file,
+      [&](const lcm::LogEvent& event) {
+        if (auto message = skipped.decoded<vehicle_state_t>(event)) states.push_back(*message);
+      },
+      notes);
+  EXPECT_TRUE(notes.empty());
+  ASSERT_EQ(states.size(), 1u);
+  EXPECT_EQ(states[0].x_m, 12.0);
+  EXPECT_EQ(states[0].y_m, 34.0);
+  skipped.report(notes);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_EQ(notes[0], "ALOFT_VEHICLE_STATE: 1 event(s) skipped, the last: " +
+                          std::to_string(bus::kTrailerSize_bytes + 1) +
+                          " trailing bytes after a vehicle_state_t");
 }
 
 }  // namespace

@@ -5,9 +5,12 @@
 
 #include "aloft/world/scenario.hpp"
 #include "bridge/decoded.hpp"
+#include "lcm_codec.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <optional>
@@ -24,13 +27,14 @@ class SkipCounts {
   // One line per channel: "ALOFT_SCORE: 2 event(s) skipped, the last: …".
   void report(std::vector<std::string>& notes) const;
 
-  // The event as a Message; nothing, counted, when its bytes are not one.
+  // The event as exactly one Message (bus/lcm_codec.hpp; read_log has cut a signature trailer
+  // off); nothing, counted with the codec's reason, when its bytes are not one.
   template <typename Message>
   std::optional<Message> decoded(const lcm::LogEvent& event) {
-    Message message{};
-    if (message.decode(event.data, 0, event.datalen) == event.datalen) return message;
-    add(event.channel, "does not decode as its type");
-    return std::nullopt;
+    bus::DecodeResult<Message> result = bus::decode<Message>(
+        event.data, static_cast<std::size_t>(std::max<std::int32_t>(0, event.datalen)));
+    if (!result) add(event.channel, result.reason());
+    return std::move(result.message);
   }
 
   // The checked value; nothing, counted with the check's reason, when the check refused it.

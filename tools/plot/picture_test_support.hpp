@@ -4,6 +4,7 @@
 #pragma once
 
 #include "canvas.hpp"
+#include "lcm_codec.hpp"
 #include "world_picture.hpp"
 
 #include "aloft/geometry/polygon.hpp"
@@ -108,8 +109,7 @@ inline int first_target(const Mission& mission) {
 // Appends `message` to an lcm-logger file as an event on `channel`.
 template <typename Message>
 void write_event(lcm::LogFile& log, const std::string& channel, const Message& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  std::vector<std::uint8_t> bytes = bus::encode(message);
   lcm::LogEvent event;
   event.eventnum = 0;
   event.timestamp = 0;

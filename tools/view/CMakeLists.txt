@@ -7,7 +7,7 @@ include(GNUInstallDirs)
 add_library(aloft_view_core STATIC view_state.cpp log_replay.cpp hub.cpp)
 target_include_directories(aloft_view_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aloft_view_core PUBLIC aloft aloft_lcmtypes nlohmann_json::nlohmann_json
-                                      PRIVATE aloft_options)
+                                      PRIVATE aloft_lcm_codec aloft_options)
 
 add_executable(aloft-view main.cpp)
 target_link_libraries(aloft-view PRIVATE aloft_view_core aloft_bus aloft_options aloft_cli
@@ -21,5 +21,6 @@ install(DIRECTORY web/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aloft/view)
 
 include(GoogleTest)
 add_executable(aloft_view_test view_state_test.cpp log_replay_test.cpp)
-target_link_libraries(aloft_view_test PRIVATE aloft_view_core aloft_options GTest::gtest_main)
+target_link_libraries(aloft_view_test PRIVATE aloft_view_core aloft_lcm_codec aloft_options
+                                      GTest::gtest_main)
 gtest_discover_tests(aloft_view_test PROPERTIES LABELS unit)

@@ -9,25 +9,27 @@
 #include "aloft/score_t.hpp"
 #include "aloft/status_t.hpp"
 #include "aloft/vehicle_state_t.hpp"
+#include "lcm_codec.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <exception>
 #include <initializer_list>
-#include <limits>
 #include <optional>
+#include <utility>
 
 namespace aloft::view {
 namespace {
 
 using nlohmann::json;
 
-// Decodes `data` as a T that uses all of it; nothing on any failure.
+// Decodes `data` as exactly one T (bus/lcm_codec.hpp); false on any failure.
 template <typename T>
 bool decode_as(const void* data, std::size_t size, T& message) {
-  if (size > static_cast<std::size_t>(std::numeric_limits<int>::max())) return false;
-  const int length = static_cast<int>(size);
-  return message.decode(data, 0, length) == length;
+  bus::DecodeResult<T> decoded = bus::decode<T>(data, size);
+  if (!decoded) return false;
+  message = std::move(*decoded.message);
+  return true;
 }
 
 bool finite(std::initializer_list<double> values) {

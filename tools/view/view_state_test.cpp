@@ -2,6 +2,8 @@
 // changes nothing.
 #include "view_state.hpp"
 
+#include "lcm_codec.hpp"
+
 #include "aloft/core/random.hpp"
 #include "aloft/mission_t.hpp"
 #include "aloft/plan_t.hpp"
@@ -20,9 +22,7 @@ namespace {
 
 template <typename T>
 std::vector<std::uint8_t> encoded(const T& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  return bytes;
+  return bus::encode(message);
 }
 
 template <typename T>
@@ -102,6 +102,10 @@ TEST(ViewState, GarbageIsCountedAndChangesNothing) {
   ASSERT_TRUE(apply(state, "ALOFT_VEHICLE_STATE", vehicle_at(1.0, 5.0, 6.0), 1));
   const std::vector<std::uint8_t> garbage{0xde, 0xad, 0xbe, 0xef, 0x00, 0x01};
   EXPECT_FALSE(state.apply("ALOFT_VEHICLE_STATE", garbage.data(), garbage.size(), 2));
+  // One encoding and a byte more is not one encoding (bus/lcm_codec.hpp's exact size).
+  std::vector<std::uint8_t> longer = encoded(vehicle_at(7.0, 8.0, 9.0));
+  longer.push_back(0);
+  EXPECT_FALSE(state.apply("ALOFT_VEHICLE_STATE", longer.data(), longer.size(), 2));
   // A score that decodes but carries a NaN is refused too.
   score_t bad{};
   bad.value = std::numeric_limits<double>::quiet_NaN();
@@ -111,8 +115,8 @@ TEST(ViewState, GarbageIsCountedAndChangesNothing) {
   // A channel the view does not listen to.
   EXPECT_FALSE(apply(state, "SOMETHING_ELSE", vehicle_at(2.0, 1.0, 1.0), 5));
   const nlohmann::json s = state.state(6);
-  EXPECT_EQ(s["health"]["invalid_messages"], 3);
-  EXPECT_EQ(s["health"]["channels"]["ALOFT_VEHICLE_STATE"]["invalid"], 1);
+  EXPECT_EQ(s["health"]["invalid_messages"], 4);
+  EXPECT_EQ(s["health"]["channels"]["ALOFT_VEHICLE_STATE"]["invalid"], 2);
   EXPECT_EQ(s["health"]["channels"]["ALOFT_SCORE"]["invalid"], 1);
   EXPECT_DOUBLE_EQ(s["vehicle"]["position"][0].get<double>(), 5.0);
   EXPECT_TRUE(s["score"].is_null());

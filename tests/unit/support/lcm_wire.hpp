@@ -1,6 +1,8 @@
 // Test helpers: an LCM message's bytes as they go on the wire, and a message sent through them
-// and decoded again (the decode must consume every byte).
+// and decoded again, both by the one codec (bus/lcm_codec.hpp: the decode takes every byte).
 #pragma once
+
+#include "lcm_codec.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,19 +13,14 @@ namespace aloft::test {
 
 template <typename Message>
 std::vector<std::uint8_t> bytes_of(const Message& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  EXPECT_EQ(message.encode(bytes.data(), 0, static_cast<int>(bytes.size())),
-            static_cast<int>(bytes.size()));
-  return bytes;
+  return bus::encode(message);
 }
 
 template <typename Message>
 Message over_the_wire(const Message& message) {
-  const std::vector<std::uint8_t> bytes = bytes_of(message);
-  Message decoded;
-  EXPECT_EQ(decoded.decode(bytes.data(), 0, static_cast<int>(bytes.size())),
-            static_cast<int>(bytes.size()));
-  return decoded;
+  bus::DecodeResult<Message> decoded = bus::decode<Message>(bytes_of(message));
+  EXPECT_TRUE(decoded) << decoded.reason();
+  return decoded ? std::move(*decoded.message) : Message{};
 }
 
 }  // namespace aloft::test
