@@ -50,11 +50,6 @@ else()
 endif()
 add_subdirectory(tests)
 
-# `cmake --install`: the programs (their folders' CMakeLists), the LCM types jar (lcmtypes/), the
-# systemd units (systemd/), and here the configuration: the documented defaults as aloftd's
-# /etc file, and the shipped scenarios.
-include(GNUInstallDirs)
-install(FILES config/default.yaml DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/aloft RENAME aloftd.yaml)
-install(FILES config/default.yaml config/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/aloft/config)
-install(DIRECTORY config/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aloft/scenarios
-        FILES_MATCHING PATTERN "*.yaml")
+# `cmake --install` and CPack's .deb: libaloft and its CMake and pkg-config files, the LCM types,
+# the configuration and the systemd units; docs/install.md says what goes where.
+include(cmake/AloftPackage.cmake)

@@ -1,7 +1,8 @@
 # LCM message types; see lcmtypes/README.md. lcm-gen runs at build time: nothing generated is
 # checked in, everything lands under ${CMAKE_CURRENT_BINARY_DIR}.
 #
-#   aloft_lcmtypes       INTERFACE target: `#include "aloft/mission_t.hpp"`, links LCM.
+#   aloft_lcmtypes       INTERFACE target: `#include "aloft/mission_t.hpp"`, links LCM; installed
+#                        as aloft::lcmtypes (cmake/AloftPackage.cmake, docs/install.md).
 #   aloft_lcmtypes_java  the jar ${CMAKE_BINARY_DIR}/aloft-lcmtypes.jar for lcm-spy, built by ALL.
 #
 # Each .lcm file holds one struct named after the file, so the generated file names follow from
@@ -38,7 +39,11 @@ add_custom_target(aloft_lcmtypes_cpp DEPENDS ${ALOFT_LCM_HEADERS})
 add_library(aloft_lcmtypes INTERFACE)
 # SYSTEM: lcm-gen's code compares a void* with a function pointer, which -Wpedantic flags; it is
 # not ours to fix, and our own code stays under the full warning set.
-target_include_directories(aloft_lcmtypes SYSTEM INTERFACE ${ALOFT_LCM_CPP_DIR})
+include(GNUInstallDirs)
+# (Installed, an imported target's include folder is a system one anyway.)
+target_include_directories(aloft_lcmtypes SYSTEM INTERFACE $<BUILD_INTERFACE:${ALOFT_LCM_CPP_DIR}>)
+target_include_directories(aloft_lcmtypes INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(aloft_lcmtypes PROPERTIES EXPORT_NAME lcmtypes)
 target_link_libraries(aloft_lcmtypes INTERFACE PkgConfig::LCM)
 # lcm_coretypes.h decodes a double by writing it through an int64_t pointer. Under strict aliasing
 # GCC may then keep a double's earlier value: a value-initialised message decoded at -O2 read back
@@ -71,8 +76,12 @@ add_custom_command(
   VERBATIM)
 add_custom_target(aloft_lcmtypes_java ALL DEPENDS ${ALOFT_LCM_JAR})
 
-# Headers are build-time only; the jar is what a ground station needs to watch the bus.
-install(FILES ${ALOFT_LCM_JAR} DESTINATION share/aloft/java)
+# Installed: the headers where lcm-gen's own includes find them (<aloft/NAME_t.hpp>, beside
+# libaloft's part folders), the .lcm files for lcm-gen in other languages, and the jar a ground
+# station needs to watch the bus (docs/install.md).
+install(FILES ${ALOFT_LCM_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aloft)
+install(FILES ${ALOFT_LCM_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/aloft/lcmtypes)
+install(FILES ${ALOFT_LCM_JAR} DESTINATION ${CMAKE_INSTALL_DATADIR}/aloft/java)
 
 # The jar holds every type, and lcm-spy's type discovery (lcm.util.ClassDiscoverer, which scans
 # CLASSPATH) sees them as LCM types.

@@ -1,12 +1,13 @@
-# The unit files, configured twice: with the install paths (installed), and with this build's
-# paths for `systemd-analyze verify`, which checks that ExecStart's program exists.
+# The unit files, configured twice here: with the configured install paths (what the security
+# test rates), and with this build's paths for `systemd-analyze verify`, which checks that
+# ExecStart's program exists. What `cmake --install` installs is configured once more then, with
+# the prefix of that install (cmake/AloftInstallPaths.cmake).
 include(GNUInstallDirs)
 foreach(unit IN ITEMS aloftd aloft-sim)
   set(ALOFT_UNIT_BINDIR ${CMAKE_INSTALL_FULL_BINDIR})
   set(ALOFT_UNIT_CONFDIR ${CMAKE_INSTALL_FULL_SYSCONFDIR}/aloft)
   set(ALOFT_UNIT_SCENARIODIR ${CMAKE_INSTALL_FULL_DATADIR}/aloft/scenarios)
   configure_file(${unit}.service.in ${CMAKE_CURRENT_BINARY_DIR}/${unit}.service @ONLY)
-  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${unit}.service DESTINATION lib/systemd/system)
 
   set(ALOFT_UNIT_BINDIR ${CMAKE_BINARY_DIR}/verify-bin)
   set(ALOFT_UNIT_CONFDIR ${PROJECT_SOURCE_DIR}/config)

@@ -1,5 +1,6 @@
 add_subdirectory(unit)
 add_subdirectory(fuzz)
+add_subdirectory(package)
 if(ALOFT_BUILD_TOOLS)
   add_subdirectory(integration)
 endif()
