@@ -7,6 +7,7 @@
 # Units are SI and in the key's name (_s seconds, _m metres, _hz per second).
 
 planner:            # problem generation and forward search (docs/model.md §5-7, §10)
+  kind: aloft       # which planner flies: aloft (the planner below) | greedy (no belief: fly to the best reachable finish area) | oracle (aloft on the true state: aloft-bench only, aloftd refuses it); aloft-bench's --planner sets it
   n_pg: 10          # N_pg, points generated per problem (compute-aware: the most); integer 1-1000 (Table 1: 7)
   depth: 1          # d, forward-search depth in actions; integer 1-20 (Table 1; Table 2 varies it)
   n_obs: 1          # N_obs, sampled observation sequences per action (the floor); integer 1-10000 (Table 1: 8)

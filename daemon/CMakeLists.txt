@@ -35,6 +35,10 @@ if(ALOFT_BUILD_TOOLS)
   aloftd_refuses(missing_config "none.yaml: cannot open: no such file"
                  --config ${CMAKE_CURRENT_BINARY_DIR}/none.yaml)
   aloftd_refuses(unknown_key "--set bogus=1: unknown key 'bogus'" --set bogus=1)
+  # The oracle needs the truth, which only a simulation has: refused at startup, naming the key.
+  aloftd_refuses(oracle_planner
+    "planner\\.kind: 'oracle' plans on the true state of the world, which only a simulation has"
+    --set planner.kind=oracle)
   aloftd_refuses(bad_mission "bad_misspelt_key.yaml:9: agents\\[0\\].cost_radus: unknown key"
                  --mission ${PROJECT_SOURCE_DIR}/tests/data/scenarios/bad_misspelt_key.yaml)
   # --bus-key: a key file others may read, or a FIFO, is refused up front (bus/bus_key.hpp).
@@ -73,6 +77,7 @@ if(ALOFT_BUILD_TOOLS)
   endforeach()
   set_tests_properties(aloftd_help aloftd_refuses_unknown_option aloftd_refuses_bad_time_scale
                        aloftd_refuses_nan_time_scale aloftd_refuses_missing_config
-                       aloftd_refuses_unknown_key aloftd_refuses_bad_mission
+                       aloftd_refuses_unknown_key aloftd_refuses_oracle_planner
+                       aloftd_refuses_bad_mission
                        PROPERTIES LABELS tool)
 endif()

@@ -5,7 +5,7 @@
 #include "aloft/execution/executor.hpp"
 #include "aloft/execution/failsafe.hpp"
 #include "aloft/planning/compute_aware.hpp"
-#include "aloft/planning/planner.hpp"
+#include "aloft/planning/planner_registry.hpp"
 #include "aloft/planning/planning_context.hpp"
 #include "bridge/command_message.hpp"
 #include "bridge/monitor_messages.hpp"
@@ -107,6 +107,28 @@ constexpr double kStatusPeriod_s = 1.0;
 constexpr double kBeliefPeriod_s = 0.5;
 constexpr double kHealthWindow_s = 1.0;
 constexpr double kEstimatorPriority = 10;  // SCHED_FIFO, where the system allows it
+
+PlannerOptions planner_options(const AloftConfig& config) {
+  return {config.planner, config.execution.arrival_tolerance_m};
+}
+
+// Why aloftd cannot fly planner.kind's planner; empty when it can. It has no truth simulator, so
+// a planner that wants the truth (the oracle) is refused before anything starts.
+std::string refused_planner(const AloftConfig& config) {
+  if (!is_planner_name(config.planner_kind)) {
+    return "planner.kind: " + unknown_planner_reason(config.planner_kind);
+  }
+  if (!make_planner(config.planner_kind, planner_options(config))->traits().wants_truth) return "";
+  std::string flyable;
+  for (const PlannerEntry& entry : planner_registry()) {
+    if (entry.make(planner_options(config))->traits().wants_truth) continue;
+    flyable += (flyable.empty() ? "" : ", ") + std::string(entry.name);
+  }
+  return "planner.kind: '" + config.planner_kind +
+         "' plans on the true state of the world, which only a simulation has (aloft-bench flies "
+         "it); aloftd flies " +
+         flyable;
+}
 
 class Runtime {
  public:
@@ -281,6 +303,9 @@ class Runtime {
 
   void planner_loop() {
     Rng rng = Rng(seed_).split(2);
+    // planner.kind's planner; run_daemon has refused one aloftd cannot fly.
+    const std::unique_ptr<Planner> planner =
+        make_planner(config_.planner_kind, planner_options(config_));
     std::unique_ptr<PlanningContext> context;
     std::uint64_t generation = 0, sequence = 0;
     double last_plan_s = -std::numeric_limits<double>::infinity();
@@ -296,7 +321,7 @@ class Runtime {
       // which the meta level may let pass (DeliberationPolicy). It plans unasked once the last
       // plan is half as old as the plan-stale failsafe allows: a hovering failsafe does not tick
       // the executor, so only a new plan ends it.
-      const double unasked_after_s = config_.planner.compute_aware
+      const double unasked_after_s = planner->traits().compute_aware
                                          ? 0.5 * config_.daemon.plan_stale_s
                                          : config_.planner.replan_period_s;
       const bool due = requested || now - last_plan_s >= unasked_after_s;
@@ -321,13 +346,9 @@ class Runtime {
         ++planning_cycles_;
         const Deadline deadline = Deadline::after(clock_, config_.daemon.planner_deadline_s);
         auto plan = std::make_shared<const Plan>(
-            config_.planner.compute_aware
-                ? plan_compute_aware(*context, config_.planner, *belief->snapshot,
-                                     vehicle->state.position, time_s, progress,
-                                     flight_terms(mission->generation, selection_s_per_point),
-                                     deadline, rng)
-                : replan(*context, config_.planner, *belief->snapshot, vehicle->state.position,
-                         time_s, progress, deadline, rng));
+            planner->plan({*context, *belief->snapshot, vehicle->state.position, time_s, progress,
+                           flight_terms(mission->generation, selection_s_per_point), deadline},
+                          rng));
         planning_.store(false);
         const double done = clock_.now_s();
         const PlanFigures& bought = plan->figures;
@@ -609,6 +630,10 @@ class Runtime {
 
 int run_daemon(const DaemonOptions& options, const std::shared_ptr<spdlog::logger>& log,
                double max_runtime_s) {
+  if (const std::string refused = refused_planner(options.config); !refused.empty()) {
+    log->critical("{}", refused);
+    return 2;
+  }
   lcm::LCM lcm(options.lcm_url);
   if (!lcm.good()) {
     log->critical("cannot start LCM on '{}'", options.lcm_url);

@@ -5,6 +5,7 @@
 #include "aloft/config/config.hpp"
 
 #include "aloft/config/yaml_reading.hpp"
+#include "aloft/planning/planner_registry.hpp"
 
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
@@ -210,6 +211,27 @@ KeySpec choice_key(std::string path, Access access, Names<Enum> names) {
   return key;
 }
 
+// A name from a list given at run time (the planner registry's): the value must be one of them.
+template <typename Access>
+KeySpec name_key(std::string path, Access access, std::vector<std::string> names) {
+  std::string listed;
+  for (const std::string& name : names) listed += (listed.empty() ? "" : " | ") + name;
+  KeySpec key{std::move(path), listed, "", false, {}, {}, {}};
+  key.set = [access, names, listed](AloftConfig& config, const ScalarText& value) -> Reason {
+    if (value.plain && std::find(names.begin(), names.end(), value.text) != names.end()) {
+      access(config) = std::string(value.text);
+      return std::nullopt;
+    }
+    return "expected one of " + listed + ", got " + got(value);
+  };
+  key.get = [access](const AloftConfig& config) { return access(config); };
+  key.check = [access, names, listed](const AloftConfig& config) -> Reason {
+    if (std::find(names.begin(), names.end(), access(config)) != names.end()) return std::nullopt;
+    return "expected one of " + listed + ", got " + quote(access(config));
+  };
+  return key;
+}
+
 // Channel names and URLs go into LCM and onto terminals: printable ASCII without spaces keeps
 // both safe, and lets config_to_yaml quote them by escaping only '"' and '\'.
 Reason check_token(std::string_view text, bool may_be_empty) {
@@ -262,7 +284,9 @@ std::vector<KeySpec> build_key_table() {
   std::vector<KeySpec> keys;
 #define ALOFT_FIELD(expr) \
   [](auto& c) -> auto& { return c.expr; }
-  // planner: PlannerParameters (docs/model.md §5–7, §10; Table 1).
+  // planner: which planner flies (AloftConfig::planner_kind, the planner registry's names), then
+  // PlannerParameters (docs/model.md §5–7, §10; Table 1).
+  keys.push_back(name_key("planner.kind", ALOFT_FIELD(planner_kind), planner_names()));
   keys.push_back(integer_key("planner.n_pg", ALOFT_FIELD(planner.n_pg), 1, 1000));
   keys.push_back(integer_key("planner.depth", ALOFT_FIELD(planner.depth), 1, 20));
   keys.push_back(integer_key("planner.n_obs", ALOFT_FIELD(planner.n_obs), 1, 10000));

@@ -7,9 +7,8 @@
 #include "aloft/core/random.hpp"
 #include "aloft/execution/executor.hpp"
 #include "aloft/planning/compute_aware.hpp"
-#include "aloft/planning/finish_reflex.hpp"
 #include "aloft/planning/mission_progress.hpp"
-#include "aloft/planning/planner.hpp"
+#include "aloft/planning/planner_registry.hpp"
 #include "aloft/planning/planning_context.hpp"
 
 #include <algorithm>
@@ -27,9 +26,6 @@ constexpr std::uint64_t kEstimatorStream = 1;
 constexpr std::uint64_t kPlannerStream = 2;
 // A deliberation of exactly k steps, up to rounding in the unit costs' products, is k steps.
 constexpr double kStepRounding = 1e-9;
-// The greedy goal lies this much further inside its finish area than the executor's arrival
-// tolerance, so wherever the executor declares arrival the vehicle is inside the area.
-constexpr double kGoalMargin_m = 1.0;
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("run_episode: " + what);
@@ -42,6 +38,7 @@ void check_options(const EpisodeOptions& options, const Clock* cpu_clock) {
               "; it must be positive (infinite: no deadline)");
   require(options.dynamics.sd != SimulatedDynamicsMode::measured || cpu_clock != nullptr,
           "the measured deliberation model needs a cpu_clock (nullptr given)");
+  require(is_planner_name(options.planner), "planner: " + unknown_planner_reason(options.planner));
 }
 
 // Whole executor steps a deliberation of `seconds` occupies: rounded up, 0 only for 0.
@@ -50,7 +47,8 @@ long charged_steps(double seconds) {
   return std::max(1L, static_cast<long>(std::ceil(seconds / kEpisodeStep_s - kStepRounding)));
 }
 
-// The oracle's belief: one weight-1 particle per agent holding its true state (header).
+// The truth as a belief, for a planner that wants it (the oracle, planning/aloft_planner.hpp): one
+// weight-1 particle per agent holding its true state.
 std::shared_ptr<const BeliefSnapshot> truth_snapshot(const Simulator& sim) {
   auto snapshot = std::make_shared<BeliefSnapshot>();
   snapshot->time_s = sim.time_s();
@@ -90,30 +88,6 @@ std::shared_ptr<const BeliefSnapshot> truth_snapshot(const Simulator& sim) {
   return snapshot;
 }
 
-// The greedy policy's plan (header, PlannerKind::greedy): the finish reflex.
-Plan greedy_plan(const PlanningContext& context, const Vec2& vehicle, double time_s,
-                 double arrival_tolerance_m) {
-  Plan plan;
-  plan.problem.nodes = {vehicle};
-  plan.problem.edges_from = {{}};
-  std::optional<FinishReflex> reflex =
-      finish_reflex(context, vehicle, time_s, arrival_tolerance_m + kGoalMargin_m);
-  if (!reflex) return plan;
-  plan.has_action = true;
-  plan.figures.expected_value = reflex->value;
-  if (reflex->inside) {
-    plan.action = {ActionKind::finish, -1, -1};
-  } else {
-    plan.problem.nodes.push_back(reflex->path.waypoints.back());
-    plan.problem.edges.push_back({0, 1, std::move(reflex->path)});
-    plan.problem.edges_from = {{0}, {}};
-    plan.problem.planned_paths = 1;
-    plan.action = {ActionKind::fly, 0, -1};
-  }
-  plan.sequence = {plan.action};
-  return plan;
-}
-
 MissionProgress progress_of(const Simulator& sim) {
   MissionProgress progress;
   progress.classified.resize(sim.agent_count());
@@ -148,6 +122,7 @@ EpisodeOptions episode_options(const AloftConfig& config) {
   options.parameters = config.planner;
   options.dynamics = config.simulated_dynamics;
   options.executor = executor_options(config);
+  options.planner = config.planner_kind;
   return options;
 }
 
@@ -184,17 +159,18 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
   std::shared_ptr<const BeliefSnapshot> belief = estimator.snapshot();
   double last_frame_s = 0.0;
   std::optional<PendingPlan> pending;
-  const bool oracle = options.planner == PlannerKind::oracle;
+  const std::unique_ptr<Planner> planner =
+      make_planner(options.planner, {options.parameters, options.executor.arrival_tolerance_m});
+  const PlannerTraits traits = planner->traits();
+  const bool oracle = traits.wants_truth;
 
   // Deliberation anticipated (PlannerParameters::anticipate_deliberation): only when the agent
   // hovers through a charged deliberation; the next one is expected to last as long as the last.
   const bool anticipates = options.parameters.anticipate_deliberation &&
                            options.dynamics.sd != SimulatedDynamicsMode::off &&
-                           !options.dynamics.plan_while_flying &&
-                           options.planner == PlannerKind::aloft;
+                           !options.dynamics.plan_while_flying && traits.anticipates_deliberation;
   double expected_delay_s = 0.0;
-  const bool compute_aware =
-      options.parameters.compute_aware && options.planner != PlannerKind::greedy;
+  const bool compute_aware = traits.compute_aware;
   DeliberationPolicy policy(options.parameters);
   for (long step = 0; !sim.ended(); ++step) {
     const double time_s = sim.time_s();
@@ -217,31 +193,26 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
       ++result.plans_skipped;
     } else if (!pending && out.status.needs_replan) {
       const double start_s = cpu_clock != nullptr ? cpu_clock->now_s() : 0.0;
-      Plan plan;
-      if (options.planner == PlannerKind::greedy) {
-        plan = greedy_plan(context, vehicle, time_s, options.executor.arrival_tolerance_m);
-      } else if (compute_aware) {
-        const bool measured = options.dynamics.sd == SimulatedDynamicsMode::measured;
-        DeliberationTerms terms;
+      const bool measured = options.dynamics.sd == SimulatedDynamicsMode::measured;
+      // What a compute-aware planner prices; the others read at most the deliberation delay.
+      DeliberationTerms terms;
+      if (compute_aware) {
         if (!measured) terms.counted = counted_costs(options.dynamics);
         terms.hovering =
             options.dynamics.sd != SimulatedDynamicsMode::off &&
             (!options.dynamics.plan_while_flying || out.status.mode != ExecutorMode::acting);
         terms.continuation = continuation_of(executor, out.status);
-        terms.deliberation_delay_s = expected_delay_s;
         terms.selection_s_per_point = policy.selection_s_per_point();
-        const Deadline deadline =
-            measured ? Deadline::after(*cpu_clock, options.planning_budget_s) : Deadline::never();
-        plan = plan_compute_aware(context, options.parameters, *seen, vehicle, time_s, progress,
-                                  terms, deadline, planner_rng);
-      } else {
-        const Deadline deadline = options.dynamics.sd == SimulatedDynamicsMode::measured &&
-                                          std::isfinite(options.planning_budget_s)
-                                      ? Deadline::after(*cpu_clock, options.planning_budget_s)
-                                      : Deadline::never();
-        plan = replan(context, options.parameters, *seen, vehicle, time_s, progress, deadline,
-                      planner_rng, Deepening::automatic, expected_delay_s);
       }
+      terms.deliberation_delay_s = expected_delay_s;
+      // Measured: the budget's deadline on the CPU clock. A compute-aware planner measures its
+      // iterations by that clock even with no budget; a fixed one then runs to its depth.
+      const Deadline deadline =
+          measured && (compute_aware || std::isfinite(options.planning_budget_s))
+              ? Deadline::after(*cpu_clock, options.planning_budget_s)
+              : Deadline::never();
+      Plan plan =
+          planner->plan({context, *seen, vehicle, time_s, progress, terms, deadline}, planner_rng);
       const double end_s = cpu_clock != nullptr ? cpu_clock->now_s() : 0.0;
 
       EpisodePlanRecord record;

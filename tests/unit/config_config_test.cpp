@@ -120,7 +120,7 @@ TEST(ConfigDefaults, StructsHaveNoFieldsTheTableMisses) {
   EXPECT_EQ(sizeof(PlannerParameters), 168u)
       << "PlannerParameters changed: give the new field a key";
   EXPECT_EQ(sizeof(FilterOptions), 24u) << "FilterOptions changed: give the new field a key";
-  EXPECT_EQ(config_keys().size(), 58u);
+  EXPECT_EQ(config_keys().size(), 59u);
 }
 
 TEST(ConfigParse, EmptyAndCommentOnlyFilesGiveTheDefaults) {
@@ -146,6 +146,40 @@ TEST(ConfigParse, GivenKeysChangeOnlyThemselves) {
   EXPECT_EQ(c.daemon.channels.status, "ALOFT_STATUS");
   EXPECT_EQ(c.planner.n_pg, AloftConfig{}.planner.n_pg);  // untouched
   EXPECT_EQ(c.filter.particles, 500u);
+}
+
+TEST(ConfigPlannerKind, NamesAPlannerOfTheRegistry) {
+  EXPECT_EQ(AloftConfig{}.planner_kind, "aloft");
+  for (const std::string name : {"aloft", "greedy", "oracle"}) {
+    const ConfigResult file = parse_config("planner:\n  kind: " + name + "\n", "k.yaml");
+    ASSERT_TRUE(file.config.has_value()) << name;
+    EXPECT_EQ(file.config->planner_kind, name);
+    EXPECT_EQ(value_of(*file.config, "planner.kind"), name);
+    const ConfigResult set = apply_overrides(AloftConfig{}, {"kind=" + name});
+    ASSERT_TRUE(set.config.has_value()) << name;
+    EXPECT_EQ(set.config->planner_kind, name);
+  }
+  const ConfigKeyInfo info = config_keys().front();
+  EXPECT_EQ(info.key, "planner.kind");
+  EXPECT_EQ(info.type, "aloft | greedy | oracle");
+}
+
+TEST(ConfigPlannerKind, RefusesANameTheRegistryDoesNotKnow) {
+  EXPECT_EQ(only_error("planner:\n  kind: paper\n").to_string(),
+            "t.yaml:2: planner.kind: expected one of aloft | greedy | oracle, got 'paper'");
+  EXPECT_EQ(only_error("planner:\n  kind: \"greedy\"\n").reason,
+            "expected one of aloft | greedy | oracle, got the string 'greedy'");
+  const ConfigResult set = apply_overrides(AloftConfig{}, {"planner.kind=Greedy"});
+  ASSERT_EQ(set.errors.size(), 1u);
+  EXPECT_EQ(set.errors[0].to_string(),
+            "--set planner.kind=Greedy: planner.kind: expected one of aloft | greedy | oracle, got "
+            "'Greedy'");
+  AloftConfig config;
+  config.planner_kind = "bogus";
+  const auto errors = validate_config(config);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].to_string(),
+            "planner.kind: expected one of aloft | greedy | oracle, got 'bogus'");
 }
 
 TEST(ConfigErrors, UnknownKeyWithSuggestionAndLine) {
@@ -177,7 +211,7 @@ TEST(ConfigErrors, WrongTypes) {
             "t.yaml:2: simulated_dynamics.sd: expected one of off | counted | measured, got 'yes'");
   EXPECT_EQ(only_error("planner:\n  n_pg: [1, 2]\n").reason, "expected an integer, got a list");
   EXPECT_EQ(only_error("planner: 3\n").to_string(),
-            "t.yaml:1: planner: expected a map of keys (n_pg, depth, n_obs, replan_period_s, "
+            "t.yaml:1: planner: expected a map of keys (kind, n_pg, depth, n_obs, replan_period_s, "
             "n_pfs, n_pps, tau_plan_s, hill_climb_restarts, diversity_penalty, diversity_radius_m, "
             "prune_alpha, prune_rule, safety_margin_m, classify_duration_s, "
             "anticipate_deliberation, compute_aware, max_depth, max_n_obs, max_n_pfs, min_n_pg, "
@@ -391,7 +425,7 @@ TEST(ConfigListing, StableOrderAndValues) {
   config.simulated_dynamics.sd = SimulatedDynamicsMode::measured;
   const auto entries = list_config(config);
   ASSERT_EQ(entries.size(), config_keys().size());
-  EXPECT_EQ(entries.front().key, "planner.n_pg");
+  EXPECT_EQ(entries.front().key, "planner.kind");
   EXPECT_EQ(entries.back().key, "daemon.channels.score");
   EXPECT_EQ(value_of(config, "planner.replan_period_s"), "0.1");
   EXPECT_EQ(value_of(config, "simulated_dynamics.sd"), "measured");

@@ -233,7 +233,7 @@ TEST(EpisodeTest, AnticipationHandsTheLastChargedTimeToTheSearchOnlyWhenTheAgent
 TEST(EpisodeTest, GreedyFliesStraightToTheFinishAndScoresItsReward) {
   const Scenario world = corner_world();
   EpisodeOptions options;
-  options.planner = PlannerKind::greedy;
+  options.planner = "greedy";
   const EpisodeResult result = run_episode(world, options, 4);
   ASSERT_TRUE(result.finished);
   EXPECT_EQ(result.utility_evaluations, 0u);
@@ -260,7 +260,7 @@ TEST(EpisodeTest, GreedyFliesStraightToTheFinishAndScoresItsReward) {
 TEST(EpisodeTest, OracleRunsAndFinishesInAnEasyWorld) {
   const Scenario world = easy_world();
   EpisodeOptions options;
-  options.planner = PlannerKind::oracle;
+  options.planner = "oracle";
   options.dynamics.sd = SimulatedDynamicsMode::off;
   const EpisodeResult result = run_episode(world, options, 6);
   EXPECT_TRUE(result.finished);
@@ -299,6 +299,25 @@ TEST(EpisodeTest, BadOptionsAreRefused) {
   options = {};
   options.planning_budget_s = 0.0;
   EXPECT_THROW(run_episode(world, options, 1), std::invalid_argument);
+}
+
+TEST(EpisodeTest, AnUnknownPlannerIsRefusedByName) {
+  EpisodeOptions options;
+  options.planner = "paper";
+  try {
+    run_episode(corner_world(5.0), options, 1);
+    FAIL() << "run_episode flew planner 'paper'";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_STREQ(error.what(),
+                 "run_episode: planner: unknown planner 'paper'; known: aloft, greedy, oracle");
+  }
+}
+
+TEST(EpisodeTest, TheConfigsPlannerKindIsTheEpisodesPlanner) {
+  AloftConfig config;
+  EXPECT_EQ(episode_options(config).planner, "aloft");
+  config.planner_kind = "greedy";
+  EXPECT_EQ(episode_options(config).planner, "greedy");
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "summary.hpp"
 
 #include "aloft/config/config.hpp"
+#include "aloft/planning/planner_registry.hpp"
 #include "aloft/world/scenario_loader.hpp"
 
 #include "command_line.hpp"
@@ -154,7 +155,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets;
   std::vector<std::string> sweep_texts;
   std::string sd;
-  std::string planner_text = "aloft";
+  std::string planner_text;  // empty: planner.kind as the config says
   int jobs = 1;
   std::string shard_text;
   std::vector<std::string> merge_files;
@@ -196,16 +197,24 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   app.add_option("--sweep", sweep_texts,
                  "Vary a key (repeatable): the run is the grid of all combinations, the first "
-                 "--sweep varying slowest; each combination is one configuration. KEY may also "
-                 "be 'planner'")
+                 "--sweep varying slowest; each combination is one configuration. KEY 'planner' "
+                 "is planner.kind")
       ->type_name("KEY=V1,V2,...")
       ->allow_extra_args(false);
   app.add_option("--sd", sd, "Simulated dynamics (shorthand for --set sd=..., applied after --set)")
       ->type_name("off|counted|measured")
       ->check(CLI::IsMember({"off", "counted", "measured"}));
-  app.add_option("--planner", planner_text, "Planner (default aloft)")
-      ->type_name("aloft|greedy|oracle")
-      ->check(CLI::IsMember({"aloft", "greedy", "oracle"}));
+  std::string planner_help =
+      "Planner (shorthand for --set planner.kind=..., applied after --set and --sd; default: the "
+      "config's, aloft):";
+  std::string planner_names_text;
+  for (const PlannerEntry& entry : planner_registry()) {
+    planner_help += "\n  " + std::string(entry.name) + ": " + std::string(entry.summary);
+    planner_names_text += (planner_names_text.empty() ? "" : "|") + std::string(entry.name);
+  }
+  app.add_option("--planner", planner_text, planner_help)
+      ->type_name(planner_names_text)
+      ->check(CLI::IsMember(planner_names()));
   app.add_option("--budget", budget_s,
                  "sd measured only: the planner's budget per plan (s of CPU x cost_scale); default "
                  "none (the paper's planner: the requested depth)")
@@ -258,10 +267,10 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "No progress line on stderr");
   app.footer(
       "Exit status: 0 success, 2 bad input (usage, config, scenario, CSV) or a failed episode.\n"
-      "CSV columns: episode (global index), config_id, config (label), planner, every config key\n"
-      "(list_config order), world, world_seed, seed, value and its terms, end, finished,\n"
-      "classified, sim_time_s, plans, plans_applied, mean/max_plan_ms (as charged), "
-      "deliberation_s\n"
+      "CSV columns: episode (global index), config_id, config (label), planner (planner.kind),\n"
+      "every other config key (list_config order), world, world_seed, seed, value and its terms,\n"
+      "end, finished, classified, sim_time_s, plans, plans_applied, mean/max_plan_ms (as\n"
+      "charged), deliberation_s\n"
       "(the model's total before rounding to steps: CPU seconds under measured), mean_depth,\n"
       "utility_evaluations, simulation_steps, utility_particle_terms, simulation_particle_steps\n"
       "(the counted operations, and the same weighed by the particles each touched), "
@@ -325,6 +334,7 @@ int main(int argc, char** argv) {
   }
   std::vector<std::string> overrides = sets;
   if (!sd.empty()) overrides.push_back("simulated_dynamics.sd=" + sd);
+  if (!planner_text.empty()) overrides.push_back("planner.kind=" + planner_text);
   {
     const ConfigResult applied = apply_overrides(base, overrides);
     if (!applied.config) {
@@ -333,9 +343,6 @@ int main(int argc, char** argv) {
     }
     base = *applied.config;
   }
-  const auto base_planner = parse_planner(planner_text);
-  if (!base_planner) return fail("--planner " + planner_text + ": unknown planner");
-
   // Sweeps: each KEY resolved once (so a key swept twice is caught), values split on ','.
   std::vector<std::string> candidates;
   for (const ConfigKeyInfo& info : config_keys()) candidates.push_back(info.key);
@@ -350,19 +357,18 @@ int main(int argc, char** argv) {
     for (const std::string& value : sweep.values) {
       if (value.empty()) return fail("--sweep " + text + ": an empty value");
     }
-    std::string resolved = sweep.key;
-    if (sweep.key == "planner") {
+    // 'planner' is planner.kind (the label keeps the word given).
+    const std::string key_text = sweep.key == "planner" ? "planner.kind" : sweep.key;
+    std::string reason;
+    const auto key = resolve_config_key(key_text, candidates, reason);
+    if (!key) return fail("--sweep " + text + ": " + reason);
+    const std::string resolved = *key;
+    if (resolved == "planner.kind") {
       for (const std::string& value : sweep.values) {
-        if (!parse_planner(value)) {
-          return fail("--sweep " + text + ": unknown planner '" + value +
-                      "' (aloft, greedy or oracle)");
+        if (!is_planner_name(value)) {
+          return fail("--sweep " + text + ": " + unknown_planner_reason(value));
         }
       }
-    } else {
-      std::string reason;
-      const auto key = resolve_config_key(sweep.key, candidates, reason);
-      if (!key) return fail("--sweep " + text + ": " + reason);
-      resolved = *key;
     }
     for (const std::string& other : swept_keys) {
       if (other == resolved) return fail("--sweep " + text + ": " + resolved + " is swept twice");
@@ -377,7 +383,6 @@ int main(int argc, char** argv) {
   if (combinations > 100000) return fail("--sweep: more than 100000 configurations");
   for (std::size_t c = 0; c < combinations; ++c) {
     Configuration configuration;
-    configuration.planner = *base_planner;
     std::vector<std::string> assignments;
     std::string label;
     std::size_t rest = c;
@@ -390,11 +395,8 @@ int main(int argc, char** argv) {
       const std::string& value = sweeps[s].values[choice[s]];
       if (!label.empty()) label += ' ';
       label += sweeps[s].key + "=" + value;
-      if (sweeps[s].key == "planner") {
-        configuration.planner = *parse_planner(value);
-      } else {
-        assignments.push_back(sweeps[s].key + "=" + value);
-      }
+      assignments.push_back((sweeps[s].key == "planner" ? "planner.kind" : sweeps[s].key) + "=" +
+                            value);
     }
     const ConfigResult applied = apply_overrides(base, assignments);
     if (!applied.config) {

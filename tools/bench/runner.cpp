@@ -28,9 +28,12 @@ const char* end_name(EpisodeEnd end) {
   return "?";
 }
 
+// The key whose value is the planner column.
+constexpr const char* kPlannerKey = "planner.kind";
+
 std::vector<std::string> header_for(const AloftConfig& config) {
   std::vector<std::string> header = {kColEpisode, "config_id", "config", "planner"};
-  for (const ConfigEntry& entry : list_config(config)) header.push_back(entry.key);
+  for (const ConfigEntry& entry : config_columns(config)) header.push_back(entry.key);
   for (const char* name : {"world",
                            "world_seed",
                            "seed",
@@ -106,20 +109,10 @@ std::string progress_line(long long done, long long total, double elapsed_s) {
 
 }  // namespace
 
-const char* planner_name(PlannerKind kind) {
-  switch (kind) {
-    case PlannerKind::aloft: return "aloft";
-    case PlannerKind::greedy: return "greedy";
-    case PlannerKind::oracle: return "oracle";
-  }
-  return "?";
-}
-
-std::optional<PlannerKind> parse_planner(const std::string& name) {
-  if (name == "aloft") return PlannerKind::aloft;
-  if (name == "greedy") return PlannerKind::greedy;
-  if (name == "oracle") return PlannerKind::oracle;
-  return std::nullopt;
+std::vector<ConfigEntry> config_columns(const AloftConfig& config) {
+  std::vector<ConfigEntry> entries = list_config(config);
+  std::erase_if(entries, [](const ConfigEntry& entry) { return entry.key == kPlannerKey; });
+  return entries;
 }
 
 std::optional<CsvTable> run_bench(const RunPlan& plan, std::ostream& progress, std::string& error) {
@@ -136,8 +129,8 @@ std::optional<CsvTable> run_bench(const RunPlan& plan, std::ostream& progress, s
   for (std::size_t c = 0; c < plan.configurations.size(); ++c) {
     const Configuration& configuration = plan.configurations[c];
     std::vector<std::string> cells = {std::to_string(c), configuration.label,
-                                      planner_name(configuration.planner)};
-    for (const ConfigEntry& entry : list_config(configuration.config)) {
+                                      configuration.config.planner_kind};
+    for (const ConfigEntry& entry : config_columns(configuration.config)) {
       cells.push_back(entry.value);
     }
     config_cells.push_back(std::move(cells));
@@ -182,7 +175,6 @@ std::optional<CsvTable> run_bench(const RunPlan& plan, std::ostream& progress, s
           scenario = world.scenario;
         if (plan.duration_s > 0.0) scenario.mission.duration_s = plan.duration_s;
         EpisodeOptions options = episode_options(configuration.config);
-        options.planner = configuration.planner;
         const bool measured = options.dynamics.sd == SimulatedDynamicsMode::measured;
         if (measured && plan.planning_budget_s > 0.0) {
           options.planning_budget_s = plan.planning_budget_s;

@@ -21,9 +21,8 @@
 namespace aloft::bench {
 
 struct Configuration {
-  std::string label;  // the swept assignments, "key=value key=value"; "base" without a sweep
-  AloftConfig config;
-  PlannerKind planner = PlannerKind::aloft;
+  std::string label;   // the swept assignments, "key=value key=value"; "base" without a sweep
+  AloftConfig config;  // its planner.kind is the planner flown (the CSV's planner column)
 };
 
 struct BenchWorld {
@@ -48,8 +47,10 @@ struct RunPlan {
   bool progress = true;
 };
 
-const char* planner_name(PlannerKind kind);
-std::optional<PlannerKind> parse_planner(const std::string& name);
+// The CSV's config columns: every config key but planner.kind, in list_config's order; the
+// planner column, before them, holds planner.kind's value (so the columns are what they were
+// before planner.kind was a key, and old CSVs merge and pair with new ones).
+std::vector<ConfigEntry> config_columns(const AloftConfig& config);
 
 // Runs the plan; the table has one row per episode of the shard, in index order. Nothing, with
 // `error`, when an episode throws (the first such error by index).

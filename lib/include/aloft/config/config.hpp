@@ -93,6 +93,9 @@ struct DaemonSettings {
 // The defaults are what users fly: the compute-aware planner (config/default.yaml). paper_config()
 // is the paper's fixed planner of Table 1 (config/paper.yaml), for reproducing the paper.
 struct AloftConfig {
+  // planner.kind: which planner flies, a name of planning/planner_registry.hpp (aloft, greedy,
+  // oracle; aloftd refuses the oracle, which needs the truth only a simulation has).
+  std::string planner_kind = "aloft";
   PlannerParameters planner = compute_aware_planner();
   FilterOptions filter;
   SimulatedDynamics simulated_dynamics;

@@ -8,16 +8,19 @@
 //   1. a plan whose deliberation has ended takes effect (Executor::set_plan at this step's time);
 //   2. the executor ticks (sim time, true vehicle position — the pose is known exactly —, the
 //      latest belief, the progress the simulator has reported);
-//   3. when the executor says needs_replan and no deliberation is under way, the planner runs on
-//      the belief of this moment (see PlannerKind), unless the compute-aware planner's
-//      DeliberationPolicy lets this T_r tick pass (Executor::defer_replan; counted in
-//      plans_skipped). The compute-aware planner (parameters.compute_aware) prices its thought by
-//      the counted model's unit costs (measured: by the CPU clock × cost_scale, under
-//      planning_budget_s; off: by the counted costs, never hovering), sees the agent as hovering
-//      unless it flies its plan while deliberating, and is offered the end of the flight being
-//      followed as a candidate. The deliberation time is charged by the
-//      DeliberationModel (docs/model.md §9), and the executor ticks again at the same time so the
-//      step's command already reflects the plan (off) or the hover (charged, not flying);
+//   3. when the executor says needs_replan and no deliberation is under way, the planner
+//      (EpisodeOptions::planner, made by make_planner, planning/planner_registry.hpp) runs on the
+//      belief of this moment — for one that wants the truth (PlannerTraits::wants_truth, the
+//      oracle: planning/aloft_planner.hpp) the truth as a belief, which the executor sees too —,
+//      unless the compute-aware planner's DeliberationPolicy lets this T_r tick pass
+//      (Executor::defer_replan; counted in plans_skipped). A compute-aware planner (the aloft
+//      planner or the oracle with parameters.compute_aware) prices its thought by the counted
+//      model's unit costs (measured: by the CPU clock × cost_scale, under planning_budget_s; off:
+//      by the counted costs, never hovering), sees the agent as hovering unless it flies its plan
+//      while deliberating, and is offered the end of the flight being followed as a candidate.
+//      The deliberation time is charged by the DeliberationModel (docs/model.md §9), and the
+//      executor ticks again at the same time so the step's command already reflects the plan
+//      (off) or the hover (charged, not flying);
 //   4. Simulator::step(kStep_s, command); every sensor frame it returns is fed to the estimator
 //      (dt = the frame's time − the previous frame's; the first frame's from time 0).
 // Progress (classified targets, finished) is what the simulator reports: the daemon hears of a
@@ -31,10 +34,10 @@
 // take effect at a step), so any non-zero deliberation costs at least one step; zero costs nothing.
 // "As charged" figures below are these rounded times. A deliberation still running when the
 // episode ends is counted in plans_made but never takes effect. With
-// parameters.anticipate_deliberation (the default), the aloft planner and the agent hovering
-// through a charged deliberation, each replan is told the last one's charged time as its
-// deliberation delay (planner.hpp): it plans for the world as it will be when it acts. The first
-// replan has no last one: delay 0.
+// parameters.anticipate_deliberation (the default), a planner that anticipates deliberation
+// (PlannerTraits: the aloft planner) and the agent hovering through a charged deliberation, each
+// replan is told the last one's charged time as its deliberation delay (planner.hpp): it plans for
+// the world as it will be when it acts. The first replan has no last one: delay 0.
 //
 // Randomness and determinism: the Simulator draws only from engines derived from
 // scenario.seed (the world's noise: agents' motion, sensing, classification), so the truth's agent
@@ -55,36 +58,16 @@
 
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace aloft {
 
-enum class PlannerKind {
-  // The real planner (`replan`) on the estimator's belief.
-  aloft,
-  // The same planner fed the truth as its belief: each agent's particle set is ONE particle with
-  // weight 1 holding its true state (the planner's subsamples then are N copies of it). Free
-  // agents: position and velocity. Road agents: the simulator exposes position and velocity, so
-  // the state is the nearest point of the roads (RoadNetwork::project: at a node, one of its
-  // links), speed |v|, direction the sign of v along the link (+1 at rest). The executor points
-  // the camera by this true snapshot too; the estimator still runs (its figures are unused).
-  oracle,
-  // No belief in planning: fly to the finish area with the best R_fa − c_t · (path length / v),
-  // among those with a planned path (PathPlanner, the planner's safety margin) short enough to
-  // fly before the episode's end, then finish. The goal is the area's point nearest the vehicle,
-  // moved executor.arrival_tolerance_m + 1 m inwards on each axis (to the middle when the area is
-  // thinner),
-  // so the executor's arrival, declared within the tolerance, is always inside the area. A plan is
-  // fly(edge 0) on
-  // a two-node problem, or finish when the vehicle is already in an area; none reachable: no
-  // action (hover). Zero counted operations; the executor's camera uses the estimator's belief.
-  greedy,
-};
-
 // episode_options(config) fills it from an AloftConfig, as the bench and aloft-plot do.
 struct EpisodeOptions {
   PlannerParameters parameters;  // Table 1 by default
-  PlannerKind planner = PlannerKind::aloft;
+  // A name of the planner registry (planning/planner_registry.hpp): aloft, greedy or oracle.
+  std::string planner = "aloft";
   // docs/model.md §9: dynamics.sd is off (the plan applies at the step it was requested), counted
   // (counted_deliberation_s of execution/deliberation.hpp: operations and their particles ×
   // unit costs ≥ 0 and finite) or measured (the planner's CPU time by cpu_clock);
@@ -99,7 +82,7 @@ struct EpisodeOptions {
 };
 
 // The options of `config`: parameters = config.planner, dynamics = config.simulated_dynamics,
-// executor = executor_options(config); the aloft planner and no budget.
+// executor = executor_options(config), planner = config.planner_kind; no budget.
 EpisodeOptions episode_options(const AloftConfig& config);
 
 // One replan, for tests and the bench's traces.
@@ -173,8 +156,8 @@ inline constexpr double kEpisodeStep_s = 0.05;
 
 // Runs one episode to its end (finish or duration). Throws std::invalid_argument, naming what,
 // for negative or non-finite unit costs, a non-positive planning budget, measured without a
-// cpu_clock, and whatever the Simulator, Estimator, PlanningContext, Executor or planner refuse
-// (an invalid scenario, bad parameters).
+// cpu_clock, a planner the registry does not know, and whatever the Simulator, Estimator,
+// PlanningContext, Executor or planner refuse (an invalid scenario, bad parameters).
 EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& options,
                           std::uint64_t seed, const Clock* cpu_clock = nullptr,
                           EpisodeTrace* trace = nullptr);

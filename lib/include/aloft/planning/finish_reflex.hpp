@@ -1,7 +1,7 @@
 // The finish reflex: the plan that needs no thought — fly the planned path to the finish area of
 // the best R_fa − c_t · (path length / v) that can still be reached in time, or finish at once when
-// already inside one. It is the greedy baseline's whole policy (execution/episode.hpp,
-// PlannerKind::greedy), in lib/planning so that a meta level may take it when thinking cannot pay
+// already inside one. It is the greedy baseline's whole policy (greedy_planner.hpp), in
+// lib/planning so that a meta level may take it when thinking cannot pay
 // (docs/results.md, "Why the large worlds are still below greedy"). Pure: reads the context;
 // any thread.
 #pragma once
