@@ -1,7 +1,8 @@
-// SignedBus: an lcm::LCM with signing (signature.hpp, docs/bus-signing.md). With a key it signs
-// what it publishes and passes on to its subscribers only what is validly signed and not a replay,
-// counting the rest by channel; without one it publishes unsigned and passes on everything, a
-// signed message's trailer cut off, so it still reads a signed bus (without verifying it).
+// SignedBus: an lcm::LCM with signing (signature.hpp, docs/bus-signing.md), the MessageBus
+// (message_bus.hpp) of every aloft program. With a key it signs what it publishes and passes on to
+// its subscribers only what is validly signed and not a replay, counting the rest by channel;
+// without one it publishes unsigned and passes on everything, a signed message's trailer cut off,
+// so it still reads a signed bus (without verifying it).
 //
 // It borrows the lcm::LCM, which must outlive it. Threads: publish() from any thread (one mutex
 // covers signing and sending, so a stream's timestamps leave in order and LCM's publish is never
@@ -10,6 +11,7 @@
 #pragma once
 
 #include "bus_key.hpp"
+#include "message_bus.hpp"
 #include "signature.hpp"
 
 #include <lcm/lcm-cpp.hpp>
@@ -34,19 +36,6 @@ constexpr std::uint8_t kLinkAloftView = 3;     // publishes nothing
 constexpr std::uint8_t kLinkAloftMonitor = 4;  // publishes nothing
 constexpr std::uint8_t kLinkTestProbe = 200;   // tests/integration's BusProbe
 
-struct ChannelCounts {
-  std::int64_t accepted = 0;
-  std::int64_t unsigned_messages = 0;  // dropped: no signature, while verifying
-  std::int64_t bad_signature = 0;      // dropped: signed, but not with this key for this channel
-  std::int64_t replayed = 0;           // dropped: validly signed, but not newer than its stream
-  std::int64_t dropped() const { return unsigned_messages + bad_signature + replayed; }
-};
-
-struct BusCounts {
-  std::map<std::string, ChannelCounts> by_channel;
-  ChannelCounts total;
-};
-
 // What filter() made of one message.
 struct Filtered {
   enum class Verdict { accepted, unsigned_message, bad_signature, replayed };
@@ -63,24 +52,20 @@ std::string describe_drops(const BusCounts& before, const BusCounts& after);
 // The Unix time in µs, as the system clock tells it: the default clock of SignedBus.
 std::int64_t system_unix_us();
 
-class SignedBus {
+class SignedBus : public MessageBus {
  public:
-  using Handler = std::function<void(const std::string& channel, const std::uint8_t* payload,
-                                     std::size_t size)>;
-
   SignedBus(lcm::LCM& lcm, std::optional<BusKey> key, std::uint8_t link_id,
             std::function<std::int64_t()> unix_us = system_unix_us);
 
-  bool signing() const { return key_.has_value(); }  // and verifying
+  bool signing() const override { return key_.has_value(); }  // and verifying
   std::uint8_t link_id() const { return link_id_; }
 
   // Publishes an LCM encoding, signed when there is a key; LCM's status (0 when sent).
-  int publish_bytes(const std::string& channel, const std::uint8_t* data, std::size_t size);
+  int publish_bytes(const std::string& channel, const std::uint8_t* data,
+                    std::size_t size) override;
   template <typename Message>
   int publish(const std::string& channel, const Message& message) {
-    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-    if (message.encode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0) return -1;
-    return publish_bytes(channel, bytes.data(), bytes.size());
+    return bus::publish(*this, channel, message);
   }
 
   // The receive rule for one message as it came on `channel`, counted.
@@ -88,7 +73,7 @@ class SignedBus {
 
   // Subscribes `handler` to `channel` (an LCM channel regex, as LCM's subscribe): it gets the
   // payload of every message filter() accepts.
-  void subscribe(const std::string& channel, Handler handler);
+  void subscribe(const std::string& channel, Handler handler) override;
   // The same, decoded as Message (its encoding exactly); what does not decode goes to `invalid`
   // if given.
   template <typename Message>
@@ -114,7 +99,7 @@ class SignedBus {
     });
   }
 
-  BusCounts counts() const;
+  BusCounts counts() const override;
 
  private:
   struct Subscriber {

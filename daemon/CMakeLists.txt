@@ -13,11 +13,18 @@ target_sources(aloftd_core PRIVATE ${ALOFTD_CORE_SOURCES})
 target_include_directories(aloftd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aloftd_core PUBLIC aloft_bridge PRIVATE aloft_options)
 
-# aloftd itself: the threads and the LCM runtime over the core above.
+# aloftd's loops (estimator, planner, executor, status), each a class with its state and one
+# cycle(now) over bus::MessageBus: no threads and no LCM of their own, so unit tests drive them.
+add_library(aloftd_loops STATIC)
+file(GLOB ALOFTD_LOOPS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/loops/*.cpp)
+target_sources(aloftd_loops PRIVATE ${ALOFTD_LOOPS_SOURCES})
+target_link_libraries(aloftd_loops PUBLIC aloftd_core aloft_bus spdlog::spdlog PRIVATE aloft_options)
+
+# aloftd itself: the threads and the LCM runtime over the loops above.
 if(ALOFT_BUILD_TOOLS)
   add_executable(aloftd main.cpp daemon.cpp)
-  target_link_libraries(aloftd PRIVATE aloftd_core aloft_bus aloft_options aloft_cli spdlog::spdlog
-                                       PkgConfig::SYSTEMD Threads::Threads)
+  target_link_libraries(aloftd PRIVATE aloftd_loops aloftd_core aloft_bus aloft_options aloft_cli
+                                       spdlog::spdlog PkgConfig::SYSTEMD Threads::Threads)
   set_target_properties(aloftd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/daemon)
   install(TARGETS aloftd RUNTIME DESTINATION bin)
 

@@ -1,9 +1,10 @@
 // aloftd's runtime (daemon/README.md, Threads): the lcm-io thread (the only caller of
-// handleTimeout), the estimator at a fixed rate, the anytime planner, the executor at a fixed
-// rate, and the calling thread as the supervisor (systemd readiness and watchdog). The logic is
-// libaloft's; this adds threads, clocks and I/O. Threads share only DaemonInputs, Latest<T>
-// snapshots and atomics; every publish goes through bus::SignedBus, whose mutex serialises
-// signing and sending (LCM publishing is not thread-safe).
+// handleTimeout), the estimator loop at a fixed rate, the anytime planner loop, the executor loop
+// at a fixed rate, and the calling thread as the supervisor (systemd readiness and watchdog). The
+// logic is libaloft's and the loops' (loops/*: each a class with its state and one cycle(now));
+// this adds threads, clocks and I/O. Threads share only DaemonInputs, the loops' handoffs
+// (Latest<T> snapshots and atomics); the loops publish through bus::MessageBus, here a
+// bus::SignedBus, whose mutex serialises signing and sending (LCM publishing is not thread-safe).
 //
 // The daemon's clock is steady_clock scaled by time_scale (--time-scale R: R daemon seconds per
 // wall second, to fly with a sim running R x real time); rates, deadlines and staleness are in

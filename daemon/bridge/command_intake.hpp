@@ -25,7 +25,7 @@
 
 namespace aloft::bridge {
 
-// aloftd's hover commands take sequence ids from here up (daemon/daemon.cpp).
+// aloftd's hover commands take sequence ids from here up (daemon/loops/executor_loop.*).
 inline constexpr std::uint64_t kHoverSequenceBase = std::uint64_t{1} << 62;
 // Five times aloftd's default executor rate, twice its bound. The rate is of the vehicle's clock:
 // aloftd must run at the vehicle's time scale (aloftd --time-scale R with aloft-sim --rate R), or

@@ -644,12 +644,12 @@ TEST(
   //
   // The planner, in every run: each plan's time, and the status's planner_time_used_ms, within
   // its deadline (planner_deadline_s, 0.5 s) and an allowance. What the daemon measures
-  // (daemon/daemon.cpp, planner_loop) is from the top of the planning cycle to just after the
-  // planner returns; the deadline starts inside it, after the mission's PlanningContext is built,
-  // and bounds point selection (sized by its price, never cut), problem generation and the search
-  // (which polls it at every node). So beyond the deadline it holds only (1) the context's build,
-  // in the first plan of a mission only (on large-industrial the first plan took 12–27 ms, the
-  // next shallow ones 2–3 ms), (2) the search node in flight when the deadline passes and the
+  // (daemon/loops/planner_loop.cpp, PlannerLoop::cycle) is from the top of the cycle to just after
+  // the planner returns; the deadline starts inside it, after the mission's PlanningContext is
+  // built, and bounds point selection (sized by its price, never cut), problem generation and the
+  // search (which polls it at every node). So beyond the deadline it holds only (1) the context's
+  // build, in the first plan of a mission only (on large-industrial the first plan took 12–27 ms,
+  // the next shallow ones 2–3 ms), (2) the search node in flight when the deadline passes and the
   // answer's assembly (well under 1 ms), and (3) time the planner thread (SCHED_OTHER) spent off
   // the CPU after its last poll: the machine's own stall, which the StallWatch sees, or other
   // runnable work's turn (a few CFS slices). 50 ms and the machine's worst wake cover these; a

@@ -1,0 +1,57 @@
+// aloftd's planner loop (daemon/README.md, Threads): anytime, not fixed-rate. One cycle checks
+// whether a plan is due (the executor asked, or the last plan is old enough) and everything it
+// needs is there; if so it makes one plan from the latest belief, vehicle state and progress under
+// daemon.planner_deadline_s, hands it to the executor (LoopHandoffs::plans) and publishes
+// ALOFT_PLAN. It holds the mission's planning context, its engine, the plan sequence and what the
+// last plan measured. The Runtime calls cycle() from the planner thread and waits on
+// LoopHandoffs::replan_cv when it returns `waiting`; a unit test calls it directly.
+#pragma once
+
+#include "aloft/core/random.hpp"
+#include "aloft/planning/compute_aware.hpp"
+#include "aloft/planning/planning_context.hpp"
+#include "loops/loop_wiring.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <optional>
+
+namespace aloft::daemon {
+
+class PlannerLoop {
+ public:
+  enum class Step {
+    waiting,  // nothing due, or an input missing: wait for a request (or a short while)
+    planned,  // a plan was published
+    skipped,  // due, but progress did not match the mission: try again at once
+    failed,   // planning threw (logged): back off before the next cycle
+  };
+
+  // `beat` is called when a cycle has done a long piece of work (the roadmap) and goes on to
+  // the next (the replan), for the supervisor's watchdog.
+  PlannerLoop(LoopWiring wiring, std::function<void()> beat);
+
+  Step cycle(double now_s);
+
+ private:
+  // The one call that makes a plan: the compute-aware planner or the paper's replan.
+  Plan make_plan(const BeliefSnapshot& belief, Vec2 position, double time_s,
+                 const MissionProgress& progress, std::uint64_t generation,
+                 const Deadline& deadline);
+  // The compute-aware planner's terms: the clock is the time model (the deadline's), the flight
+  // as the executor last described it when it asked.
+  DeliberationTerms flight_terms(std::uint64_t generation) const;
+
+  LoopWiring wiring_;
+  std::function<void()> beat_;
+  Rng rng_;
+  std::unique_ptr<PlanningContext> context_;
+  std::uint64_t generation_ = 0;
+  std::uint64_t sequence_ = 0;  // of the last plan_t published
+  double last_plan_s_ = -std::numeric_limits<double>::infinity();
+  std::optional<double> selection_s_per_point_;  // the last plan's, for the compute-aware planner
+};
+
+}  // namespace aloft::daemon
