@@ -8,6 +8,11 @@ option(ALOFT_WERROR "Treat compiler warnings as errors in aloft's own targets" O
 if(ALOFT_WERROR)
   target_compile_options(aloft_options INTERFACE -Werror)
 endif()
+# GCC 12 warns falsely of overlapping memcpy inside std::string's operator+ once it is inlined
+# (GCC bug 105651, fixed in 13): the warning says nothing about aloft's code, so it is off there.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(aloft_options INTERFACE -Wno-restrict)
+endif()
 if(ALOFT_SANITIZE)
   target_compile_options(aloft_options INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)

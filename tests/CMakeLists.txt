@@ -1,5 +1,7 @@
 add_subdirectory(unit)
 add_subdirectory(fuzz)
+# The layering of libaloft holds (lib/layers.txt).
+add_subdirectory(layering)
 if(ALOFT_BUILD_TOOLS)
   add_subdirectory(integration)
 endif()

@@ -11,6 +11,7 @@
 #include "aloft/sim/simulator.hpp"
 #include "aloft/vehicle_state_t.hpp"
 #include "aloft/world/scenario.hpp"
+#include "aloft/world/sensor_frame.hpp"
 #include "bridge/decoded.hpp"
 
 #include <cstdint>

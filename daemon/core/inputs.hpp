@@ -33,8 +33,8 @@
 
 #include "aloft/config/config.hpp"
 #include "aloft/planning/mission_progress.hpp"
-#include "aloft/sim/simulator.hpp"
 #include "aloft/world/scenario.hpp"
+#include "aloft/world/sensor_frame.hpp"
 #include "bridge/sim_messages.hpp"
 #include "core/handoff.hpp"
 

@@ -1,3 +1,3 @@
-# Every .cpp of lib/belief belongs to libaloft.
-file(GLOB ALOFT_BELIEF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-target_sources(aloft PRIVATE ${ALOFT_BELIEF_SOURCES})
+# lib/belief: the particle filters and the estimator.
+aloft_add_part(belief)
+target_link_libraries(aloft_belief PUBLIC Eigen3::Eigen)

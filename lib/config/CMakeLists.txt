@@ -1,3 +1,3 @@
-# Every .cpp of lib/config belongs to libaloft.
-file(GLOB ALOFT_CONFIG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-target_sources(aloft PRIVATE ${ALOFT_CONFIG_SOURCES})
+# lib/config: AloftConfig, its YAML parser and overrides, and the options it gives the parts.
+aloft_add_part(config)
+target_link_libraries(aloft_config PRIVATE yaml-cpp)

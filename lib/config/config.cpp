@@ -4,7 +4,7 @@
 // all walks of that table, so a key cannot be known to one and missing from another.
 #include "aloft/config/config.hpp"
 
-#include "aloft/config/yaml_reading.hpp"
+#include "aloft/core/yaml_reading.hpp"
 
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>

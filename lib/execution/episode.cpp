@@ -143,14 +143,6 @@ void record(EpisodeTrace& trace, const Simulator& sim, const BeliefSnapshot& bel
 
 }  // namespace
 
-EpisodeOptions episode_options(const AloftConfig& config) {
-  EpisodeOptions options;
-  options.parameters = config.planner;
-  options.dynamics = config.simulated_dynamics;
-  options.executor = executor_options(config);
-  return options;
-}
-
 // The CPU clock as the modelled computer sees it: cost_scale times slower.
 class ScaledClock final : public Clock {
  public:

@@ -1,3 +1,3 @@
-# Every .cpp of lib/geometry belongs to libaloft.
-file(GLOB ALOFT_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-target_sources(aloft PRIVATE ${ALOFT_GEOMETRY_SOURCES})
+# lib/geometry: points, polygons, segments, exact line of sight, FCL collision checks.
+aloft_add_part(geometry)
+target_link_libraries(aloft_geometry PUBLIC Eigen3::Eigen PRIVATE fcl)

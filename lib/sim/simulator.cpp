@@ -1,5 +1,7 @@
 #include "aloft/sim/simulator.hpp"
 
+#include "aloft/world/scenario_loader.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -25,8 +27,6 @@ Rng engine(std::uint64_t seed, std::uint64_t stream) {
 
 bool finite(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
-bool positive(double value) { return value > 0.0 && std::isfinite(value); }
-
 }  // namespace
 
 Score& Score::operator+=(const Score& other) {
@@ -38,7 +38,7 @@ Score& Score::operator+=(const Score& other) {
 }
 
 Simulator::Simulator(Scenario scenario)
-    : scenario_(std::move(scenario)),
+    : scenario_(validated(std::move(scenario))),
       sight_(sight_blocking_polygons(scenario_.mission)),
       no_fly_interiors_(no_fly_polygons(scenario_.mission)),
       no_fly_(no_fly_polygons(scenario_.mission)),
@@ -46,7 +46,6 @@ Simulator::Simulator(Scenario scenario)
       motion_rng_(engine(scenario_.seed, 1)),
       sensor_rng_(engine(scenario_.seed, 2)),
       event_rng_(engine(scenario_.seed, 3)) {
-  validate_scenario();
   const Mission& mission = scenario_.mission;
   vehicle_ = mission.vehicle.start;
   agents_.resize(mission.agents.size());
@@ -69,61 +68,17 @@ Simulator::Simulator(Scenario scenario)
   }
 }
 
-void Simulator::validate_scenario() const {
-  const Mission& mission = scenario_.mission;
-  auto fail = [&](const std::string& what) {
-    throw std::invalid_argument("scenario '" + mission.name + "': " + what);
-  };
-  const Box& bounds = mission.bounds;
-  if (!finite(bounds.min) || !finite(bounds.max) || !(bounds.min.x() < bounds.max.x()) ||
-      !(bounds.min.y() < bounds.max.y()))
-    fail("world bounds must be finite with min < max");
-  if (!positive(mission.duration_s)) fail("duration_s must be positive and finite");
-  if (!std::isfinite(mission.time_cost_per_s)) fail("costs.time_per_s must be finite");
-  const VehicleSpec& vehicle = mission.vehicle;
-  if (!positive(vehicle.speed_mps)) fail("agent.speed must be positive and finite");
-  if (!positive(vehicle.camera_range_m)) fail("agent.camera_range must be positive and finite");
-  if (!positive(vehicle.camera_fov_rad)) fail("agent.camera_fov must be positive and finite");
-  if (!finite(vehicle.start) || !bounds.contains(vehicle.start))
-    fail("agent.start is outside the world");
-  for (const Polygon& polygon : no_fly_) {
-    if (polygon.contains_strictly(vehicle.start)) fail("agent.start is inside a no_fly obstacle");
+Scenario Simulator::validated(Scenario scenario) {
+  // world's validator is the one rule set for a scenario, whichever way it was made (a file, the
+  // random family, code): what it refuses cannot be simulated.
+  const std::vector<ScenarioError> errors = validate_scenario(scenario);
+  if (errors.empty()) return scenario;
+  std::string what = "scenario '" + scenario.mission.name + "': ";
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    if (i > 0) what += "; ";
+    what += errors[i].to_string();
   }
-  if (scenario_.truth.size() != mission.agents.size()) {
-    std::ostringstream what;
-    what << mission.agents.size() << " agents but " << scenario_.truth.size() << " truths";
-    fail(what.str());
-  }
-  const FreeMotion free_motion{1.0, 0.0, bounds, &no_fly_};
-  for (std::size_t i = 0; i < mission.agents.size(); ++i) {
-    const AgentSpec& agent = mission.agents[i];
-    const AgentTruth& truth = scenario_.truth[i];
-    const std::string where = "agents[" + std::to_string(i) + "] ('" + agent.id + "'): ";
-    if (!(agent.max_speed_mps >= 0.0) || !std::isfinite(agent.max_speed_mps))
-      fail(where + "max_speed must be finite and >= 0");
-    if (!(agent.accel_sigma >= 0.0) || !std::isfinite(agent.accel_sigma))
-      fail(where + "accel_sigma must be finite and >= 0");
-    if (!finite(truth.position) || !finite(truth.velocity)) fail(where + "truth is not finite");
-    if (agent.kind == AgentKind::danger) {
-      if (!positive(agent.cost_radius_m)) fail(where + "cost_radius must be positive");
-      if (!std::isfinite(agent.c_max_per_s)) fail(where + "c_max must be finite");
-    } else {
-      if (!positive(agent.classification_radius_m))
-        fail(where + "classification_radius must be positive");
-      if (!(agent.lambda_max_per_s >= 0.0) || !std::isfinite(agent.lambda_max_per_s))
-        fail(where + "lambda_max must be finite and >= 0");
-      if (!std::isfinite(agent.reward)) fail(where + "reward must be finite");
-    }
-    if (agent.motion == MotionKind::road) {
-      if (mission.roads.empty()) fail(where + "moves on roads but the world has none");
-    } else if (!free_motion.is_valid_position(truth.position)) {
-      fail(where + "truth.position is outside the world or inside a no_fly obstacle");
-    }
-  }
-  for (std::size_t i = 0; i < mission.finish_areas.size(); ++i) {
-    if (!std::isfinite(mission.finish_areas[i].reward))
-      fail("finish_areas[" + std::to_string(i) + "]: reward must be finite");
-  }
+  throw std::invalid_argument(what);
 }
 
 StepResult Simulator::step(double dt_s, const Command& command) {

@@ -1,3 +1,4 @@
-# Every .cpp of lib/world belongs to libaloft.
-file(GLOB ALOFT_WORLD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-target_sources(aloft PRIVATE ${ALOFT_WORLD_SOURCES})
+# lib/world: the mission and scenario (loader, validator), roads, random worlds, the shared
+# motion and observation models, the camera and what the sensors report.
+aloft_add_part(world)
+target_link_libraries(aloft_world PRIVATE yaml-cpp)

@@ -3,7 +3,7 @@
 // on what it parsed and puts the lines back on their key paths.
 #include "aloft/world/scenario_loader.hpp"
 
-#include "aloft/config/yaml_reading.hpp"
+#include "aloft/core/yaml_reading.hpp"
 #include "aloft/world/limits.hpp"
 #include "aloft/world/random_world.hpp"
 

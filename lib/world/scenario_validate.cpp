@@ -3,12 +3,13 @@
 // file format, so an error reads the same whichever way the scenario was made.
 #include "aloft/world/scenario_loader.hpp"
 
-#include "aloft/config/yaml_reading.hpp"
+#include "aloft/core/yaml_reading.hpp"
 #include "aloft/world/limits.hpp"
 
 #include <cmath>
 #include <initializer_list>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -217,17 +218,33 @@ class Checker {
     }
   }
 
-  void check_vehicle(bool counts_ok) {
-    const VehicleSpec& vehicle = mission_.vehicle;
-    if (inside_world("agent.start", vehicle.start) && counts_ok) {
+  // A point in no valid no-fly obstacle (an invalid one is reported by check_obstacles).
+  void outside_no_fly(const std::string& key_path, const Vec2& p, const char* what = "the point") {
+    for (const std::size_t i : valid_no_fly()) {
+      if (mission_.obstacles[i].polygon.contains(p))
+        fail(key_path, std::string(what) + " " + format_point(p) +
+                           " is inside the no-fly obstacle " + indexed("obstacles", i));
+    }
+  }
+
+  // The indices of the no-fly obstacles whose polygons are valid, found once: Polygon::validate
+  // is quadratic in the vertices, and every free agent's truth is tested against them.
+  const std::vector<std::size_t>& valid_no_fly() {
+    if (!valid_no_fly_) {
+      valid_no_fly_.emplace();
       for (std::size_t i = 0; i < mission_.obstacles.size(); ++i) {
         const Obstacle& obstacle = mission_.obstacles[i];
-        if (!obstacle.no_fly || Polygon::validate(obstacle.polygon.vertices())) continue;
-        if (obstacle.polygon.contains(vehicle.start))
-          fail("agent.start", "the start " + format_point(vehicle.start) +
-                                  " is inside the no-fly obstacle " + indexed("obstacles", i));
+        if (obstacle.no_fly && !Polygon::validate(obstacle.polygon.vertices()))
+          valid_no_fly_->push_back(i);
       }
     }
+    return *valid_no_fly_;
+  }
+
+  void check_vehicle(bool counts_ok) {
+    const VehicleSpec& vehicle = mission_.vehicle;
+    if (inside_world("agent.start", vehicle.start) && counts_ok)
+      outside_no_fly("agent.start", vehicle.start, "the start");
     positive_at_most("agent.speed", vehicle.speed_mps, limits::kMaxSpeed_mps);
     positive_at_most("agent.camera_range", vehicle.camera_range_m, limits::kMaxCameraRange_m);
     const double fov_deg = vehicle.camera_fov_rad * 180.0 / std::numbers::pi;
@@ -357,7 +374,11 @@ class Checker {
     }
     for (std::size_t i = 0; i < truth.size(); ++i) {
       const std::string path = indexed("agents", i) + ".truth";
-      inside_world(path + ".position", truth[i].position);
+      // A free agent never enters a no-fly obstacle (FreeMotion), so it cannot start in one; a
+      // road agent starts where its position projects onto the roads.
+      if (inside_world(path + ".position", truth[i].position) &&
+          mission_.agents[i].motion == MotionKind::free)
+        outside_no_fly(path + ".position", truth[i].position);
       if (!is_finite(truth[i].velocity))
         fail(path + ".velocity", "must be a finite vector, got " + format_point(truth[i].velocity));
       else if (truth[i].velocity.norm() > limits::kMaxSpeed_mps)
@@ -370,6 +391,7 @@ class Checker {
   const Mission& mission_;
   const std::vector<AgentTruth>* truth_;  // null: a mission alone
   bool world_valid_ = true;
+  std::optional<std::vector<std::size_t>> valid_no_fly_;  // valid_no_fly's, once asked for
   std::vector<ScenarioError> errors_;
 };
 

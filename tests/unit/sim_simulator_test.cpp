@@ -5,11 +5,15 @@
 #include <stdexcept>
 
 #include "aloft/sim/simulator.hpp"
+#include "aloft/world/scenario_loader.hpp"
 
 namespace aloft {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// A max_speed for an agent that stays where it is: zero is refused (world's validate_scenario,
+// the Simulator's rule too), and 1 nm/s moves an agent by less than a micrometre in any test here.
+constexpr double kStill_mps = 1e-9;
 
 Polygon square(double x0, double y0, double x1, double y1) {
   return Polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
@@ -222,8 +226,8 @@ TEST(Simulator, DangerCostMatchesTheFormulaForANearlyStaticDanger) {
 TEST(Simulator, DangersCostNothingWithoutLineOfSightOrBeyondTheirRadius) {
   Scenario scenario = open_world();
   scenario.mission.obstacles.push_back({square(18, 0, 22, 20), false, true});  // a sight-only wall
-  add_agent(scenario, danger(0.0), {30, 10});  // 20 m away, behind the wall
-  add_agent(scenario, danger(0.0), {10, 55});  // 45 m away, beyond C_R = 40 m
+  add_agent(scenario, danger(kStill_mps), {30, 10});  // 20 m away, behind the wall
+  add_agent(scenario, danger(kStill_mps), {10, 55});  // 45 m away, beyond C_R = 40 m
   Simulator sim(scenario);
   for (int i = 0; i < 200; ++i) sim.step(0.05, action(1, Action::hover));
   EXPECT_EQ(sim.score().danger_cost, 0.0);
@@ -232,7 +236,7 @@ TEST(Simulator, DangersCostNothingWithoutLineOfSightOrBeyondTheirRadius) {
 TEST(Simulator, ClassificationProbabilityIsOneMinusExpOfMinusLambdaT) {
   // d = 25 m, λ_max 0.5, Cl_R 50: λ_d = 0.25 /s; classifying for T = 2 s gives 1 − e^−0.5.
   Scenario scenario = open_world();
-  add_agent(scenario, target(0.0), {35, 10});
+  add_agent(scenario, target(kStill_mps), {35, 10});
   const int episodes = 2000;
   int classified = 0;
   for (int seed = 0; seed < episodes; ++seed) {
@@ -251,7 +255,7 @@ TEST(Simulator, ClassificationProbabilityIsOneMinusExpOfMinusLambdaT) {
 
 TEST(Simulator, ClassifiesOnlyInTheCameraViewAndRewardsOnce) {
   Scenario scenario = open_world();
-  add_agent(scenario, target(0.0), {35, 10});
+  add_agent(scenario, target(kStill_mps), {35, 10});
   Simulator away(scenario);
   for (int i = 0; i < 400; ++i)
     away.step(0.05, action(1, Action::classify, kPi, 0));  // looking back
@@ -343,7 +347,8 @@ TEST(Simulator, RejectsScenariosItCannotSimulateWithAClearError) {
     Simulator sim(missing_truth);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("3 agents but 2 truths"), std::string::npos)
+    EXPECT_NE(std::string(error.what()).find("agents: the truth has 2 entries for 3 agents"),
+              std::string::npos)
         << error.what();
   }
   Scenario inside = busy_world(1);
@@ -352,7 +357,10 @@ TEST(Simulator, RejectsScenariosItCannotSimulateWithAClearError) {
     Simulator sim(inside);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("agents[1] ('d1')"), std::string::npos)
+    EXPECT_NE(std::string(error.what())
+                  .find("agents[1].truth.position: the point [70, 70] is inside the no-fly "
+                        "obstacle obstacles[0]"),
+              std::string::npos)
         << error.what();
   }
   Scenario no_roads = open_world();
@@ -361,6 +369,42 @@ TEST(Simulator, RejectsScenariosItCannotSimulateWithAClearError) {
   Simulator sim(open_world());
   EXPECT_THROW(sim.step(-0.1, Command{}), std::invalid_argument);
   EXPECT_THROW(sim.step(std::nan(""), Command{}), std::invalid_argument);
+}
+
+// One rule set: the Simulator refuses exactly what world's validate_scenario refuses, with its
+// reasons. A zero max_speed was once accepted here and refused by the validator.
+TEST(Simulator, RefusesWhatTheScenarioValidatorRefusesWithTheSameReason) {
+  Scenario still = open_world();
+  add_agent(still, danger(0.0), {40, 40});
+  const std::vector<ScenarioError> errors = validate_scenario(still);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].to_string(), "agents[0].max_speed: must be > 0, got 0");
+  try {
+    Simulator sim(still);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "scenario 'test': agents[0].max_speed: must be > 0, got 0");
+  }
+
+  // Every problem is in the one message, in the validator's order.
+  Scenario two = still;
+  two.mission.agents[0].accel_sigma = -1.0;
+  const std::vector<ScenarioError> both = validate_scenario(two);
+  ASSERT_EQ(both.size(), 2u);
+  try {
+    Simulator sim(two);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "scenario 'test': " + both[0].to_string() + "; " + both[1].to_string());
+  }
+
+  // What passes the validator is simulated.
+  Scenario moving = open_world();
+  add_agent(moving, danger(0.5), {40, 40});
+  ASSERT_TRUE(validate_scenario(moving).empty());
+  EXPECT_NO_THROW(Simulator{moving});
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #include "csv_table.hpp"
 
-#include "aloft/config/file_checks.hpp"
+#include "aloft/core/file_checks.hpp"
 
 #include <charconv>
 #include <cmath>

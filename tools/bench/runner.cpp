@@ -2,6 +2,7 @@
 
 #include "thread_cpu_clock.hpp"
 
+#include "aloft/config/episode_options.hpp"
 #include "aloft/planning/deadline.hpp"
 #include "aloft/world/random_world.hpp"
 

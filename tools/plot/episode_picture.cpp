@@ -5,6 +5,7 @@
 
 #include "aloft/belief_t.hpp"
 #include "aloft/config/config.hpp"
+#include "aloft/config/episode_options.hpp"
 #include "aloft/detections_t.hpp"
 #include "aloft/score_t.hpp"
 #include "aloft/status_t.hpp"

@@ -8,6 +8,7 @@
 #include "world_picture.hpp"
 
 #include "aloft/config/config.hpp"
+#include "aloft/config/episode_options.hpp"
 #include "aloft/status_t.hpp"
 #include "aloft/world/scenario_loader.hpp"
 #include "bridge/mission_message.hpp"

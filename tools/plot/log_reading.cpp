@@ -1,6 +1,6 @@
 #include "log_reading.hpp"
 
-#include "aloft/config/file_checks.hpp"
+#include "aloft/core/file_checks.hpp"
 #include "aloft/mission_t.hpp"
 #include "bridge/mission_message.hpp"
 #include "signature.hpp"

@@ -1,6 +1,6 @@
 #include "log_replay.hpp"
 
-#include "aloft/config/file_checks.hpp"
+#include "aloft/core/file_checks.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 

@@ -2,7 +2,7 @@
 // have cost a planner whose operations take fixed unit times. Pure arithmetic on a plan's counts.
 #pragma once
 
-#include "aloft/config/config.hpp"
+#include "aloft/execution/simulated_dynamics.hpp"
 #include "aloft/planning/operation_costs.hpp"
 #include "aloft/planning/plan.hpp"
 

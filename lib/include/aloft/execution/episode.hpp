@@ -45,8 +45,8 @@
 // clock.
 #pragma once
 
-#include "aloft/config/config.hpp"
 #include "aloft/execution/executor.hpp"
+#include "aloft/execution/simulated_dynamics.hpp"
 #include "aloft/planning/deadline.hpp"
 #include "aloft/planning/parameters.hpp"
 #include "aloft/planning/plan.hpp"
@@ -81,7 +81,8 @@ enum class PlannerKind {
   greedy,
 };
 
-// episode_options(config) fills it from an AloftConfig, as the bench and aloft-plot do.
+// episode_options(config) (config/episode_options.hpp) fills it from an AloftConfig, as the bench
+// and aloft-plot do.
 struct EpisodeOptions {
   PlannerParameters parameters;  // Table 1 by default
   PlannerKind planner = PlannerKind::aloft;
@@ -97,10 +98,6 @@ struct EpisodeOptions {
   // Infinite: Deadline::never, i.e. one search at the requested depth as under off and counted.
   double planning_budget_s = std::numeric_limits<double>::infinity();
 };
-
-// The options of `config`: parameters = config.planner, dynamics = config.simulated_dynamics,
-// executor = executor_options(config); the aloft planner and no budget.
-EpisodeOptions episode_options(const AloftConfig& config);
 
 // One replan, for tests and the bench's traces.
 struct EpisodePlanRecord {

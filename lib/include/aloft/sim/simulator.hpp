@@ -40,21 +40,9 @@
 #include "aloft/world/motion.hpp"
 #include "aloft/world/observation_model.hpp"
 #include "aloft/world/scenario.hpp"
+#include "aloft/world/sensor_frame.hpp"
 
 namespace aloft {
-
-// One sensor tick: the camera as it was, and per agent (parallel to mission.agents) a reported
-// position or nothing.
-struct SensorFrame {
-  double time_s = 0.0;
-  Camera camera;
-  std::vector<std::optional<Vec2>> detections;
-};
-
-struct ClassificationEvent {
-  double time_s = 0.0;
-  int target = -1;  // index in mission.agents
-};
 
 struct Score {
   double time_cost = 0.0;
@@ -81,9 +69,10 @@ class Simulator {
  public:
   static constexpr double kMaxSubstep_s = 0.05;
 
-  // Throws std::invalid_argument naming the scenario and the field when the scenario cannot be
-  // simulated (truth not parallel to agents, a start inside an obstacle or outside the bounds,
-  // road agents without roads, non-positive speeds or radii, an invalid sensor spec, ...).
+  // Throws std::invalid_argument when validate_scenario (world/scenario_loader.hpp, the one rule
+  // set of a scenario) finds a problem: `scenario 'NAME': ` and every problem it found, as
+  // `key.path: reason`, separated by "; " (truth not parallel to agents, a start inside a no-fly
+  // obstacle or outside the world, road agents without roads, a zero max_speed, ...).
   explicit Simulator(Scenario scenario);
 
   // Advances sim time by dt_s (≥ 0; cut short by the episode's end). Throws std::invalid_argument
@@ -124,7 +113,8 @@ class Simulator {
     bool classified = false;
   };
 
-  void validate_scenario() const;
+  // `scenario` when it passes validate_scenario, else the constructor's std::invalid_argument.
+  static Scenario validated(Scenario scenario);
   std::optional<std::string> refusal_reason(const Command& command) const;
   void take_command(const Command& command, StepResult& result);
   void advance(double dt_s, StepResult& result);

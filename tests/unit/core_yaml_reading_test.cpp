@@ -1,7 +1,7 @@
-// The shared helpers of the scenario loader and the config parser (config/yaml_reading.hpp):
+// The shared helpers of the scenario loader and the config parser (core/yaml_reading.hpp):
 // exact values, the thresholds of suggestions, and each place where the two readers' behaviours
 // are kept apart by a parameter.
-#include "aloft/config/yaml_reading.hpp"
+#include "aloft/core/yaml_reading.hpp"
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>

@@ -2,6 +2,8 @@
 // and the configuration parser (config/config.hpp). Reading a capped file, counting documents,
 // lines of nodes, "did you mean" suggestions, strict numbers, terminal-safe text and the
 // `FILE:LINE: key.path: reason` format live here once, so the two readers cannot drift apart.
+// They sit in core, below world and config, so that the scenario loader need not reach up to
+// config for them (docs/architecture.md, the layering the build enforces).
 //
 // Where the readers have always differed in a detail their messages show, the helper takes a
 // parameter naming both behaviours, and each reader passes its own.

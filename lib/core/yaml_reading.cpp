@@ -1,7 +1,7 @@
 // The shared toolkit of the scenario loader and the configuration parser (yaml_reading.hpp).
-#include "aloft/config/yaml_reading.hpp"
+#include "aloft/core/yaml_reading.hpp"
 
-#include "aloft/config/file_checks.hpp"
+#include "aloft/core/file_checks.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>

@@ -1,7 +1,7 @@
-// lib/config/file_checks.*: a file that is not a regular one is refused without blocking, and an
+// lib/core/file_checks.*: a file that is not a regular one is refused without blocking, and an
 // lcm-logger event header is checked against what is left of the file (issue 15: a FIFO hung
 // aloftd, aloft-sim and aloft-plot; an event claiming 2 GiB crashed liblcm's reader).
-#include "aloft/config/file_checks.hpp"
+#include "aloft/core/file_checks.hpp"
 
 #include "aloft/config/config.hpp"
 #include "aloft/world/scenario_loader.hpp"

@@ -1,4 +1,4 @@
-#include "aloft/config/file_checks.hpp"
+#include "aloft/core/file_checks.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
