@@ -1,6 +1,8 @@
 add_subdirectory(unit)
 add_subdirectory(fuzz)
 add_subdirectory(package)
+# The layering of libaloft holds (lib/layers.txt).
+add_subdirectory(layering)
 if(ALOFT_BUILD_TOOLS)
   add_subdirectory(integration)
 endif()

@@ -1,6 +1,7 @@
 // Lock-step episodes (lib/execution/episode.*): determinism per seed, the deliberation models'
 // charges, hovering versus flying while deliberating, and the greedy and oracle policies, on short
 // hand-built worlds and one short random world.
+#include "aloft/config/episode_options.hpp"
 #include "aloft/execution/episode.hpp"
 
 #include "aloft/world/random_world.hpp"
