@@ -10,7 +10,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-# libaloft's targets, in lib/CMakeLists.txt; one target until the library is split by part.
+# libaloft's targets: one static library per part and the umbrella `aloft` (lib/CMakeLists.txt).
 if(NOT DEFINED ALOFT_LIBRARY_TARGETS)
   set(ALOFT_LIBRARY_TARGETS aloft)
 endif()

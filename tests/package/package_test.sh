@@ -31,6 +31,10 @@ check_consumer() {  # program
 }
 has() { [ -e "$1" ] || fail "missing: ${1#"$work"/}"; }
 
+# libaloft is one static library per part (lib/layers.txt), each installed.
+parts="$(sed -n 's/^\([a-z_]*\):.*/\1/p' "$(dirname "$0")/../../lib/layers.txt")"
+[ -n "$parts" ] || fail "lib/layers.txt lists no parts"
+
 case "$mode" in
 install)
   rm -rf "$work" && mkdir -p "$work"
@@ -38,7 +42,8 @@ install)
     { cat "$work/install.log" >&2; exit 1; }
   libdir="$(dirname "$(find "$prefix" -name aloftConfig.cmake -printf '%h')")"
   libdir="${libdir%/cmake}"
-  for f in "$libdir/libaloft.a" "$libdir/cmake/aloft/aloftConfigVersion.cmake" \
+  for part in $parts; do has "$libdir/libaloft_$part.a"; done
+  for f in "$libdir/cmake/aloft/aloftConfigVersion.cmake" \
            "$libdir/cmake/aloft/aloftTargets.cmake" "$libdir/cmake/aloft/aloftLcmtypesTargets.cmake" \
            "$libdir/pkgconfig/aloft.pc" \
            "$prefix/include/aloft/geometry/polygon.hpp" "$prefix/include/aloft/world/scenario_loader.hpp" \
@@ -131,7 +136,7 @@ deb)
            "$root/usr/share/aloft/lcmtypes/mission_t.lcm" "$root/usr/share/aloft/scenarios/default.yaml"; do
     has "$f"
   done
-  for what in aloftConfig.cmake aloft.pc libaloft.a; do
+  for what in aloftConfig.cmake aloft.pc $(for part in $parts; do echo "libaloft_$part.a"; done); do
     [ -n "$(find "$root/usr/lib" -name "$what")" ] || fail "no $what under /usr/lib"
   done
   [ "$(cat "$control/conffiles" 2>/dev/null)" = "/etc/aloft/aloftd.yaml" ] ||
