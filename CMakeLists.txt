@@ -29,6 +29,8 @@ include(cmake/AloftFuzz.cmake)
 include(cmake/AloftDependencies.cmake)
 # The version --version prints: generated/aloft/version.hpp, target aloft_version.
 include(cmake/AloftVersion.cmake)
+# Install folders (bin, lib, include, etc): every install rule and the units take them from here.
+include(GNUInstallDirs)
 
 enable_testing()
 

@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <new>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -56,8 +57,8 @@ inline std::string describe(const DecodeProblem& problem, const char* type_name)
     case DecodeProblem::Kind::none: return "";
     case DecodeProblem::Kind::no_bytes: return "no bytes where a " + type + " belongs";
     case DecodeProblem::Kind::too_large:
-      return size + ", more than a " + type + " may take (" + count_of_bytes(kMaxDecodable_bytes) +
-             ")";
+      return size + ", too many for a " + type + " (LCM takes fewer than " +
+             count_of_bytes(kMaxDecodable_bytes) + ")";
     case DecodeProblem::Kind::too_short: return size + ", too few for a " + type + "'s fingerprint";
     case DecodeProblem::Kind::wrong_fingerprint: {
       char hex[19];
@@ -133,10 +134,18 @@ DecodeResult<Message> decode(const void* data, std::size_t size) noexcept {
     } else {
       result.message.emplace(std::move(message));
     }
-  } catch (...) {
-    // std::bad_alloc or std::length_error from a resize the hardening did not bound.
+  } catch (const std::bad_alloc&) {
+    // A resize the hardening did not bound, asking for more than there is.
     result.message.reset();
     problem.kind = Kind::out_of_memory;
+  } catch (const std::length_error&) {
+    // The same, past what a vector can hold at all.
+    result.message.reset();
+    problem.kind = Kind::out_of_memory;
+  } catch (...) {
+    // Anything else a generated decoder throws is a message it could not read.
+    result.message.reset();
+    problem.kind = Kind::malformed;
   }
   return result;
 }

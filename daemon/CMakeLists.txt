@@ -26,7 +26,7 @@ if(ALOFT_BUILD_TOOLS)
   target_link_libraries(aloftd PRIVATE aloftd_loops aloftd_core aloft_bus aloft_options aloft_cli
                                        spdlog::spdlog PkgConfig::SYSTEMD Threads::Threads)
   set_target_properties(aloftd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/daemon)
-  install(TARGETS aloftd RUNTIME DESTINATION bin)
+  install(TARGETS aloftd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
   # Bad input on the command line: a clear message and exit 2 (which systemd does not restart).
   add_test(NAME aloftd_help COMMAND aloftd --help)

@@ -251,9 +251,13 @@ def check_world(picture, t, mission, what):
             fail(f"{what}: building {k} shows its grey at {grey} of {len(points)} inner points")
     for k, area in enumerate(mission["finish_areas"]):
         (x0, y0), (x1, y1) = area["min"], area["max"]
-        middle = ((x0 + x1) / 2, (y0 + y1) / 2)
-        if not picture.near(*to_px(t, middle), COLOURS["finish"], radius=3):
-            fail(f"{what}: finish area {k} is not green at its middle {to_px(t, middle)}")
+        points = interior_points([(x0, y0), (x1, y0), (x1, y1), (x0, y1)], t)
+        green = sum(picture.near(*to_px(t, p), COLOURS["finish"], radius=0) or
+                    picture.near(*to_px(t, p), UNDER_CAMERA["finish"], radius=0) for p in points)
+        # As for buildings: the vehicle, its camera's footprint (its own blend, accepted), the
+        # particles and the plan may lie over an area as it flies there; most of it must show.
+        if not points or green < 0.6 * len(points):
+            fail(f"{what}: finish area {k} shows its green at {green} of {len(points)} inner points")
     print(f"{what}: {len(buildings)} buildings and {len(mission['finish_areas'])} finish areas "
           "where the mission has them")
 

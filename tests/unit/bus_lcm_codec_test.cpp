@@ -193,7 +193,8 @@ TEST(BusLcmCodec, ASizeBeyondWhatLcmDecodesIsRefusedBeforeAByteIsRead) {
   const DecodeResult<mission_t> large = decode<mission_t>(&byte, kMaxDecodable_bytes);
   EXPECT_FALSE(large);
   EXPECT_EQ(large.problem.kind, Kind::too_large);
-  EXPECT_EQ(large.reason(), "268435456 bytes, more than a mission_t may take (268435456 bytes)");
+  EXPECT_EQ(large.reason(),
+            "268435456 bytes, too many for a mission_t (LCM takes fewer than 268435456 bytes)");
 }
 
 }  // namespace

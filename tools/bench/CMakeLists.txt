@@ -7,7 +7,7 @@ target_link_libraries(aloft_bench_core PUBLIC aloft Threads::Threads PRIVATE alo
 add_executable(aloft-bench main.cpp)
 target_link_libraries(aloft-bench PRIVATE aloft_bench_core aloft_options aloft_cli)
 set_target_properties(aloft-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/bench)
-install(TARGETS aloft-bench RUNTIME DESTINATION bin)
+install(TARGETS aloft-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Unit tests of the bench's own code, beside their subjects (fit_costs_test.cpp tests fit_costs.*).
 include(GoogleTest)

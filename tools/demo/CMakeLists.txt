@@ -2,7 +2,7 @@
 add_executable(aloft-monitor monitor.cpp)
 target_link_libraries(aloft-monitor PRIVATE aloft_lcmtypes aloft_bus aloft_options aloft_cli)
 set_target_properties(aloft-monitor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/demo)
-install(TARGETS aloft-monitor RUNTIME DESTINATION bin)
+install(TARGETS aloft-monitor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The monitor's final line is the final score: aloft-sim flies the default scenario with no daemon
 # at 100x (the vehicle idles to the end: -60 at 300 s, in 3 s), and the monitor must end by itself

@@ -11,7 +11,7 @@ target_link_libraries(aloft_plot_core PUBLIC aloft aloft_bench_core aloft_bridge
 add_executable(aloft-plot main.cpp)
 target_link_libraries(aloft-plot PRIVATE aloft_plot_core aloft_options aloft_cli)
 set_target_properties(aloft-plot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/plot)
-install(TARGETS aloft-plot RUNTIME DESTINATION bin)
+install(TARGETS aloft-plot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 include(GoogleTest)
 add_executable(aloft_plot_test world_picture_test.cpp sweep_picture_test.cpp

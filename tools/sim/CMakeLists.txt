@@ -1,7 +1,7 @@
 # aloft-sim: the simulator process. main.cpp picks a mode; each mode is a source of its own.
 add_executable(aloft-sim main.cpp check_command.cpp live_command.cpp scripted_demo_command.cpp)
 target_link_libraries(aloft-sim PRIVATE aloft aloft_bridge aloft_bus aloft_options aloft_cli PkgConfig::SYSTEMD)
-install(TARGETS aloft-sim RUNTIME DESTINATION bin)
+install(TARGETS aloft-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set_target_properties(aloft-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/sim)
 
 # --check accepts every shipped scenario and rejects a bad one with its located message.

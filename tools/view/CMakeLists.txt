@@ -16,7 +16,7 @@ target_compile_definitions(aloft-view PRIVATE
   ALOFT_VIEW_SOURCE_WEB="${CMAKE_CURRENT_SOURCE_DIR}/web"
   ALOFT_VIEW_INSTALL_WEB="${CMAKE_INSTALL_FULL_DATADIR}/aloft/view")
 set_target_properties(aloft-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/view)
-install(TARGETS aloft-view RUNTIME DESTINATION bin)
+install(TARGETS aloft-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY web/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aloft/view)
 
 include(GoogleTest)
