@@ -13,6 +13,12 @@ endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(aloft_options INTERFACE -Wno-restrict)
 endif()
+# Under the sanitizers GCC's flow analysis sees their instrumentation, not the program, and warns
+# of maybe-uninitialized values that are not (GCC's manual says as much; here: std::regex's
+# std::function inside the loop tests under ASan). The plain build keeps the warning as an error.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND (ALOFT_SANITIZE OR ALOFT_SANITIZE_THREAD))
+  target_compile_options(aloft_options INTERFACE -Wno-maybe-uninitialized)
+endif()
 if(ALOFT_SANITIZE)
   target_compile_options(aloft_options INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
