@@ -1,6 +1,7 @@
 // A MAVLink byte link: a UDP socket or a serial port, named by a spec string
-//   udp:BIND_HOST:PORT    listen there; send to the peer that last sent a datagram
-//                         (an offboard computer's end: PX4 SITL sends to 14540)
+//   udp:BIND_HOST:PORT    listen there; send to the peer whose datagram last held a frame the
+//                         parser took (set_peer_confirmed), so garbage from elsewhere cannot
+//                         redirect the link (an offboard computer's end: PX4 SITL sends to 14540)
 //   udpout:HOST:PORT      send to HOST:PORT from an ephemeral port, take what comes back
 //                         (a vehicle's end, as PX4 SITL; or a ground station's to a vehicle)
 //   serial:DEVICE[:BAUD]  a tty in raw mode, 8N1, no flow control (default 57600 baud)
@@ -28,6 +29,12 @@ class Link {
   // The spec as opened, and where it is connected ("udp:0.0.0.0:14540, peer 127.0.0.1:14580").
   virtual std::string describe() const = 0;
   virtual const std::string& error() const = 0;
+  // The file descriptor to poll(2) for reading beside others (an LCM instance's): readable
+  // means receive() has bytes without waiting.
+  virtual int poll_fd() const = 0;
+  // udp: only: the sender of the last datagram receive() returned held a valid frame, so it
+  // becomes the peer send() goes to. A no-op for the other links.
+  virtual void confirm_last_sender() {}
 };
 
 struct LinkOpening {
