@@ -1,7 +1,7 @@
 # HIL integration tests (label `integration`): aloftd, aloft-sim and aloft-bench as real processes
 # over real LCM. Each test has its own UDP multicast port (ttl=0); they run one at a time, so the
 # jitter test measures the daemon and not its neighbours.
-add_executable(hil_test hil_test.cpp hil_support.cpp)
+add_executable(hil_test hil_test.cpp hil_support.cpp agreement.cpp)
 target_link_libraries(hil_test PRIVATE aloft_lcmtypes aloft_bus aloft_options GTest::gtest_main
                                Threads::Threads)
 add_dependencies(hil_test aloftd aloft-sim aloft-bench)
@@ -11,8 +11,17 @@ target_compile_definitions(hil_test PRIVATE
   ALOFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HIL_WORK_DIR="${hil_work}"
   ALOFTD_PATH="$<TARGET_FILE:aloftd>"
-  ALOFT_SIM_PATH="$<TARGET_FILE:aloft-sim>"
-  ALOFT_BENCH_PATH="$<TARGET_FILE:aloft-bench>")
+  ALOFT_SIM_PATH="$<TARGET_FILE:aloft-sim>")
+# The bench's side of every live-against-bench comparison, run once: the default scenario's seeds
+# 0-29 under the model closest to a live daemon's (the planner's real CPU time charged, flying the
+# previous plan while planning, on a computer as slow as the daemon's at 10x: cost_scale 10, a CPU
+# millisecond is 10 ms of the mission, with its deadline of 0.5 s of mission time).
+add_test(NAME hil_bench_reference
+  COMMAND aloft-bench --scenario ${PROJECT_SOURCE_DIR}/config/scenarios/default.yaml --repeats 30
+          --sd measured --budget 0.5 --set cost_scale=10 --set plan_while_flying=true --jobs 1 -q
+          --csv ${hil_work}/bench-default.csv)
+set_tests_properties(hil_bench_reference PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 300
+                     FIXTURES_SETUP hil_bench_reference)
 foreach(test_name IN ITEMS
     AMissionFliesToItsEndAndTheDaemonAgreesWithTheBench
     SimKilledMidFlightTheDaemonReportsWithinASecondAndResumesWithANewSim
@@ -27,6 +36,8 @@ foreach(test_name IN ITEMS
   add_test(NAME hil_${test_name} COMMAND hil_test --gtest_filter=Hil.${test_name})
   set_tests_properties(hil_${test_name} PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 400)
 endforeach()
+set_tests_properties(hil_AMissionFliesToItsEndAndTheDaemonAgreesWithTheBench PROPERTIES
+                     FIXTURES_REQUIRED hil_bench_reference)
 
 # aloft-view over real LCM and HTTP (label `integration`): values, garbage, clients that leave,
 # restarts of aloftd and aloft-sim, log replay, bad input.

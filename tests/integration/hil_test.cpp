@@ -2,6 +2,7 @@
 // processes over real LCM (udpm, a private port per test, ttl=0), probed from this process.
 // Times: the daemon runs at --time-scale R against a sim at --rate R, so R daemon (and sim)
 // seconds pass per wall second; a bound in sim seconds is checked as wall seconds × R.
+#include "agreement.hpp"
 #include "hil_support.hpp"
 #include "lcm_codec.hpp"
 
@@ -62,14 +63,6 @@ std::unique_ptr<ChildProcess> start_sim(int port, double rate, const std::string
   return std::make_unique<ChildProcess>(argv, kWork + "/" + tag + "-sim");
 }
 
-// The "value" of the sim's final JSON line.
-std::optional<double> final_value(const std::string& text) {
-  std::smatch match;
-  if (!std::regex_search(text, match, std::regex("\\{\"value\": (-?[0-9.e+-]+),")))
-    return std::nullopt;
-  return std::stod(match[1]);
-}
-
 std::optional<TimedStatus> last_status(const BusProbe& probe) {
   const std::vector<TimedStatus> all = probe.statuses();
   if (all.empty()) return std::nullopt;
@@ -84,56 +77,6 @@ bool nominal_and_flying(const BusProbe& probe, double after_sim_s) {
          vehicles.back().state.mode == vehicle_state_t::MODE_FLYING;
 }
 
-// The bench's values for the default scenario's seeds, under the model closest to the daemon's:
-// the planner's real CPU time charged, flying the previous plan while planning, on a computer as
-// slow as the daemon's at 10x (cost_scale 10: a CPU millisecond is 10 ms of the mission) with its
-// deadline (0.5 s of mission time, 50 ms of CPU).
-std::vector<double> bench_values(int repeats) {
-  const std::string csv = kWork + "/bench-default.csv";
-  ChildProcess bench(
-      {ALOFT_BENCH_PATH, "--scenario", scenario("default"), "--repeats", std::to_string(repeats),
-       "--sd", "measured", "--budget", "0.5", "--set", "cost_scale=10", "--set",
-       "plan_while_flying=true", "--jobs", "1", "-q", "--csv", csv},
-      kWork + "/bench");
-  EXPECT_EQ(bench.wait(300.0), 0) << bench.stderr_text();
-  std::ifstream in(csv);
-  std::string header, line;
-  std::getline(in, header);
-  std::vector<std::string> names;
-  std::stringstream h(header);
-  for (std::string cell; std::getline(h, cell, ',');) names.push_back(cell);
-  const auto column = std::find(names.begin(), names.end(), "value") - names.begin();
-  std::vector<double> values;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    for (long i = 0; i <= column && std::getline(row, cell, ','); ++i) {
-    }
-    values.push_back(std::stod(cell));
-  }
-  return values;
-}
-
-double mean_of(const std::vector<double>& v) {
-  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-}
-
-// The Mann-Whitney rank-sum test's z for samples a and b (the normal approximation, which is close
-// for 8 and 30; values are continuous, so ties are left out): how far a's rank sum lies from what
-// it would be were both samples drawn from one distribution.
-double rank_sum_z(const std::vector<double>& a, const std::vector<double>& b) {
-  double u = 0.0;  // pairs (x in a, y in b) with x > y, halves for ties
-  for (const double x : a) {
-    for (const double y : b) u += x > y ? 1.0 : x == y ? 0.5 : 0.0;
-  }
-  const double n = static_cast<double>(a.size()), m = static_cast<double>(b.size());
-  return (u - n * m / 2.0) / std::sqrt(n * m * (n + m + 1.0) / 12.0);
-}
-
-// The normal's 99.5 % quantile: a two-sided 1 % test, so a CI run fails by chance once in a
-// hundred.
-constexpr double kZ995 = 2.576;
-
 TEST(Hil, AMissionFliesToItsEndAndTheDaemonAgreesWithTheBench) {
   // The two drivers fly the same core: 8 live episodes (seeds 0-7, sim and daemon at 10x) and 30
   // of the bench's (seeds 0-29, the planner's CPU time charged, flying while planning) must not
@@ -142,7 +85,7 @@ TEST(Hil, AMissionFliesToItsEndAndTheDaemonAgreesWithTheBench) {
   // the rest (the bench's lows were 13.7, -8 and -60 over runs of 30, the rest 40-69), and one such
   // episode in either sample moved its mean by more than the means' standard error, so Welch's
   // test on means failed on an outlier while the two bulks agreed.
-  const std::vector<double> bench = bench_values(30);
+  const std::vector<double> bench = bench_reference_values(kWork + "/bench-default.csv");
   ASSERT_EQ(bench.size(), 30u);
   const auto [low, high] = std::minmax_element(bench.begin(), bench.end());
   std::vector<double> live;
