@@ -67,3 +67,19 @@ foreach(bus IN ITEMS signed open)
                        TIMEOUT 900 SKIP_RETURN_CODE 77
                        ENVIRONMENT "ALOFT_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endforeach()
+
+# aloft-sim --mavlink (label `integration`): the test plays a minimal offboard computer over real
+# UDP (offboard refused then taken, arming, a flight to a point, offboard loss to HOLD, garbage
+# counted, signing). Serial: its one timing bound wants a quiet machine.
+add_executable(sim_mavlink_test sim_mavlink_test.cpp hil_support.cpp)
+target_link_libraries(sim_mavlink_test PRIVATE aloft_mavlink aloft_mavlink_link aloft_lcmtypes
+                                       aloft_bus aloft_options GTest::gtest_main Threads::Threads)
+add_dependencies(sim_mavlink_test aloft-sim)
+set(sim_mavlink_work ${CMAKE_CURRENT_BINARY_DIR}/sim-mavlink-output)
+file(MAKE_DIRECTORY ${sim_mavlink_work})
+target_compile_definitions(sim_mavlink_test PRIVATE
+  ALOFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SIM_MAVLINK_WORK_DIR="${sim_mavlink_work}"
+  ALOFT_SIM_PATH="$<TARGET_FILE:aloft-sim>")
+gtest_discover_tests(sim_mavlink_test TEST_PREFIX sim_mavlink_
+                     PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 120)

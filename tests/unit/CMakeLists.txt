@@ -13,3 +13,9 @@ foreach(source IN LISTS ALOFT_UNIT_TEST_SOURCES)
     ALOFT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# aloft-sim's PX4 emulation (tools/sim/px4_emulation.*) is pure: its source is built into its test
+# here, so that it is tested in every build, the sanitizers' (without the tools) included.
+target_sources(sim_px4_emulation_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/sim/px4_emulation.cpp)
+target_include_directories(sim_px4_emulation_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/sim
+                                                          ${PROJECT_SOURCE_DIR}/mavlink)

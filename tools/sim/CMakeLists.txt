@@ -1,6 +1,8 @@
 # aloft-sim: the simulator process. main.cpp picks a mode; each mode is a source of its own.
-add_executable(aloft-sim main.cpp check_command.cpp live_command.cpp scripted_demo_command.cpp)
-target_link_libraries(aloft-sim PRIVATE aloft aloft_bridge aloft_bus aloft_options aloft_cli PkgConfig::SYSTEMD)
+add_executable(aloft-sim main.cpp check_command.cpp live_command.cpp live_world.cpp mavlink_live.cpp
+                         px4_emulation.cpp scripted_demo_command.cpp)
+target_link_libraries(aloft-sim PRIVATE aloft aloft_bridge aloft_bus aloft_mavlink aloft_mavlink_link
+                                aloft_options aloft_cli PkgConfig::SYSTEMD)
 install(TARGETS aloft-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set_target_properties(aloft-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools/sim)
 
@@ -83,3 +85,30 @@ add_test(NAME aloft_sim_nan_rate
           -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
 set_tests_properties(aloft_sim_live_bad_random_seed aloft_sim_no_mode aloft_sim_nan_rate
                      PROPERTIES LABELS tool)
+
+# The MAVLink face's bad input: a link that does not open (exit 1, naming the spec), a key file
+# that does not load (exit 2, naming the option), --mavlink without --scenario (exit 2); and with
+# nobody on the link the vehicle waits on the ground to the mission's end (at 1000x).
+set(default_scenario ${PROJECT_SOURCE_DIR}/config/scenarios/default.yaml)
+add_test(NAME aloft_sim_mavlink_bad_link
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim>
+          "-DARGS=--scenario;${default_scenario};--mavlink;udpout:127.0.0.1:notaport;--lcm-url;udpm://239.255.76.67:7703?ttl=0"
+          -DEXPECTED_EXIT=1 "-DEXPECTED_STDERR=--mavlink: cannot open 'udpout:127.0.0.1:notaport'"
+          -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
+add_test(NAME aloft_sim_mavlink_missing_key
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim>
+          "-DARGS=--scenario;${default_scenario};--mavlink;udpout:127.0.0.1:14999;--mavlink-key;/nonexistent/mavlink.key"
+          -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=--mavlink-key /nonexistent/mavlink.key: "
+          -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
+add_test(NAME aloft_sim_mavlink_needs_a_scenario
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:aloft-sim> "-DARGS=--mavlink;udpout:127.0.0.1:14999"
+          -DEXPECTED_EXIT=2 "-DEXPECTED_STDERR=--mavlink requires --scenario"
+          -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
+add_test(NAME aloft_sim_mavlink_without_an_offboard_computer
+  COMMAND aloft-sim --scenario ${default_scenario} --rate 1000 --mavlink udpout:127.0.0.1:14998
+          --lcm-url "udpm://239.255.76.67:7704?ttl=0")
+set_tests_properties(aloft_sim_mavlink_without_an_offboard_computer PROPERTIES
+  PASS_REGULAR_EXPRESSION "\\{\"value\": -60, \"time_cost\": 60, .*\"sim_time_s\": 300,")
+set_tests_properties(aloft_sim_mavlink_bad_link aloft_sim_mavlink_missing_key
+  aloft_sim_mavlink_needs_a_scenario aloft_sim_mavlink_without_an_offboard_computer
+  PROPERTIES LABELS tool)
