@@ -1,5 +1,5 @@
-// aloft-sim's autopilot: PX4 in offboard mode as a MAVLink offboard computer sees it (issue 17's
-// design, "PX4 behaviour aloft-sim reproduces"; docs/vehicles.md). It owns the vehicle's
+// aloft-sim's autopilot: PX4 in offboard mode as a MAVLink offboard computer sees it
+// (docs/vehicles.md, "aloft-sim's PX4 face"). It owns the vehicle's
 // autopilot state (armed, mode, in the air or on the ground, the setpoint stream's history, the
 // payload's classify intent) and turns the frames received into the Simulator's command of each
 // step, the COMMAND_ACKs and STATUSTEXTs to send and, from the Simulator's state after a step,
@@ -67,8 +67,8 @@ struct Px4Event {
   std::string text;
 };
 
-// The mapping of the face's frames (DESIGN: theta 90): NED (north, east) = aloft (y, x), and
-// yaw = pi/2 - heading, wrapped to (-pi, pi]; the same formula maps back.
+// The mapping of the face's frames (+x east, +y north: a bearing of 90 degrees): NED (north, east)
+// = aloft (y, x), and yaw = pi/2 - heading, wrapped to (-pi, pi]; the same formula maps back.
 Vec2 aloft_of_ned(double north_m, double east_m);
 double heading_of_yaw(double yaw_rad);
 double yaw_of_heading(double heading_rad);
