@@ -1,8 +1,8 @@
 # ALOFT_FUZZ: the libFuzzer build (clang only; `tools/aloft fuzz` configures it in build-fuzz/).
 # Everything compiled after this point — libaloft, the bridge's decoders, the lcm-gen types
-# (headers, so compiled into whoever decodes), aloft_bus and the targets in tests/fuzz/targets —
-# carries libFuzzer's coverage and comparison hooks and ASan+UBSan; only the targets link the
-# fuzzing engine (-fsanitize=fuzzer, in tests/fuzz). Instrumenting the harness alone showed
+# (headers, so compiled into whoever decodes), aloft_bus, aloft_mavlink and the targets in
+# tests/fuzz/targets — carries libFuzzer's coverage and comparison hooks and ASan+UBSan; only the
+# targets link the fuzzing engine (-fsanitize=fuzzer, in tests/fuzz). Instrumenting the harness alone showed
 # libFuzzer 70 coverage points of the scenario loader instead of ~2 100, so it fuzzed blind.
 if(ALOFT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

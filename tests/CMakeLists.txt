@@ -1,5 +1,7 @@
 add_subdirectory(unit)
 add_subdirectory(fuzz)
+# aloft's MAVLink 2 checked against node-mavlink (npm), both ways.
+add_subdirectory(mavlink_wire)
 add_subdirectory(package)
 # The layering of libaloft holds (lib/layers.txt).
 add_subdirectory(layering)

@@ -3,8 +3,10 @@
 // copies the shipped scenarios and configs as the text targets' seeds. Every seed is a valid
 // message made by the bridge's own encoders from the shipped scenarios: crossroads (the mission the
 // targets check against) flown for a while with a fixed seed, its estimator's belief and a
-// planner's plan; so the same tree gives the same files.
+// planner's plan; so the same tree gives the same files. The MAVLink seeds are frames of
+// tests/unit/support/mavlink_samples.hpp's messages, made by aloft's own FrameWriter.
 #include "fuzz_support.hpp"
+#include "mavlink_fuzz_input.hpp"
 
 #include "aloft/belief/estimator.hpp"
 #include "aloft/planning/planner.hpp"
@@ -13,14 +15,20 @@
 #include "bridge/mission_message.hpp"
 #include "bridge/monitor_messages.hpp"
 #include "bridge/sim_messages.hpp"
+#include "checksum.hpp"
 #include "core/status_report.hpp"
+#include "frame.hpp"
+#include "support/mavlink_samples.hpp"
 
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <string>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 namespace {
@@ -67,6 +75,82 @@ int target_index(const Mission& mission) {
   for (std::size_t i = 0; i < mission.agents.size(); ++i)
     if (mission.agents[i].kind == AgentKind::target) return static_cast<int>(i);
   fuzz::broken("crossroads has an observation target");
+}
+
+// mavlink_frame: a control byte (mavlink_fuzz_input.hpp), then a stream as a link would carry it.
+void append_bytes(std::vector<std::uint8_t>& to, const std::vector<std::uint8_t>& bytes) {
+  to.insert(to.end(), bytes.begin(), bytes.end());
+}
+
+void write_mavlink_seed(const std::string& name, bool keyed, std::size_t message_index,
+                        std::size_t piece_selector, const std::vector<std::uint8_t>& stream) {
+  std::vector<std::uint8_t> bytes = {
+      fuzz::mavlink_control_byte(keyed, message_index, piece_selector)};
+  append_bytes(bytes, stream);
+  write("mavlink_frame", name, bytes);
+}
+
+// A frame built by hand (MAVLink 1 when v1), its checksum with `crc_extra`.
+std::vector<std::uint8_t> raw_frame(bool v1, std::uint32_t id, std::vector<std::uint8_t> payload,
+                                    std::uint8_t crc_extra, std::uint8_t incompat_flags = 0) {
+  std::vector<std::uint8_t> frame;
+  frame.push_back(v1 ? mavlink::kMagicV1 : mavlink::kMagicV2);
+  frame.push_back(static_cast<std::uint8_t>(payload.size()));
+  if (!v1) frame.insert(frame.end(), {incompat_flags, 0});
+  frame.insert(frame.end(), {7, 1, 1, static_cast<std::uint8_t>(id)});
+  if (!v1)
+    frame.insert(frame.end(),
+                 {static_cast<std::uint8_t>(id >> 8), static_cast<std::uint8_t>(id >> 16)});
+  append_bytes(frame, payload);
+  const std::uint16_t checksum =
+      mavlink::checksum_add(mavlink::checksum_of(std::span(frame).subspan(1)), crc_extra);
+  frame.push_back(static_cast<std::uint8_t>(checksum));
+  frame.push_back(static_cast<std::uint8_t>(checksum >> 8));
+  return frame;
+}
+
+void write_mavlink_seeds() {
+  using namespace mavlink;
+  const std::vector<Message> samples = mavlink::test::sample_messages();
+  FrameWriter plain(1, 1);
+  FrameWriter signing(1, 1, SigningIdentity{fuzz::mavlink_fuzz_key(), 1});
+  FrameWriter stranger(2, 1, SigningIdentity{bus::BusKey(std::array<std::uint8_t, 32>{9}), 1});
+  std::vector<std::uint8_t> unsigned_stream, signed_stream, defaults_stream;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    append_bytes(unsigned_stream, plain.write(samples[i]));
+    append_bytes(signed_stream, signing.write(samples[i], fuzz::kMavlinkNow + i));
+    const Message defaults = std::visit(
+        [](const auto& m) -> Message { return std::decay_t<decltype(m)>{}; }, samples[i]);
+    append_bytes(defaults_stream, plain.write(defaults));
+    write_mavlink_seed(std::string("payload_") + info_of(samples[i]).name, false, i, 0,
+                       encode_payload(samples[i]));
+  }
+  write_mavlink_seed("unsigned_every_message", false, 0, 2, unsigned_stream);
+  write_mavlink_seed("signed_every_message", true, 5, 3, signed_stream);
+  write_mavlink_seed("defaults_cut_payloads", false, 9, 1, defaults_stream);
+
+  // Every refusal once, between frames that are taken.
+  std::vector<std::uint8_t> refusals = {'n', 'o', 'i', 's', 'e'};
+  append_bytes(refusals, raw_frame(true, 0, {0, 0, 4, 3, 2, 12, 0x81, 4, 3}, 50));    // MAVLink 1
+  append_bytes(refusals, raw_frame(false, 1, {1, 2, 3, 4}, 124));                     // unknown id
+  append_bytes(refusals, raw_frame(false, 0, std::vector<std::uint8_t>(12, 5), 50));  // too long
+  append_bytes(refusals, raw_frame(false, 245, {1, 2}, 130, 0x04));  // unsupported flags
+  std::vector<std::uint8_t> corrupted = plain.write(samples[5]);
+  corrupted[14] ^= 0x20;
+  append_bytes(refusals, corrupted);
+  append_bytes(refusals, plain.write(samples[0]));
+  write_mavlink_seed("every_refusal", false, 7, 4, refusals);
+
+  // With the key: unsigned, wrongly signed, replayed and too old, then a good one.
+  std::vector<std::uint8_t> keyed = plain.write(samples[0]);
+  append_bytes(keyed, stranger.write(samples[1], fuzz::kMavlinkNow));
+  const std::vector<std::uint8_t> once = signing.write(samples[2], fuzz::kMavlinkNow + 100);
+  append_bytes(keyed, once);
+  append_bytes(keyed, once);
+  FrameWriter old(3, 1, SigningIdentity{fuzz::mavlink_fuzz_key(), 2});
+  append_bytes(keyed, old.write(samples[3], fuzz::kMavlinkNow - bus::kNewStreamWindow - 1));
+  append_bytes(keyed, signing.write(samples[4], fuzz::kMavlinkNow + 200));
+  write_mavlink_seed("keyed_refusals", true, 3, 6, keyed);
 }
 
 }  // namespace
@@ -220,6 +304,7 @@ int main(int argc, char** argv) {
   frame(restart, 1, bridge::to_message(early, 9000));
   write("daemon_inputs", "restart", restart);
 
+  write_mavlink_seeds();
   std::printf("%d seeds written under %s\n", written, out_dir.c_str());
   return 0;
 }

@@ -7,6 +7,7 @@ foreach(source IN LISTS ALOFT_UNIT_TEST_SOURCES)
   add_executable(${name} ${source})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
   target_link_libraries(${name} PRIVATE aloft aloft_bridge aloftd_core aloftd_loops aloft_bus
+                                        aloft_mavlink aloft_mavlink_link
                                         aloft_lcmtypes aloft_cli aloft_options GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     ALOFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
