@@ -133,118 +133,140 @@ struct Step {
   std::size_t consumed = 0;
 };
 
+// The parser's state that one feed() works on.
+struct Parsing {
+  const std::optional<bus::BusKey>& key;
+  bus::ReplayGuard& replay_guard;
+  ParserCounts& counts;
+  std::string& last_refusal;
+  std::uint64_t now_timestamp;
+  std::vector<ReceivedFrame> taken;
+
+  // Refuses the frame at the front, counting it under `count` and saying why.
+  Step refuse(long& count, std::string why, std::size_t consumed) {
+    ++count;
+    last_refusal = std::move(why);
+    return {Outcome::refused, consumed};
+  }
+};
+
+// With a key: the signed frame `frame` (of `header`) verified and new, or the refusal.
+std::optional<Step> check_signature(std::span<const std::uint8_t> frame, const FrameHeader& header,
+                                    Parsing& parsing) {
+  const std::size_t signature_at = frame.size() - kSignatureSize_bytes;
+  const std::uint8_t link_id = frame[signature_at];
+  const std::uint64_t timestamp =
+      little_endian(frame.subspan(signature_at + 1, kTimestampSize_bytes));
+  const auto expected = tag_of(*parsing.key, frame.first(frame.size() - kTagSize_bytes));
+  if (sodium_memcmp(expected.data(), frame.data() + frame.size() - kTagSize_bytes,
+                    kTagSize_bytes) != 0) {
+    return parsing.refuse(parsing.counts.bad_signature,
+                          "bad signature on " + about(header) + " link " + std::to_string(link_id),
+                          frame.size());
+  }
+  const bus::SignatureFields fields{link_id, timestamp};
+  if (!parsing.replay_guard.accept(fields,
+                                   stream_name(link_id, header.system_id, header.component_id),
+                                   parsing.now_timestamp)) {
+    return parsing.refuse(parsing.counts.replayed,
+                          "replayed or stale timestamp " + std::to_string(timestamp) + " on " +
+                              about(header) + " link " + std::to_string(link_id),
+                          frame.size());
+  }
+  return std::nullopt;
+}
+
+// `rest` begins with MAVLink 2's marker.
+Step parse_v2(std::span<const std::uint8_t> rest, Parsing& parsing) {
+  if (rest.size() < kHeaderSize_bytes) return {};
+  const std::size_t length = rest[1];
+  const FrameHeader header = header_of(rest);
+  const bool is_signed = (header.incompat_flags & kIncompatSigned) != 0;
+  const std::size_t size =
+      kHeaderSize_bytes + length + kChecksumSize_bytes + (is_signed ? kSignatureSize_bytes : 0);
+  if (rest.size() < size) return {};
+  ParserCounts& counts = parsing.counts;
+  const MessageInfo* info = find_message(header.message_id);
+  if (info == nullptr)
+    return parsing.refuse(counts.unknown_message, "unknown " + about(header), size);
+
+  const std::uint16_t checksum =
+      frame_checksum(rest.subspan(1, kHeaderSize_bytes - 1 + length), info->crc_extra);
+  if (checksum != little_endian(rest.subspan(kHeaderSize_bytes + length, kChecksumSize_bytes))) {
+    // Only the marker is skipped: a real frame may begin inside what looked like this one.
+    return parsing.refuse(counts.bad_checksum, "bad checksum on " + about(header), 1);
+  }
+  if ((header.incompat_flags & ~kIncompatSigned) != 0) {
+    return parsing.refuse(counts.unsupported_flags,
+                          "unsupported incompatibility flags " +
+                              std::to_string(header.incompat_flags) + " on " + about(header),
+                          size);
+  }
+  if (length > info->size_bytes) {
+    return parsing.refuse(counts.bad_length,
+                          "payload of " + std::to_string(length) + " bytes, longer than " +
+                              std::to_string(info->size_bytes) + ", on " + about(header),
+                          size);
+  }
+  if (parsing.key) {
+    if (!is_signed)
+      return parsing.refuse(counts.unsigned_refused, "unsigned " + about(header), size);
+    if (const std::optional<Step> refused = check_signature(rest.first(size), header, parsing)) {
+      return *refused;
+    }
+  }
+  std::optional<Message> message =
+      decode_payload(header.message_id, rest.subspan(kHeaderSize_bytes, length));
+  if (!message) {  // cannot happen after the checks above; refused rather than trusted
+    return parsing.refuse(counts.bad_length, "undecodable " + about(header), size);
+  }
+  ++counts.frames_taken;
+  parsing.taken.push_back(ReceivedFrame{header, std::move(*message), parsing.key.has_value()});
+  return {Outcome::taken, size};
+}
+
+// `rest` begins with MAVLink 1's marker. Such frames are recognised only to be skipped whole:
+// one of a known id whose checksum holds is counted, anything else is garbage.
+Step parse_v1(std::span<const std::uint8_t> rest, Parsing& parsing) {
+  if (rest.size() < kV1HeaderSize_bytes) return {};
+  const std::size_t length = rest[1];
+  const std::size_t size = kV1HeaderSize_bytes + length + kChecksumSize_bytes;
+  if (rest.size() < size) return {};
+  const MessageInfo* info = find_message(rest[5]);
+  if (info == nullptr) return {Outcome::garbage, 1};
+  const std::uint16_t checksum =
+      frame_checksum(rest.subspan(1, kV1HeaderSize_bytes - 1 + length), info->crc_extra);
+  if (checksum != little_endian(rest.subspan(kV1HeaderSize_bytes + length, kChecksumSize_bytes))) {
+    return {Outcome::garbage, 1};
+  }
+  FrameHeader header;
+  header.sequence = rest[2];
+  header.system_id = rest[3];
+  header.component_id = rest[4];
+  header.message_id = rest[5];
+  return parsing.refuse(parsing.counts.mavlink1, "MAVLink 1 frame, " + about(header), size);
+}
+
+// The bytes up to the next start marker of either version.
+Step skip_garbage(std::span<const std::uint8_t> rest) {
+  const auto marker = std::find_if(rest.begin(), rest.end(), [](std::uint8_t byte) {
+    return byte == kMagicV2 || byte == kMagicV1;
+  });
+  return {Outcome::garbage, static_cast<std::size_t>(marker - rest.begin())};
+}
+
 }  // namespace
 
 void FrameParser::feed(std::span<const std::uint8_t> bytes, std::uint64_t now_timestamp,
                        const std::function<void(const ReceivedFrame&)>& on_frame) {
   buffer_.insert(buffer_.end(), bytes.begin(), bytes.end());
-  std::vector<ReceivedFrame> taken;
+  Parsing parsing{key_, replay_guard_, counts_, last_refusal_, now_timestamp, {}};
   std::size_t at = 0;
-
-  // Refuses the frame at the front, counting it under `count` and saying why.
-  const auto refuse = [this](long& count, std::string why, std::size_t consumed) {
-    ++count;
-    last_refusal_ = std::move(why);
-    return Step{Outcome::refused, consumed};
-  };
-
-  const auto parse_v2 = [&](std::span<const std::uint8_t> rest) -> Step {
-    if (rest.size() < kHeaderSize_bytes) return {};
-    const std::size_t length = rest[1];
-    const FrameHeader header = header_of(rest);
-    const bool is_signed = (header.incompat_flags & kIncompatSigned) != 0;
-    const std::size_t unsigned_size = kHeaderSize_bytes + length + kChecksumSize_bytes;
-    const std::size_t size = unsigned_size + (is_signed ? kSignatureSize_bytes : 0);
-    if (rest.size() < size) return {};
-    const MessageInfo* info = find_message(header.message_id);
-    if (info == nullptr) return refuse(counts_.unknown_message, "unknown " + about(header), size);
-
-    const std::uint16_t checksum =
-        frame_checksum(rest.subspan(1, kHeaderSize_bytes - 1 + length), info->crc_extra);
-    if (checksum != little_endian(rest.subspan(kHeaderSize_bytes + length, kChecksumSize_bytes))) {
-      // Only the marker is skipped: a real frame may begin inside what looked like this one.
-      return refuse(counts_.bad_checksum, "bad checksum on " + about(header), 1);
-    }
-    if ((header.incompat_flags & ~kIncompatSigned) != 0) {
-      return refuse(counts_.unsupported_flags,
-                    "unsupported incompatibility flags " + std::to_string(header.incompat_flags) +
-                        " on " + about(header),
-                    size);
-    }
-    if (length > info->size_bytes) {
-      return refuse(counts_.bad_length,
-                    "payload of " + std::to_string(length) + " bytes, longer than " +
-                        std::to_string(info->size_bytes) + ", on " + about(header),
-                    size);
-    }
-    bool verified = false;
-    if (key_) {
-      if (!is_signed) return refuse(counts_.unsigned_refused, "unsigned " + about(header), size);
-      const std::uint8_t link_id = rest[unsigned_size];
-      const std::uint64_t timestamp =
-          little_endian(rest.subspan(unsigned_size + 1, kTimestampSize_bytes));
-      const auto expected = tag_of(*key_, rest.first(size - kTagSize_bytes));
-      if (sodium_memcmp(expected.data(), rest.data() + size - kTagSize_bytes, kTagSize_bytes) !=
-          0) {
-        return refuse(counts_.bad_signature,
-                      "bad signature on " + about(header) + " link " + std::to_string(link_id),
-                      size);
-      }
-      const bus::SignatureFields fields{link_id, timestamp};
-      if (!replay_guard_.accept(fields, stream_name(link_id, header.system_id, header.component_id),
-                                now_timestamp)) {
-        return refuse(counts_.replayed,
-                      "replayed or stale timestamp " + std::to_string(timestamp) + " on " +
-                          about(header) + " link " + std::to_string(link_id),
-                      size);
-      }
-      verified = true;
-    }
-    std::optional<Message> message =
-        decode_payload(header.message_id, rest.subspan(kHeaderSize_bytes, length));
-    if (!message) {  // cannot happen after the checks above; refused rather than trusted
-      return refuse(counts_.bad_length, "undecodable " + about(header), size);
-    }
-    ++counts_.frames_taken;
-    taken.push_back(ReceivedFrame{header, std::move(*message), verified});
-    return {Outcome::taken, size};
-  };
-
-  // MAVLink 1 frames are recognised only to be skipped whole: one whose checksum holds is
-  // counted, anything else that starts with its marker is garbage.
-  const auto parse_v1 = [&](std::span<const std::uint8_t> rest) -> Step {
-    if (rest.size() < kV1HeaderSize_bytes) return {};
-    const std::size_t length = rest[1];
-    const std::size_t size = kV1HeaderSize_bytes + length + kChecksumSize_bytes;
-    if (rest.size() < size) return {};
-    const MessageInfo* info = find_message(rest[5]);
-    if (info == nullptr) return {Outcome::garbage, 1};
-    const std::uint16_t checksum =
-        frame_checksum(rest.subspan(1, kV1HeaderSize_bytes - 1 + length), info->crc_extra);
-    if (checksum != little_endian(rest.subspan(kV1HeaderSize_bytes + length, 2))) {
-      return {Outcome::garbage, 1};
-    }
-    FrameHeader header;
-    header.sequence = rest[2];
-    header.system_id = rest[3];
-    header.component_id = rest[4];
-    header.message_id = rest[5];
-    return refuse(counts_.mavlink1, "MAVLink 1 frame, " + about(header), size);
-  };
-
   while (at < buffer_.size()) {
     const std::span<const std::uint8_t> rest(buffer_.data() + at, buffer_.size() - at);
-    Step step;
-    if (rest[0] == kMagicV2) {
-      step = parse_v2(rest);
-    } else if (rest[0] == kMagicV1) {
-      step = parse_v1(rest);
-    } else {
-      const auto marker = std::find_if(rest.begin(), rest.end(), [](std::uint8_t byte) {
-        return byte == kMagicV2 || byte == kMagicV1;
-      });
-      step = {Outcome::garbage, static_cast<std::size_t>(marker - rest.begin())};
-    }
+    const Step step = rest[0] == kMagicV2   ? parse_v2(rest, parsing)
+                      : rest[0] == kMagicV1 ? parse_v1(rest, parsing)
+                                            : skip_garbage(rest);
     if (step.outcome == Outcome::need_more) break;
     if (step.outcome == Outcome::garbage) counts_.garbage_bytes += static_cast<long>(step.consumed);
     at += step.consumed;
@@ -252,7 +274,7 @@ void FrameParser::feed(std::span<const std::uint8_t> bytes, std::uint64_t now_ti
   buffer_.erase(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(at));
   // Handed on only once the parser's own state is whole again, so a handler that throws cannot
   // make a frame be delivered twice.
-  for (const ReceivedFrame& frame : taken) on_frame(frame);
+  for (const ReceivedFrame& frame : parsing.taken) on_frame(frame);
 }
 
 }  // namespace aloft::mavlink

@@ -169,19 +169,32 @@ class UdpLink final : public Link {
   }
 
   long receive(std::span<std::uint8_t> buffer, int timeout_ms) override {
-    const int ready = wait_readable(socket_.get(), timeout_ms, error_);
-    if (ready <= 0) return ready == 0 ? 0 : soft_error();
+    std::string why;
+    const int ready = wait_readable(socket_.get(), timeout_ms, why);
+    if (ready < 0) {
+      // A socket error (an ICMP report) is read, which clears it; a UDP socket outlives it.
+      int pending = 0;
+      socklen_t size = sizeof pending;
+      ::getsockopt(socket_.get(), SOL_SOCKET, SO_ERROR, &pending, &size);
+      error_ = "'" + spec_ + "': " + (pending != 0 ? errno_text(pending) : why);
+      return 0;
+    }
+    if (ready == 0) return 0;
     Endpoint from;
     from.size = sizeof from.address;
-    const ssize_t got = ::recvfrom(socket_.get(), buffer.data(), buffer.size(), 0,
+    const ssize_t got = ::recvfrom(socket_.get(), buffer.data(), buffer.size(), MSG_TRUNC,
                                    reinterpret_cast<sockaddr*>(&from.address), &from.size);
     if (got < 0) {
       if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) return 0;
-      // A UDP socket outlives an ICMP error (a peer not listening yet): reported, not fatal.
       error_ = "'" + spec_ + "': receive: " + errno_text(errno);
       return 0;
     }
     last_sender_ = from;
+    if (static_cast<std::size_t>(got) > buffer.size()) {
+      error_ = "'" + spec_ + "': a datagram of " + std::to_string(got) + " bytes from " +
+               text_of(from) + " was cut to the buffer's " + std::to_string(buffer.size());
+      return static_cast<long>(buffer.size());
+    }
     return static_cast<long>(got);
   }
 
@@ -197,10 +210,6 @@ class UdpLink final : public Link {
   int poll_fd() const override { return socket_.get(); }
 
  private:
-  long soft_error() {
-    error_ = "'" + spec_ + "': " + error_;
-    return 0;
-  }
   Endpoint local_endpoint() const {
     Endpoint local;
     local.size = sizeof local.address;
