@@ -3,7 +3,7 @@
 file(GLOB ALOFT_MICROBENCH_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/bm_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 add_executable(aloft-microbench main.cpp ${ALOFT_MICROBENCH_SOURCES})
-target_link_libraries(aloft-microbench PRIVATE aloft aloft_bus aloft_options aloft_cli
+target_link_libraries(aloft-microbench PRIVATE aloft aloft_bus aloft_mavlink aloft_options aloft_cli
                                                benchmark::benchmark)
 target_include_directories(aloft-microbench PRIVATE ${PROJECT_SOURCE_DIR}/tools/common)
 set_target_properties(aloft-microbench PROPERTIES
