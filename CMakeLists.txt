@@ -38,6 +38,8 @@ add_subdirectory(lcmtypes)
 add_subdirectory(lib)
 # Signed LCM (aloft_bus): every program on the bus signs and verifies through it.
 add_subdirectory(bus)
+# MAVLink 2 (aloft_mavlink: codec, framing, signing; aloft_mavlink_link: UDP and serial links).
+add_subdirectory(mavlink)
 # The programs' shared command-line checks and --version (tools/cli, header-only over CLI11).
 add_library(aloft_cli INTERFACE)
 target_include_directories(aloft_cli INTERFACE ${PROJECT_SOURCE_DIR}/tools/cli)
@@ -49,6 +51,8 @@ if(ALOFT_BUILD_TOOLS)
 else()
   # aloft-view decodes whatever the bus carries: its unit tests run under the sanitizers too.
   add_subdirectory(tools/view)
+  # aloft-mavlink's pure parts (aloft_mavlink_bridge), for their unit tests in tests/unit.
+  add_subdirectory(tools/mavlink)
 endif()
 add_subdirectory(tests)
 

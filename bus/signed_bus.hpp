@@ -34,6 +34,7 @@ constexpr std::uint8_t kLinkAloftd = 1;
 constexpr std::uint8_t kLinkAloftSim = 2;
 constexpr std::uint8_t kLinkAloftView = 3;     // publishes nothing
 constexpr std::uint8_t kLinkAloftMonitor = 4;  // publishes nothing
+constexpr std::uint8_t kLinkAloftMavlink = 5;  // the vehicle bridge (tools/mavlink)
 constexpr std::uint8_t kLinkTestProbe = 200;   // tests/integration's BusProbe
 
 // What filter() made of one message.

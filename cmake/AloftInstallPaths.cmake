@@ -44,6 +44,10 @@ file(MAKE_DIRECTORY "${stage}")
 # aloftd's configuration: the documented defaults, where the unit's --config reads them.
 file(INSTALL DESTINATION "${sysconfdir}/aloft" TYPE FILE RENAME aloftd.yaml
      FILES "${ALOFT_INSTALL_DAEMON_CONFIG}")
+# aloft-mavlink's, as documented (its unit's --config).
+if(ALOFT_INSTALL_BRIDGE_CONFIG)
+  file(INSTALL DESTINATION "${sysconfdir}/aloft" TYPE FILE FILES "${ALOFT_INSTALL_BRIDGE_CONFIG}")
+endif()
 
 # The units, filled with the paths of this install (the templates' variables are
 # systemd/*.service.in's).

@@ -103,14 +103,15 @@ string(STRIP "${aloft_pc_libs}${fcl_ldflags}" aloft_pc_libs)
 
 # --- configuration ------------------------------------------------------------------------------
 install(FILES ${PROJECT_SOURCE_DIR}/config/default.yaml ${PROJECT_SOURCE_DIR}/config/README.md
+              ${PROJECT_SOURCE_DIR}/config/aloft-mavlink.yaml
         DESTINATION ${CMAKE_INSTALL_DATADIR}/aloft/config)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/config/scenarios/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/aloft/scenarios FILES_MATCHING PATTERN "*.yaml")
 
 # --- what names the prefix: aloftd's /etc file, the units, aloft.pc (cmake/AloftInstallPaths.cmake)
 set(aloft_units "")
-if(TARGET aloft-sim)  # the units are for aloftd and aloft-sim, built with ALOFT_BUILD_TOOLS
-  set(aloft_units aloftd aloft-sim)
+if(TARGET aloft-sim)  # the units are for programs built with ALOFT_BUILD_TOOLS
+  set(aloft_units aloftd aloft-sim aloft-mavlink)
 endif()
 install(CODE "
 set(ALOFT_INSTALL_NOW TRUE)
@@ -122,6 +123,7 @@ set(ALOFT_INSTALL_INCLUDEDIR [==[${CMAKE_INSTALL_INCLUDEDIR}]==])
 set(ALOFT_INSTALL_UNITDIR [==[${ALOFT_SYSTEMD_UNIT_DIR}]==])
 set(ALOFT_INSTALL_STAGE_DIR [==[${CMAKE_BINARY_DIR}/package/install]==])
 set(ALOFT_INSTALL_DAEMON_CONFIG [==[${PROJECT_SOURCE_DIR}/config/default.yaml]==])
+set(ALOFT_INSTALL_BRIDGE_CONFIG [==[${PROJECT_SOURCE_DIR}/config/aloft-mavlink.yaml]==])
 set(ALOFT_INSTALL_UNITS [==[${aloft_units}]==])
 set(ALOFT_INSTALL_UNIT_TEMPLATE_DIR [==[${PROJECT_SOURCE_DIR}/systemd]==])
 set(ALOFT_INSTALL_PC_TEMPLATE [==[${CMAKE_CURRENT_LIST_DIR}/aloft.pc.in]==])
@@ -140,7 +142,8 @@ include(${CMAKE_CURRENT_LIST_DIR}/AloftInstallPaths.cmake)
 aloft_full_install_dir(aloft_deb_sysconfdir SYSCONFDIR "${CMAKE_INSTALL_SYSCONFDIR}"
                        "${ALOFT_DEB_PREFIX}")
 # dpkg keeps a conffile the administrator changed across upgrades (and asks).
-file(WRITE ${CMAKE_BINARY_DIR}/package/deb/conffiles "${aloft_deb_sysconfdir}/aloft/aloftd.yaml\n")
+file(WRITE ${CMAKE_BINARY_DIR}/package/deb/conffiles
+     "${aloft_deb_sysconfdir}/aloft/aloftd.yaml\n${aloft_deb_sysconfdir}/aloft/aloft-mavlink.yaml\n")
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME aloft)
@@ -157,6 +160,7 @@ set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://example.invalid/aloft/README.md")
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
     "aloftd, the onboard daemon, and its systemd unit (sandboxed, with a watchdog);
 aloft-sim, the simulated vehicle and world, with its unit for hardware-in-the-loop benches;
+aloft-mavlink, the vehicle bridge to a MAVLink autopilot (PX4, ArduPilot), with its unit;
 the tools (aloft-bench, aloft-plot, aloft-view, aloft-monitor); libaloft, its headers, CMake
 package (aloft::aloft) and pkg-config file; the LCM types (.lcm, C++ headers, Java jar).
 The units start once the bus key is in place: 32 random bytes, mode 0600, in

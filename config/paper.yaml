@@ -76,3 +76,4 @@ daemon:             # aloftd's threads and I/O (docs/architecture.md)
     plan: ALOFT_PLAN
     status: ALOFT_STATUS
     score: ALOFT_SCORE
+    mavlink_status: ALOFT_MAVLINK_STATUS  # aloft-mavlink's health (config/aloft-mavlink.yaml); aloftd neither sends nor reads it

@@ -76,16 +76,16 @@ class FrameWriter {
 // What a FrameParser refused, since it was made. Every byte fed is either part of a taken frame,
 // part of a refused frame counted here, skipped (garbage_bytes), or still buffered.
 struct ParserCounts {
-  long frames_taken = 0;        // handed on
-  long garbage_bytes = 0;       // skipped while looking for a start marker
-  long bad_checksum = 0;        // a frame whose checksum did not match (its marker is skipped)
-  long unknown_message = 0;     // a frame of an id aloft does not know (skipped unchecked)
-  long bad_length = 0;          // longer than its message's definition
-  long mavlink1 = 0;            // MAVLink 1 frames (0xFE), skipped: aloft speaks MAVLink 2 only
-  long unsupported_flags = 0;   // incompatibility flags other than signing
-  long unsigned_refused = 0;    // with a key: no signature
-  long bad_signature = 0;       // with a key: a tag that is not the key's
-  long replayed = 0;            // with a key: not newer than its stream's last, or too old
+  long frames_taken = 0;       // handed on
+  long garbage_bytes = 0;      // skipped while looking for a start marker
+  long bad_checksum = 0;       // a frame whose checksum did not match (its marker is skipped)
+  long unknown_message = 0;    // a frame of an id aloft does not know (skipped unchecked)
+  long bad_length = 0;         // longer than its message's definition
+  long mavlink1 = 0;           // MAVLink 1 frames (0xFE), skipped: aloft speaks MAVLink 2 only
+  long unsupported_flags = 0;  // incompatibility flags other than signing
+  long unsigned_refused = 0;   // with a key: no signature
+  long bad_signature = 0;      // with a key: a tag that is not the key's
+  long replayed = 0;           // with a key: not newer than its stream's last, or too old
   long refused() const {
     return bad_checksum + unknown_message + bad_length + mavlink1 + unsupported_flags +
            unsigned_refused + bad_signature + replayed;

@@ -1,6 +1,6 @@
 // A MAVLink byte link: a UDP socket or a serial port, named by a spec string
 //   udp:BIND_HOST:PORT    listen there; send to the peer whose datagram last held a frame the
-//                         parser took (set_peer_confirmed), so garbage from elsewhere cannot
+//                         parser took (confirm_last_sender), so garbage from elsewhere cannot
 //                         redirect the link (an offboard computer's end: PX4 SITL sends to 14540)
 //   udpout:HOST:PORT      send to HOST:PORT from an ephemeral port, take what comes back
 //                         (a vehicle's end, as PX4 SITL; or a ground station's to a vehicle)

@@ -79,18 +79,24 @@ struct Heartbeat {  // HEARTBEAT (0)
   std::uint8_t base_mode = 0;
   std::uint8_t system_status = 0;
   std::uint8_t mavlink_version = 3;
+
+  bool operator==(const Heartbeat&) const = default;
 };
 
 struct Attitude {  // ATTITUDE (30): radians, yaw clockwise from north
   std::uint32_t time_boot_ms = 0;
   float roll = 0, pitch = 0, yaw = 0;
   float rollspeed = 0, pitchspeed = 0, yawspeed = 0;
+
+  bool operator==(const Attitude&) const = default;
 };
 
 struct LocalPositionNed {  // LOCAL_POSITION_NED (32): metres and m/s, north-east-down
   std::uint32_t time_boot_ms = 0;
   float x = 0, y = 0, z = 0;
   float vx = 0, vy = 0, vz = 0;
+
+  bool operator==(const LocalPositionNed&) const = default;
 };
 
 struct CommandLong {  // COMMAND_LONG (76)
@@ -99,6 +105,8 @@ struct CommandLong {  // COMMAND_LONG (76)
   std::uint8_t target_system = 0;
   std::uint8_t target_component = 0;
   std::uint8_t confirmation = 0;
+
+  bool operator==(const CommandLong&) const = default;
 };
 
 struct CommandAck {  // COMMAND_ACK (77), with its extensions
@@ -108,6 +116,8 @@ struct CommandAck {  // COMMAND_ACK (77), with its extensions
   std::int32_t result_param2 = 0;
   std::uint8_t target_system = 0;
   std::uint8_t target_component = 0;
+
+  bool operator==(const CommandAck&) const = default;
 };
 
 struct SetPositionTargetLocalNed {  // SET_POSITION_TARGET_LOCAL_NED (84)
@@ -120,6 +130,8 @@ struct SetPositionTargetLocalNed {  // SET_POSITION_TARGET_LOCAL_NED (84)
   std::uint8_t target_system = 0;
   std::uint8_t target_component = 0;
   std::uint8_t coordinate_frame = kFrameLocalNed;
+
+  bool operator==(const SetPositionTargetLocalNed&) const = default;
 };
 
 struct PositionTargetLocalNed {  // POSITION_TARGET_LOCAL_NED (85): the setpoint being flown
@@ -130,6 +142,8 @@ struct PositionTargetLocalNed {  // POSITION_TARGET_LOCAL_NED (85): the setpoint
   float yaw = 0, yaw_rate = 0;
   std::uint16_t type_mask = 0;
   std::uint8_t coordinate_frame = kFrameLocalNed;
+
+  bool operator==(const PositionTargetLocalNed&) const = default;
 };
 
 struct HomePosition {  // HOME_POSITION (242), with its extension
@@ -138,11 +152,15 @@ struct HomePosition {  // HOME_POSITION (242), with its extension
   std::array<float, 4> q{1, 0, 0, 0};
   float approach_x = 0, approach_y = 0, approach_z = 0;
   std::uint64_t time_usec = 0;
+
+  bool operator==(const HomePosition&) const = default;
 };
 
 struct ExtendedSysState {  // EXTENDED_SYS_STATE (245)
   std::uint8_t vtol_state = 0;
   std::uint8_t landed_state = 0;
+
+  bool operator==(const ExtendedSysState&) const = default;
 };
 
 struct StatusText {  // STATUSTEXT (253), with its extensions; text at most 50 bytes
@@ -150,6 +168,8 @@ struct StatusText {  // STATUSTEXT (253), with its extensions; text at most 50 b
   std::string text;
   std::uint16_t id = 0;
   std::uint8_t chunk_seq = 0;
+
+  bool operator==(const StatusText&) const = default;
 };
 
 using Message = std::variant<Heartbeat, Attitude, LocalPositionNed, CommandLong, CommandAck,

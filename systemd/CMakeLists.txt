@@ -3,7 +3,7 @@
 # ExecStart's program exists. What `cmake --install` installs is configured once more then, with
 # the prefix of that install (cmake/AloftInstallPaths.cmake).
 include(GNUInstallDirs)
-foreach(unit IN ITEMS aloftd aloft-sim)
+foreach(unit IN ITEMS aloftd aloft-sim aloft-mavlink)
   set(ALOFT_UNIT_BINDIR ${CMAKE_INSTALL_FULL_BINDIR})
   set(ALOFT_UNIT_CONFDIR ${CMAKE_INSTALL_FULL_SYSCONFDIR}/aloft)
   set(ALOFT_UNIT_SCENARIODIR ${CMAKE_INSTALL_FULL_DATADIR}/aloft/scenarios)
@@ -20,18 +20,20 @@ add_custom_target(aloft_units_verify_bin ALL
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/verify-bin
   COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:aloftd> ${CMAKE_BINARY_DIR}/verify-bin/aloftd
   COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:aloft-sim> ${CMAKE_BINARY_DIR}/verify-bin/aloft-sim
-  DEPENDS aloftd aloft-sim)
+  COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:aloft-mavlink> ${CMAKE_BINARY_DIR}/verify-bin/aloft-mavlink
+  DEPENDS aloftd aloft-sim aloft-mavlink)
 find_program(SYSTEMD_ANALYZE systemd-analyze)
 if(SYSTEMD_ANALYZE)
   add_test(NAME systemd_units_verify
     COMMAND ${SYSTEMD_ANALYZE} verify ${CMAKE_CURRENT_BINARY_DIR}/verify/aloftd.service
-            ${CMAKE_CURRENT_BINARY_DIR}/verify/aloft-sim.service)
+            ${CMAKE_CURRENT_BINARY_DIR}/verify/aloft-sim.service
+            ${CMAKE_CURRENT_BINARY_DIR}/verify/aloft-mavlink.service)
   set_tests_properties(systemd_units_verify PROPERTIES LABELS tool)
   # The installed units' sandboxes: `systemd-analyze security` must rate each at most 2.0 of 10
   # (--threshold counts tenths; it exits non-zero above). systemd/README.md justifies what is left.
   add_test(NAME systemd_units_security
     COMMAND ${CMAKE_COMMAND} -DSYSTEMD_ANALYZE=${SYSTEMD_ANALYZE} -DTHRESHOLD=20
-            "-DUNITS=${CMAKE_CURRENT_BINARY_DIR}/aloftd.service;${CMAKE_CURRENT_BINARY_DIR}/aloft-sim.service"
+            "-DUNITS=${CMAKE_CURRENT_BINARY_DIR}/aloftd.service;${CMAKE_CURRENT_BINARY_DIR}/aloft-sim.service;${CMAKE_CURRENT_BINARY_DIR}/aloft-mavlink.service"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/security_check.cmake)
   set_tests_properties(systemd_units_security PROPERTIES LABELS tool)
 endif()

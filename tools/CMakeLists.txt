@@ -4,6 +4,7 @@ add_subdirectory(demo)
 add_subdirectory(plot)
 add_subdirectory(view)
 add_subdirectory(attack)
+add_subdirectory(mavlink)
 if(ALOFT_BUILD_BENCHMARKS)
   add_subdirectory(microbench)
 endif()
@@ -13,7 +14,7 @@ add_subdirectory(pathbench)
 # --version of every program (aloftd's too: daemon/ comes first) prints "NAME 0.1.0 (git ...)",
 # exactly what this configure wrote to generated/aloft/version.hpp, and exits 0.
 foreach(program IN ITEMS aloftd aloft-sim aloft-bench aloft-plot aloft-view aloft-monitor aloft-attack
-                        aloft-microbench aloft-pathbench)
+                        aloft-mavlink aloft-microbench aloft-pathbench)
   if(TARGET ${program})
     add_test(NAME aloft_version_${program}
       COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${program}>

@@ -394,6 +394,8 @@ std::vector<KeySpec> build_key_table() {
   keys.push_back(token_key("daemon.channels.plan", ALOFT_FIELD(daemon.channels.plan), false));
   keys.push_back(token_key("daemon.channels.status", ALOFT_FIELD(daemon.channels.status), false));
   keys.push_back(token_key("daemon.channels.score", ALOFT_FIELD(daemon.channels.score), false));
+  keys.push_back(token_key("daemon.channels.mavlink_status",
+                           ALOFT_FIELD(daemon.channels.mavlink_status), false));
 #undef ALOFT_FIELD
   return keys;
 }

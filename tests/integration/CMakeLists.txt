@@ -28,6 +28,37 @@ foreach(test_name IN ITEMS
   set_tests_properties(hil_${test_name} PROPERTIES LABELS integration RUN_SERIAL TRUE TIMEOUT 400)
 endforeach()
 
+# aloft-mavlink as a process against a minimal autopilot played by the test over real UDP
+# (mavlink::open_link, the real codec) and aloftd's side of a private LCM bus: the setpoint rate,
+# a waypoint as the NED setpoint, LOCAL_POSITION_NED back as ALOFT_VEHICLE_STATE, the hold on
+# command loss, OFFBOARD asked for only when configured or signalled, the finish's land, the
+# hand-backs, garbage and wrongly signed frames counted. LCM ports 7761-7768, UDP ports
+# 14761-14768.
+add_executable(mavlink_bridge_test mavlink_bridge_test.cpp hil_support.cpp)
+target_link_libraries(mavlink_bridge_test PRIVATE aloft aloft_bridge aloft_lcmtypes aloft_bus
+                                          aloft_mavlink aloft_mavlink_link aloft_options
+                                          GTest::gtest_main Threads::Threads)
+add_dependencies(mavlink_bridge_test aloft-mavlink)
+set(mavlink_bridge_work ${CMAKE_CURRENT_BINARY_DIR}/mavlink-bridge-output)
+file(MAKE_DIRECTORY ${mavlink_bridge_work})
+target_compile_definitions(mavlink_bridge_test PRIVATE
+  ALOFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MAVLINK_BRIDGE_WORK_DIR="${mavlink_bridge_work}"
+  ALOFT_MAVLINK_PATH="$<TARGET_FILE:aloft-mavlink>")
+foreach(test_name IN ITEMS
+    AFlyCommandsWaypointIsTheNedSetpointAndTheVehicleComesBackInAloftsFrame
+    SetpointsStreamAtTheConfiguredRate
+    CommandsStoppingMakeTheSetpointAHoldWithinTheCommandTimeout
+    ItAsksForOffboardOnlyWhenConfiguredOrSignalled
+    AFinishInsideAFinishAreaLandsAndReportsFinished
+    ItsFailsafesHandTheVehicleBackToHold
+    GarbageAndWronglySignedFramesAreCountedAndTheLinkKeepsItsPeer)
+  add_test(NAME mavlink_bridge_${test_name}
+           COMMAND mavlink_bridge_test --gtest_filter=MavlinkBridge.${test_name})
+  set_tests_properties(mavlink_bridge_${test_name} PROPERTIES LABELS integration RUN_SERIAL TRUE
+                       TIMEOUT 120)
+endforeach()
+
 # aloft-view over real LCM and HTTP (label `integration`): values, garbage, clients that leave,
 # restarts of aloftd and aloft-sim, log replay, bad input.
 add_executable(view_test view_test.cpp hil_support.cpp)

@@ -50,7 +50,8 @@ install)
            "$prefix/include/aloft/mission_t.hpp" "$prefix/include/aloft/vehicle_state_t.hpp" \
            "$prefix/share/aloft/lcmtypes/mission_t.lcm" "$prefix/share/aloft/java/aloft-lcmtypes.jar" \
            "$prefix/share/aloft/scenarios/default.yaml" "$prefix/etc/aloft/aloftd.yaml" \
-           "$prefix/bin/aloftd" "$prefix/bin/aloft-sim"; do
+           "$prefix/etc/aloft/aloft-mavlink.yaml" "$prefix/share/aloft/config/aloft-mavlink.yaml" \
+           "$prefix/bin/aloftd" "$prefix/bin/aloft-sim" "$prefix/bin/aloft-mavlink"; do
     has "$f"
   done
   lcm_sources=$(find "$here/../../lcmtypes" -name '*.lcm' | wc -l)
@@ -67,7 +68,7 @@ install)
       fail "${f#"$prefix"/} names the sources, the build or aloft_options"
     fi
   done
-  for unit in aloftd aloft-sim; do
+  for unit in aloftd aloft-sim aloft-mavlink; do
     file="$prefix/lib/systemd/system/$unit.service"
     has "$file"
     [ -e "$file" ] || continue
@@ -77,6 +78,9 @@ install)
   done
   grep -q -- "--config $prefix/etc/aloft/aloftd.yaml" "$prefix/lib/systemd/system/aloftd.service" ||
     fail "aloftd.service does not read $prefix/etc/aloft/aloftd.yaml"
+  grep -q -- "--config $prefix/etc/aloft/aloft-mavlink.yaml" \
+    "$prefix/lib/systemd/system/aloft-mavlink.service" ||
+    fail "aloft-mavlink.service does not read $prefix/etc/aloft/aloft-mavlink.yaml"
   grep -q -- "--scenario $prefix/share/aloft/scenarios/default.yaml" \
     "$prefix/lib/systemd/system/aloft-sim.service" || fail "aloft-sim.service's scenario"
   grep -q "^prefix=$prefix$" "$libdir/pkgconfig/aloft.pc" ||
@@ -132,6 +136,7 @@ deb)
   done
   [ -n "$unitdir" ] || fail "no aloftd.service under lib/systemd/system or usr/lib/systemd/system"
   for f in "$root/etc/aloft/aloftd.yaml" "$root/usr/bin/aloftd" "$root/usr/bin/aloft-sim" \
+           "$root/etc/aloft/aloft-mavlink.yaml" "$root/usr/bin/aloft-mavlink" \
            "$root/usr/include/aloft/geometry/polygon.hpp" "$root/usr/include/aloft/mission_t.hpp" \
            "$root/usr/share/aloft/lcmtypes/mission_t.lcm" "$root/usr/share/aloft/scenarios/default.yaml"; do
     has "$f"
@@ -139,8 +144,8 @@ deb)
   for what in aloftConfig.cmake aloft.pc $(for part in $parts; do echo "libaloft_$part.a"; done); do
     [ -n "$(find "$root/usr/lib" -name "$what")" ] || fail "no $what under /usr/lib"
   done
-  [ "$(cat "$control/conffiles" 2>/dev/null)" = "/etc/aloft/aloftd.yaml" ] ||
-    fail "conffiles: '$(cat "$control/conffiles" 2>/dev/null)', not /etc/aloft/aloftd.yaml"
+  [ "$(cat "$control/conffiles" 2>/dev/null)" = "$(printf '%s\n' /etc/aloft/aloftd.yaml /etc/aloft/aloft-mavlink.yaml)" ] ||
+    fail "conffiles: '$(cat "$control/conffiles" 2>/dev/null)', not /etc/aloft/aloftd.yaml and /etc/aloft/aloft-mavlink.yaml"
   depends="$(sed -n 's/^Depends: //p' "$control/control")"
   echo "Depends: $depends"
   for lib in libc6 liblcm; do
@@ -150,7 +155,7 @@ deb)
     grep -q "^$field: ." "$control/control" || fail "control has no $field"
   done
   if [ -n "$unitdir" ]; then
-    for unit in aloftd aloft-sim; do
+    for unit in aloftd aloft-sim aloft-mavlink; do
       grep -q "^ExecStart=/usr/bin/$unit " "$unitdir/$unit.service" ||
         fail "$unit.service: $(grep ExecStart= "$unitdir/$unit.service")"
       grep -q '^LoadCredential=bus-key:/etc/aloft/bus.key$' "$unitdir/$unit.service" ||
@@ -163,7 +168,8 @@ deb)
     mkdir -p "$root/lib/systemd/system"
     cp -a /lib/systemd/system/. "$root/lib/systemd/system/"
     if ! systemd-analyze verify --root="$root" "${unitdir#"$root"}/aloftd.service" \
-        "${unitdir#"$root"}/aloft-sim.service" >"$work/verify.log" 2>&1; then
+        "${unitdir#"$root"}/aloft-sim.service" "${unitdir#"$root"}/aloft-mavlink.service" \
+        >"$work/verify.log" 2>&1; then
       fail "systemd-analyze verify --root: $(cat "$work/verify.log")"
     fi
     # verify also passes with nothing to say; what it said goes into the log.

@@ -7,7 +7,12 @@ foreach(source IN LISTS ALOFT_UNIT_TEST_SOURCES)
   add_executable(${name} ${source})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
   target_link_libraries(${name} PRIVATE aloft aloft_bridge aloftd_core aloftd_loops aloft_bus
-                                        aloft_lcmtypes aloft_cli aloft_options GTest::gtest_main)
+                                        aloft_lcmtypes aloft_cli aloft_options GTest::gtest_main
+                                        aloft_mavlink aloft_mavlink_link)
+  # aloft-mavlink's pure parts (tools/mavlink).
+  if(name MATCHES "^mavlink_bridge_")
+    target_link_libraries(${name} PRIVATE aloft_mavlink_bridge)
+  endif()
   target_compile_definitions(${name} PRIVATE
     ALOFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ALOFT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")

@@ -120,7 +120,7 @@ TEST(ConfigDefaults, StructsHaveNoFieldsTheTableMisses) {
   EXPECT_EQ(sizeof(PlannerParameters), 168u)
       << "PlannerParameters changed: give the new field a key";
   EXPECT_EQ(sizeof(FilterOptions), 24u) << "FilterOptions changed: give the new field a key";
-  EXPECT_EQ(config_keys().size(), 59u);
+  EXPECT_EQ(config_keys().size(), 60u);
 }
 
 TEST(ConfigParse, EmptyAndCommentOnlyFilesGiveTheDefaults) {
@@ -323,7 +323,8 @@ TEST(ConfigErrors, AllErrorsReportedInLineOrder) {
           "all.yaml:5: filter.particles: must be 1 to 5000, got 0",
           "all.yaml:6: filter.regularize: unknown key 'regularize' (did you mean 'regularise'?)",
           "all.yaml:9: daemon.channels.bogus: unknown key 'bogus'; known here: mission, "
-          "vehicle_state, detections, classification, command, belief, plan, status, score"}));
+          "vehicle_state, detections, classification, command, belief, plan, status, score, "
+          "mavlink_status"}));
 }
 
 TEST(ConfigErrors, FileErrorsNameTheFile) {
@@ -426,7 +427,7 @@ TEST(ConfigListing, StableOrderAndValues) {
   const auto entries = list_config(config);
   ASSERT_EQ(entries.size(), config_keys().size());
   EXPECT_EQ(entries.front().key, "planner.kind");
-  EXPECT_EQ(entries.back().key, "daemon.channels.score");
+  EXPECT_EQ(entries.back().key, "daemon.channels.mavlink_status");
   EXPECT_EQ(value_of(config, "planner.replan_period_s"), "0.1");
   EXPECT_EQ(value_of(config, "simulated_dynamics.sd"), "measured");
   EXPECT_EQ(value_of(config, "simulated_dynamics.utility_evaluation_cost_s"), "0.0001149");

@@ -10,6 +10,7 @@
 #include "aloft/detection_t.hpp"
 #include "aloft/detections_t.hpp"
 #include "aloft/finish_area_t.hpp"
+#include "aloft/mavlink_status_t.hpp"
 #include "aloft/mission_t.hpp"
 #include "aloft/obstacle_t.hpp"
 #include "aloft/plan_action_t.hpp"
@@ -362,6 +363,36 @@ score_t sample_score(Distinct& d) {
   return m;
 }
 
+mavlink_status_t sample_mavlink_status(Distinct& d) {
+  mavlink_status_t m;
+  m.utime = d.int64();
+  m.link = d.text("udp:0.0.0.0:14540, peer 127.0.0.1");
+  m.vehicle_heard = true;
+  m.autopilot = d.text("px4");
+  m.armed = true;
+  m.offboard = true;
+  m.vehicle_mode = d.text("OFFBOARD");
+  m.bridge_state = d.text("following");
+  m.setpoint_rate_hz = d.real();
+  m.telemetry_age_s = d.real();
+  m.command_age_s = d.real();
+  m.frames_received = d.int64();
+  m.frames_sent = d.int64();
+  m.garbage_bytes = d.int64();
+  m.bad_checksum = d.int64();
+  m.unknown_message = d.int64();
+  m.bad_length = d.int64();
+  m.mavlink1 = d.int64();
+  m.unsupported_flags = d.int64();
+  m.unsigned_refused = d.int64();
+  m.bad_signature = d.int64();
+  m.replayed = d.int64();
+  m.commands_refused = d.int64();
+  m.setpoints_sent = d.int64();
+  m.telemetry_refused = d.int64();
+  return m;
+}
+
 // One sample per type, for the typed tests below.
 template <typename Message>
 Message sample();
@@ -393,6 +424,7 @@ ALOFT_SAMPLE(plan_t, sample_plan(d))
 ALOFT_SAMPLE(thread_status_t, sample_thread_status(d))
 ALOFT_SAMPLE(status_t, sample_status(d))
 ALOFT_SAMPLE(score_t, sample_score(d))
+ALOFT_SAMPLE(mavlink_status_t, sample_mavlink_status(d))
 #undef ALOFT_SAMPLE
 
 // --- field-by-field comparison ---------------------------------------------------------------
@@ -655,6 +687,34 @@ void expect_same(const score_t& expected, const score_t& actual) {
   ALOFT_EXPECT_FIELD(refused_commands);
 }
 
+void expect_same(const mavlink_status_t& expected, const mavlink_status_t& actual) {
+  ALOFT_EXPECT_FIELD(utime);
+  ALOFT_EXPECT_FIELD(link);
+  ALOFT_EXPECT_FIELD(vehicle_heard);
+  ALOFT_EXPECT_FIELD(autopilot);
+  ALOFT_EXPECT_FIELD(armed);
+  ALOFT_EXPECT_FIELD(offboard);
+  ALOFT_EXPECT_FIELD(vehicle_mode);
+  ALOFT_EXPECT_FIELD(bridge_state);
+  ALOFT_EXPECT_FIELD(setpoint_rate_hz);
+  ALOFT_EXPECT_FIELD(telemetry_age_s);
+  ALOFT_EXPECT_FIELD(command_age_s);
+  ALOFT_EXPECT_FIELD(frames_received);
+  ALOFT_EXPECT_FIELD(frames_sent);
+  ALOFT_EXPECT_FIELD(garbage_bytes);
+  ALOFT_EXPECT_FIELD(bad_checksum);
+  ALOFT_EXPECT_FIELD(unknown_message);
+  ALOFT_EXPECT_FIELD(bad_length);
+  ALOFT_EXPECT_FIELD(mavlink1);
+  ALOFT_EXPECT_FIELD(unsupported_flags);
+  ALOFT_EXPECT_FIELD(unsigned_refused);
+  ALOFT_EXPECT_FIELD(bad_signature);
+  ALOFT_EXPECT_FIELD(replayed);
+  ALOFT_EXPECT_FIELD(commands_refused);
+  ALOFT_EXPECT_FIELD(setpoints_sent);
+  ALOFT_EXPECT_FIELD(telemetry_refused);
+}
+
 #undef ALOFT_EXPECT_FIELD
 
 template <typename Message>
@@ -701,11 +761,12 @@ constexpr std::size_t kFingerprintBytes = 8;
 template <typename Message>
 class LcmType : public ::testing::Test {};
 
-using AllTypes = ::testing::Types<vehicle_spec_t, sensor_spec_t, obstacle_t, finish_area_t,
-                                  road_link_t, road_network_t, agent_spec_t, mission_t,
-                                  vehicle_state_t, detection_t, detections_t, classification_t,
-                                  waypoint_t, command_t, agent_belief_t, belief_t, plan_action_t,
-                                  plan_edge_t, plan_t, thread_status_t, status_t, score_t>;
+using AllTypes =
+    ::testing::Types<vehicle_spec_t, sensor_spec_t, obstacle_t, finish_area_t, road_link_t,
+                     road_network_t, agent_spec_t, mission_t, vehicle_state_t, detection_t,
+                     detections_t, classification_t, waypoint_t, command_t, agent_belief_t,
+                     belief_t, plan_action_t, plan_edge_t, plan_t, thread_status_t, status_t,
+                     score_t, mavlink_status_t>;
 TYPED_TEST_SUITE(LcmType, AllTypes);
 
 TYPED_TEST(LcmType, RoundTripKeepsEveryField) {

@@ -41,6 +41,7 @@ struct ChannelNames {
   std::string plan = "ALOFT_PLAN";
   std::string status = "ALOFT_STATUS";
   std::string score = "ALOFT_SCORE";
+  std::string mavlink_status = "ALOFT_MAVLINK_STATUS";  // aloft-mavlink's health (tools/mavlink)
 };
 
 // The executor sends one command per tick, and a vehicle refuses more than twice this many a
