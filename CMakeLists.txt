@@ -51,6 +51,8 @@ if(ALOFT_BUILD_TOOLS)
 else()
   # aloft-view decodes whatever the bus carries: its unit tests run under the sanitizers too.
   add_subdirectory(tools/view)
+  # aloft-mavlink's pure parts (aloft_mavlink_bridge), for their unit tests in tests/unit.
+  add_subdirectory(tools/mavlink)
 endif()
 add_subdirectory(tests)
 

@@ -9,6 +9,10 @@ foreach(source IN LISTS ALOFT_UNIT_TEST_SOURCES)
   target_link_libraries(${name} PRIVATE aloft aloft_bridge aloftd_core aloftd_loops aloft_bus
                                         aloft_mavlink aloft_mavlink_link
                                         aloft_lcmtypes aloft_cli aloft_options GTest::gtest_main)
+  # aloft-mavlink's pure parts (tools/mavlink).
+  if(name MATCHES "^mavlink_bridge_")
+    target_link_libraries(${name} PRIVATE aloft_mavlink_bridge)
+  endif()
   target_compile_definitions(${name} PRIVATE
     ALOFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ALOFT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
