@@ -70,6 +70,31 @@ foreach(test_name IN ITEMS
                        TIMEOUT 120)
 endforeach()
 
+# The MAVLink path (aloftd -> aloft-mavlink -> MAVLink over UDP -> aloft-sim's PX4 face), as
+# real processes; the agreement test shares the bench's reference with the LCM path's.
+add_executable(mavlink_hil_test mavlink_hil_test.cpp hil_support.cpp agreement.cpp)
+target_link_libraries(mavlink_hil_test PRIVATE aloft aloft_bridge aloft_lcmtypes aloft_bus
+                      aloft_mavlink aloft_mavlink_link aloft_options GTest::gtest_main
+                      Threads::Threads)
+add_dependencies(mavlink_hil_test aloftd aloft-sim aloft-mavlink aloft-bench)
+target_compile_definitions(mavlink_hil_test PRIVATE
+  ALOFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HIL_WORK_DIR="${hil_work}"
+  ALOFTD_PATH="$<TARGET_FILE:aloftd>"
+  ALOFT_SIM_PATH="$<TARGET_FILE:aloft-sim>"
+  ALOFT_MAVLINK_PATH="$<TARGET_FILE:aloft-mavlink>")
+foreach(test_name IN ITEMS
+    AMissionFlownThroughTheBridgeScoresAsTheLcmPathDoes
+    SignedLinksCountForgedFramesAndTheBridgeHoldsWithinHalfASecondOfAloftdsDeath
+    CommandLatencyFromTheBusToTheWireAndThroughTheSim)
+  add_test(NAME mavlink_hil_${test_name} COMMAND mavlink_hil_test
+           --gtest_filter=MavlinkHil.${test_name})
+  set_tests_properties(mavlink_hil_${test_name} PROPERTIES LABELS integration RUN_SERIAL TRUE
+                       TIMEOUT 400)
+endforeach()
+set_tests_properties(mavlink_hil_AMissionFlownThroughTheBridgeScoresAsTheLcmPathDoes PROPERTIES
+                     FIXTURES_REQUIRED hil_bench_reference)
+
 # aloft-view over real LCM and HTTP (label `integration`): values, garbage, clients that leave,
 # restarts of aloftd and aloft-sim, log replay, bad input.
 add_executable(view_test view_test.cpp hil_support.cpp)

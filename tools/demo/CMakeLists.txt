@@ -54,6 +54,14 @@ add_test(NAME aloft_demo_view
           -DEXPECTED_EXIT=0
           "-DEXPECTED_STDERR=watch it live in a browser: http://127\\.0\\.0\\.1:[0-9]+/.*replay it in the browser: [^\n]*aloft-view --log [^\n]*view\\.lcmlog"
           -DTIMEOUT=280 -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
+# --mavlink: the vehicle flown through aloft-mavlink and aloft-sim's PX4 face; the mission ends
+# with the final line agreeing with the JSON, as over LCM.
+add_test(NAME aloft_demo_mavlink
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=${PROJECT_SOURCE_DIR}/tools/aloft
+          "-DARGS=demo;--rate;20;--mavlink;--scenario;${PROJECT_SOURCE_DIR}/tests/data/scenarios/demo_short.yaml;--record;${demo_work}/mavlink.lcmlog"
+          -DEXPECTED_EXIT=0
+          "-DEXPECTED_STDERR=MAVLink 2 on udp 127\\.0\\.0\\.1:[0-9]+, signed with [^\n]*mavlink-mavlink\\.key.*episode over.*the bus was recorded to [^\n]*mavlink\\.lcmlog"
+          -DTIMEOUT=280 -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
 set_tests_properties(aloft_demo_final_line aloft_demo_bad_scenario aloft_demo_sim_fails
-  aloft_demo_logger_fails aloft_demo_view PROPERTIES LABELS tool ENVIRONMENT "${demo_env}"
+  aloft_demo_logger_fails aloft_demo_view aloft_demo_mavlink PROPERTIES LABELS tool ENVIRONMENT "${demo_env}"
   RESOURCE_LOCK aloft_demo TIMEOUT 300)
