@@ -41,6 +41,8 @@ std::int64_t system_unix_us() {
       .count();
 }
 
+std::uint64_t system_signature_timestamp() { return timestamp_of_unix_us(system_unix_us()); }
+
 SignedBus::SignedBus(lcm::LCM& lcm, std::optional<BusKey> key, std::uint8_t link_id,
                      std::function<std::int64_t()> unix_us)
     : lcm_(lcm), key_(std::move(key)), link_id_(link_id), unix_us_(std::move(unix_us)) {}

@@ -51,6 +51,9 @@ std::string describe_drops(const BusCounts& before, const BusCounts& after);
 
 // The Unix time in µs, as the system clock tells it: the default clock of SignedBus.
 std::int64_t system_unix_us();
+// The same clock in signature units (signature.hpp, timestamp_of_unix_us): a signer's "now", for
+// the MAVLink signing of aloft-sim and the tests too.
+std::uint64_t system_signature_timestamp();
 
 class SignedBus : public MessageBus {
  public:

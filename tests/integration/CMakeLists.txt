@@ -81,10 +81,15 @@ endforeach()
 
 # aloft-sim --mavlink (label `integration`): the test plays a minimal offboard computer over real
 # UDP (offboard refused then taken, arming, a flight to a point, offboard loss to HOLD, garbage
-# counted, signing). Serial: its one timing bound wants a quiet machine.
+# counted, a stall, the payload's classify intent from LCM, the finish by landing, signing and
+# replays, the system id) and stalls the LCM face too. It shares tests/unit/support's MAVLink
+# messages, and runs a Simulator of its own for the target's truth. Serial: it streams on a 10 ms
+# schedule.
 add_executable(sim_mavlink_test sim_mavlink_test.cpp hil_support.cpp)
-target_link_libraries(sim_mavlink_test PRIVATE aloft_mavlink aloft_mavlink_link aloft_lcmtypes
-                                       aloft_bus aloft_options GTest::gtest_main Threads::Threads)
+target_include_directories(sim_mavlink_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
+target_link_libraries(sim_mavlink_test PRIVATE aloft aloft_mavlink aloft_mavlink_link
+                                       aloft_lcmtypes aloft_bus aloft_options GTest::gtest_main
+                                       Threads::Threads)
 add_dependencies(sim_mavlink_test aloft-sim)
 set(sim_mavlink_work ${CMAKE_CURRENT_BINARY_DIR}/sim-mavlink-output)
 file(MAKE_DIRECTORY ${sim_mavlink_work})

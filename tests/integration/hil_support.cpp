@@ -7,8 +7,11 @@
 #include <time.h>
 #include <unistd.h>
 #include <algorithm>
+#include <array>
 #include <csignal>
+#include <cstdio>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -16,6 +19,19 @@ namespace aloft::hil {
 
 double wall_now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+bus::BusKey write_bus_key(const std::string& path, unsigned seed) {
+  std::mt19937 engine(seed);
+  std::array<std::uint8_t, bus::kKeySize_bytes> bytes{};
+  for (std::uint8_t& byte : bytes) byte = static_cast<std::uint8_t>(engine());
+  std::remove(path.c_str());
+  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if (fd < 0) throw std::runtime_error("write_bus_key: cannot create " + path);
+  const bool written = write(fd, bytes.data(), bytes.size()) == static_cast<ssize_t>(bytes.size());
+  close(fd);
+  if (!written) throw std::runtime_error("write_bus_key: cannot write " + path);
+  return bus::BusKey(bytes);
 }
 
 std::int64_t udp_receive_buffer_drops() {
@@ -200,8 +216,7 @@ void BusProbe::publish_signed(const std::string& channel, const std::vector<std:
                               const bus::BusKey& key, std::uint8_t link_id) {
   const std::lock_guard lock(publish_mutex_);
   std::vector<std::uint8_t> message = bytes;
-  const bus::SignatureFields fields{
-      link_id, sender_clock_.next(bus::timestamp_of_unix_us(bus::system_unix_us()))};
+  const bus::SignatureFields fields{link_id, sender_clock_.next(bus::system_signature_timestamp())};
   bus::append_signature(message, channel, key, fields);
   bus_.publish(channel, message.data(), static_cast<unsigned int>(message.size()));
 }

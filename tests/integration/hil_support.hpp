@@ -1,6 +1,6 @@
 // Helpers of the hardware-in-the-loop tests: real child processes (aloftd, aloft-sim, aloft-bench),
-// a probe on their LCM bus that records what they publish and can publish anything itself, and a
-// watch on the machine's own scheduling stalls.
+// a probe on their LCM bus that records what they publish and can publish anything itself, key
+// files, and a watch on the machine's own scheduling stalls.
 #pragma once
 
 #include "aloft/belief_t.hpp"
@@ -9,6 +9,8 @@
 #include "aloft/score_t.hpp"
 #include "aloft/status_t.hpp"
 #include "aloft/vehicle_state_t.hpp"
+
+#include "bus_key.hpp"
 
 #include "lcm_codec.hpp"
 #include "signature.hpp"
@@ -126,6 +128,10 @@ class BusProbe {
 };
 
 double wall_now_s();
+
+// A bus key (bus/bus_key.hpp) of 32 bytes drawn from a fixed seed, written to `path` (replacing
+// it) with mode 0600, as --bus-key and --mavlink-key want it.
+bus::BusKey write_bus_key(const std::string& path, unsigned seed);
 
 // The kernel's count, since boot and over every socket, of UDP datagrams dropped because a
 // receive buffer was full (/proc/net/snmp, Udp RcvbufErrors); -1 when it cannot be read. Its rise

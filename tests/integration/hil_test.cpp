@@ -365,19 +365,6 @@ std::optional<JitterReading> read_jitter(int attempt) {
   return reading;
 }
 
-// A bus key of 32 bytes from a fixed seed, mode 0600, at `path`; the key itself for the probe.
-bus::BusKey write_bus_key(const std::string& path, unsigned seed) {
-  std::mt19937 engine(seed);
-  std::array<std::uint8_t, bus::kKeySize_bytes> bytes{};
-  for (std::uint8_t& byte : bytes) byte = static_cast<std::uint8_t>(engine());
-  std::remove(path.c_str());
-  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
-  EXPECT_GE(fd, 0) << path;
-  EXPECT_EQ(write(fd, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
-  close(fd);
-  return bus::BusKey(bytes);
-}
-
 TEST(Hil, OnASignedBusForgedAndReplayedMessagesAreDroppedAndCountedAndTheMissionFinishes) {
   // Issue 15's first attack: one well-formed ALOFT_VEHICLE_STATE "mode FINISHED at t = 0" made
   // an open bus's aloftd stop commanding (the vehicle hovered over a danger to the end, -110).

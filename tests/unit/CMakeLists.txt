@@ -20,3 +20,5 @@ endforeach()
 target_sources(sim_px4_emulation_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/sim/px4_emulation.cpp)
 target_include_directories(sim_px4_emulation_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/sim
                                                           ${PROJECT_SOURCE_DIR}/mavlink)
+# aloft-sim's step schedule (tools/sim/step_schedule.hpp) is header-only and pure too.
+target_include_directories(sim_step_schedule_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/sim)

@@ -4,6 +4,7 @@
 // the Simulator's: steps of 0.05 s.
 #include "px4_emulation.hpp"
 
+#include "support/offboard_messages.hpp"
 #include "support/shipped_scenario.hpp"
 
 #include <gtest/gtest.h>
@@ -22,47 +23,27 @@ namespace mav = aloft::mavlink;
 
 constexpr double kStep_s = 0.05;
 constexpr double kPi = std::numbers::pi;
-constexpr float kAltitudeDown_m = -20.0f;
 
-mav::SetPositionTargetLocalNed setpoint(float north_m, float east_m, float yaw_rad = 0.0f) {
-  mav::SetPositionTargetLocalNed sp;
-  sp.x = north_m;
-  sp.y = east_m;
-  sp.z = kAltitudeDown_m;
-  sp.yaw = yaw_rad;
-  sp.type_mask = mav::kPositionAndYaw;
-  sp.coordinate_frame = mav::kFrameLocalNed;
-  sp.target_system = 1;
-  sp.target_component = 1;
-  return sp;
-}
+using mav::test::command_long;
+using mav::test::position_setpoint;
+using mav::test::px4_set_mode;
 
-mav::CommandLong command(std::uint16_t id, float param1 = 0, float param2 = 0, float param3 = 0) {
-  mav::CommandLong c;
-  c.command = id;
-  c.param1 = param1;
-  c.param2 = param2;
-  c.param3 = param3;
-  c.target_system = 1;
-  c.target_component = 1;
-  return c;
-}
+const mav::CommandLong kOffboard = mav::test::px4_offboard();
+const mav::CommandLong kHold = mav::test::px4_hold();
+const mav::CommandLong kArm = mav::test::arm();
+const mav::CommandLong kDisarm = command_long(mav::kCommandComponentArmDisarm, 0);
+const mav::CommandLong kLand = command_long(mav::kCommandNavLand);
 
-mav::CommandLong set_mode(std::uint8_t main_mode, std::uint8_t sub_mode = 0) {
-  return command(mav::kCommandDoSetMode, mav::kModeFlagCustomModeEnabled, main_mode, sub_mode);
-}
-const mav::CommandLong kOffboard = set_mode(mav::kPx4MainOffboard);
-const mav::CommandLong kHold = set_mode(mav::kPx4MainAuto, mav::kPx4SubAutoLoiter);
-const mav::CommandLong kArm = command(mav::kCommandComponentArmDisarm, 1);
-const mav::CommandLong kDisarm = command(mav::kCommandComponentArmDisarm, 0);
-const mav::CommandLong kLand = command(mav::kCommandNavLand);
-
-template <typename T>
-std::vector<T> all_of(const std::vector<mav::Message>& messages) {
-  std::vector<T> found;
-  for (const mav::Message& m : messages)
-    if (const T* t = std::get_if<T>(&m)) found.push_back(*t);
+template <typename Wanted>
+std::vector<Wanted> all_of(const std::vector<mav::Message>& messages) {
+  std::vector<Wanted> found;
+  for (const mav::Message& message : messages)
+    if (const Wanted* wanted = std::get_if<Wanted>(&message)) found.push_back(*wanted);
   return found;
+}
+
+long refused_for(const Px4EmulationCounts& counts, SetpointRefusal refusal) {
+  return counts.setpoints_refused[static_cast<std::size_t>(refusal)];
 }
 
 // A Simulator on a shipped scenario and the emulation in front of it, fed as the live loop does:
@@ -77,15 +58,15 @@ class Rig {
     px4.receive(header_, message, sim.time_s());
     collect();
   }
-  // The ack of `c`'s result.
-  std::uint8_t ask(const mav::CommandLong& c) {
+  // The result in the ack of `command`.
+  std::uint8_t ask(const mav::CommandLong& command) {
     const std::size_t before = sent.size();
-    send(c);
+    send(command);
     const std::vector<mav::Message> answer(sent.begin() + static_cast<long>(before), sent.end());
     const std::vector<mav::CommandAck> acks = all_of<mav::CommandAck>(answer);
     EXPECT_EQ(acks.size(), 1u);
     if (acks.empty()) return 255;
-    EXPECT_EQ(acks[0].command, c.command);
+    EXPECT_EQ(acks[0].command, command.command);
     return acks[0].result;
   }
   // One step; returns the command the Simulator flew.
@@ -96,27 +77,27 @@ class Rig {
     collect();
     return flown;
   }
-  // Steps for `duration_s`, sending `sp` before each step (a 20 Hz stream) when given.
-  void fly_for(double duration_s, std::optional<mav::SetPositionTargetLocalNed> sp) {
+  // Steps for `duration_s`, sending `setpoint` before each step (a 20 Hz stream) when given.
+  void fly_for(double duration_s, std::optional<mav::SetPositionTargetLocalNed> setpoint) {
     const double until_s = sim.time_s() + duration_s - 1e-9;
     while (sim.time_s() < until_s) {
-      if (sp) send(*sp);
+      if (setpoint) send(*setpoint);
       step();
     }
   }
-  // Streams `sp` for 1 s, then asks for OFFBOARD and arms: in the air from the next step.
-  void take_off_towards(const mav::SetPositionTargetLocalNed& sp) {
-    fly_for(1.0, sp);
-    send(sp);
+  // Streams `setpoint` for 1 s, then asks for OFFBOARD and arms: in the air from the next step.
+  void take_off_towards(const mav::SetPositionTargetLocalNed& setpoint) {
+    fly_for(1.0, setpoint);
+    send(setpoint);
     ASSERT_EQ(ask(kOffboard), mav::kResultAccepted);
     ASSERT_EQ(ask(kArm), mav::kResultAccepted);
   }
-  // Streams `sp` until the vehicle is there (at most max_s).
-  void fly_to(const mav::SetPositionTargetLocalNed& sp, double max_s) {
-    const Vec2 there = aloft_of_ned(sp.x, sp.y);
+  // Streams `setpoint` until the vehicle is there (at most max_s).
+  void fly_to(const mav::SetPositionTargetLocalNed& setpoint, double max_s) {
+    const Vec2 there = aloft_of_ned(setpoint.x, setpoint.y);
     const double until_s = sim.time_s() + max_s;
     while ((sim.vehicle_position() - there).norm() > 1e-9 && sim.time_s() < until_s) {
-      send(sp);
+      send(setpoint);
       step();
     }
     ASSERT_LE((sim.vehicle_position() - there).norm(), 1e-9) << "at " << sim.time_s() << " s";
@@ -129,7 +110,7 @@ class Rig {
 
  private:
   void collect() {
-    for (mav::Message& m : px4.take_outgoing()) sent.push_back(std::move(m));
+    for (mav::Message& message : px4.take_outgoing()) sent.push_back(std::move(message));
   }
   // An offboard computer: system 1, component 191.
   mav::FrameHeader header_{0, 0, 0, 1, mav::kComponentOnboardComputer, 0};
@@ -159,13 +140,13 @@ TEST(Px4Emulation, OffboardIsRefusedWithoutAStreamAndTakenAfterTwoHertzForASecon
 
   // 2 Hz: setpoints at 0, 0.5 and 1.0 s. At 0.5 s the stream is too short; at 1.0 s it has
   // lasted a second.
-  const auto sp = setpoint(10, 10);
-  rig.send(sp);
+  const auto setpoint = position_setpoint(10, 10);
+  rig.send(setpoint);
   rig.fly_for(0.5, std::nullopt);
-  rig.send(sp);
+  rig.send(setpoint);
   EXPECT_EQ(rig.ask(kOffboard), mav::kResultTemporarilyRejected);
   rig.fly_for(0.5, std::nullopt);
-  rig.send(sp);
+  rig.send(setpoint);
   EXPECT_NEAR(rig.sim.time_s(), 1.0, 1e-9);
   EXPECT_EQ(rig.ask(kOffboard), mav::kResultAccepted);
   EXPECT_EQ(rig.px4.mode(), Px4Mode::offboard);
@@ -174,19 +155,19 @@ TEST(Px4Emulation, OffboardIsRefusedWithoutAStreamAndTakenAfterTwoHertzForASecon
 
 TEST(Px4Emulation, OffboardIsRefusedAfterLessThanASecondOfStreamOrAGapOverHalfASecond) {
   Rig rig;
-  const auto sp = setpoint(10, 10);
-  rig.fly_for(0.95, sp);  // 20 Hz from 0 to 0.9 s
-  rig.send(sp);           // 0.95 s
+  const auto setpoint = position_setpoint(10, 10);
+  rig.fly_for(0.95, setpoint);  // 20 Hz from 0 to 0.9 s
+  rig.send(setpoint);           // 0.95 s
   EXPECT_EQ(rig.ask(kOffboard), mav::kResultTemporarilyRejected);
   // A gap of 0.55 s starts the stream again: a second more is needed.
   rig.fly_for(0.55, std::nullopt);
-  rig.send(sp);
+  rig.send(setpoint);
   EXPECT_EQ(rig.ask(kOffboard), mav::kResultTemporarilyRejected);
-  rig.fly_for(0.95, sp);
-  rig.send(sp);
+  rig.fly_for(0.95, setpoint);
+  rig.send(setpoint);
   EXPECT_EQ(rig.ask(kOffboard), mav::kResultTemporarilyRejected);
   rig.step();
-  rig.send(sp);
+  rig.send(setpoint);
   EXPECT_EQ(rig.ask(kOffboard), mav::kResultAccepted);
   // The stream's latest more than 0.5 s ago: refused, even after a long stream (from HOLD).
   ASSERT_EQ(rig.ask(kHold), mav::kResultAccepted);
@@ -210,9 +191,9 @@ TEST(Px4Emulation, ArmsOnTheGroundDisarmsOnlyThereAndSaysSoInItsHeartbeat) {
   EXPECT_EQ(rig.sim.vehicle_position(), rig.sim.mission().vehicle.start);
   EXPECT_EQ(rig.ask(kDisarm), mav::kResultAccepted);
   EXPECT_FALSE(rig.px4.armed());
-  EXPECT_EQ(rig.ask(command(mav::kCommandComponentArmDisarm, 0.5f)), mav::kResultDenied);
+  EXPECT_EQ(rig.ask(command_long(mav::kCommandComponentArmDisarm, 0.5f)), mav::kResultDenied);
 
-  rig.take_off_towards(setpoint(10, 10));
+  rig.take_off_towards(position_setpoint(10, 10));
   rig.step();
   EXPECT_TRUE(rig.px4.in_air());
   EXPECT_EQ(rig.ask(kDisarm), mav::kResultTemporarilyRejected);
@@ -224,9 +205,9 @@ TEST(Px4Emulation, ArmsOnTheGroundDisarmsOnlyThereAndSaysSoInItsHeartbeat) {
 
 TEST(Px4Emulation, ASetpointIsFlownToItsAloftPointWithTheCameraPointedByItsYaw) {
   Rig rig;
-  const auto sp = setpoint(10, 30, 0.0f);  // north 10, east 30, facing north
-  rig.take_off_towards(sp);
-  rig.send(sp);
+  const auto setpoint = position_setpoint(10, 30, 0.0f);  // north 10, east 30, facing north
+  rig.take_off_towards(setpoint);
+  rig.send(setpoint);
   const Command flown = rig.step();
   EXPECT_EQ(flown.action, Action::fly);
   ASSERT_EQ(flown.waypoints.size(), 1u);
@@ -236,16 +217,16 @@ TEST(Px4Emulation, ASetpointIsFlownToItsAloftPointWithTheCameraPointedByItsYaw) 
   EXPECT_NEAR(rig.sim.camera().heading_rad(), kPi / 2, 1e-12);
   // The same setpoint again is the same command; the vehicle flies east at the mission's speed.
   rig.take_sent();
-  rig.send(sp);
+  rig.send(setpoint);
   EXPECT_EQ(rig.step().sequence, flown.sequence);
   const auto local = all_of<mav::LocalPositionNed>(rig.take_sent());
   ASSERT_EQ(local.size(), 1u);
   EXPECT_FLOAT_EQ(local[0].vx, 0.0f);
   EXPECT_FLOAT_EQ(local[0].vy, static_cast<float>(rig.sim.mission().vehicle.speed_mps));
-  EXPECT_FLOAT_EQ(local[0].z, kAltitudeDown_m);
+  EXPECT_FLOAT_EQ(local[0].z, mav::test::kSetpointDown_m);
   EXPECT_EQ(local[0].time_boot_ms, static_cast<std::uint32_t>(std::lround(rig.sim.time_s() * 1e3)));
 
-  rig.fly_to(sp, 5.0);
+  rig.fly_to(setpoint, 5.0);
   rig.take_sent();
   rig.step();
   const auto at = all_of<mav::LocalPositionNed>(rig.sent);
@@ -263,7 +244,7 @@ TEST(Px4Emulation, ASetpointIsFlownToItsAloftPointWithTheCameraPointedByItsYaw) 
   EXPECT_EQ(target[0].type_mask, mav::kPositionAndYaw);
 
   // A new yaw is a new command: east (pi/2) points the camera along aloft +x.
-  rig.send(setpoint(10, 30, static_cast<float>(kPi / 2)));
+  rig.send(position_setpoint(10, 30, static_cast<float>(kPi / 2)));
   const Command turned = rig.step();
   EXPECT_NE(turned.sequence, flown.sequence);
   EXPECT_NEAR(turned.camera_heading_rad, 0.0, 1e-6);
@@ -277,16 +258,15 @@ TEST(Px4Emulation, YawAndHeadingMapBothWaysWrapped) {
   EXPECT_NEAR(yaw_of_heading(kPi / 2), 0.0, 1e-12);                // +y is north
   EXPECT_NEAR(yaw_of_heading(-3 * kPi / 4), -3 * kPi / 4, 1e-12);  // south-west
   EXPECT_NEAR(yaw_of_heading(3 * kPi / 4), -kPi / 4, 1e-12);       // north-west
-  const Vec2 p = aloft_of_ned(10, 30);
-  EXPECT_EQ(p, Vec2(30, 10));
+  EXPECT_EQ(aloft_of_ned(10, 30), Vec2(30, 10));
 }
 
 TEST(Px4Emulation, LosingTheSetpointsHoldsExactlyAfterTheTimeoutAndStaysInHold) {
   Rig rig;
-  const auto sp = setpoint(10, 60);
-  rig.take_off_towards(sp);
-  rig.fly_for(2.0, sp);
-  rig.send(sp);
+  const auto setpoint = position_setpoint(10, 60);
+  rig.take_off_towards(setpoint);
+  rig.fly_for(2.0, setpoint);
+  rig.send(setpoint);
   const double last_setpoint_s = rig.sim.time_s();
   rig.step();
   // No more setpoints: the step starting one step before the timeout is still flown in OFFBOARD,
@@ -317,8 +297,8 @@ TEST(Px4Emulation, LosingTheSetpointsHoldsExactlyAfterTheTimeoutAndStaysInHold) 
 
   // It hovers where it is, short of the setpoint, and setpoints alone do not bring OFFBOARD back.
   const Vec2 where = rig.sim.vehicle_position();
-  EXPECT_GT((where - aloft_of_ned(sp.x, sp.y)).norm(), 1.0);
-  rig.fly_for(3.0, sp);
+  EXPECT_GT((where - aloft_of_ned(setpoint.x, setpoint.y)).norm(), 1.0);
+  rig.fly_for(3.0, setpoint);
   EXPECT_EQ(rig.px4.mode(), Px4Mode::hold);
   EXPECT_EQ(rig.sim.vehicle_position(), where);
   EXPECT_TRUE(rig.px4.in_air());
@@ -332,10 +312,10 @@ TEST(Px4Emulation, TheOffboardLossTimeoutIsAnOption) {
   Px4EmulationOptions options;
   options.offboard_loss_timeout_s = 0.3;
   Rig rig(test::shipped_scenario("default"), options);
-  const auto sp = setpoint(10, 60);
-  rig.take_off_towards(sp);
+  const auto setpoint = position_setpoint(10, 60);
+  rig.take_off_towards(setpoint);
   rig.step();
-  for (int k = 0; k < 5; ++k) rig.step();  // 0.3 s after the last setpoint
+  for (int step = 0; step < 5; ++step) rig.step();  // 0.3 s after the last setpoint
   EXPECT_EQ(rig.px4.mode(), Px4Mode::offboard);
   rig.step();
   EXPECT_EQ(rig.px4.mode(), Px4Mode::hold);
@@ -344,9 +324,9 @@ TEST(Px4Emulation, TheOffboardLossTimeoutIsAnOption) {
 TEST(Px4Emulation, LandingInsideAFinishAreaFinishesTheEpisode) {
   Rig rig;
   // default.yaml: start (10, 10), a finish area [175, 195] x [5, 25] worth 20, nothing between.
-  const auto sp = setpoint(15, 185);
-  rig.take_off_towards(sp);
-  rig.fly_to(sp, 30.0);
+  const auto setpoint = position_setpoint(15, 185);
+  rig.take_off_towards(setpoint);
+  rig.fly_to(setpoint, 30.0);
   EXPECT_FALSE(rig.sim.ended());
   EXPECT_EQ(rig.ask(kLand), mav::kResultAccepted);
   EXPECT_EQ(rig.px4.mode(), Px4Mode::land);
@@ -374,22 +354,22 @@ TEST(Px4Emulation, LandingInsideAFinishAreaFinishesTheEpisode) {
 
 TEST(Px4Emulation, LandingOutsideAFinishAreaLandsThereAndTheEpisodeGoesOn) {
   Rig rig;
-  const auto sp = setpoint(10, 30);
-  rig.take_off_towards(sp);
-  rig.fly_to(sp, 5.0);
-  EXPECT_EQ(rig.ask(set_mode(mav::kPx4MainAuto, mav::kPx4SubAutoLand)), mav::kResultAccepted);
+  const auto setpoint = position_setpoint(10, 30);
+  rig.take_off_towards(setpoint);
+  rig.fly_to(setpoint, 5.0);
+  EXPECT_EQ(rig.ask(px4_set_mode(mav::kPx4MainAuto, mav::kPx4SubAutoLand)), mav::kResultAccepted);
   rig.step();
   EXPECT_FALSE(rig.sim.ended());
   EXPECT_DOUBLE_EQ(rig.sim.score().finish_reward, 0.0);
   // On the ground it does not move, whatever is streamed, until armed in OFFBOARD again.
-  rig.fly_for(1.0, setpoint(10, 60));
+  rig.fly_for(1.0, position_setpoint(10, 60));
   EXPECT_EQ(rig.sim.vehicle_position(), Vec2(30, 10));
   EXPECT_FALSE(rig.px4.in_air());
   EXPECT_EQ(rig.ask(kArm), mav::kResultAccepted);
   rig.step();
   EXPECT_FALSE(rig.px4.in_air());  // armed in LAND: still on the ground
   EXPECT_EQ(rig.ask(kOffboard), mav::kResultAccepted);
-  rig.send(setpoint(10, 60));
+  rig.send(position_setpoint(10, 60));
   rig.step();
   EXPECT_TRUE(rig.px4.in_air());
   EXPECT_GT(rig.sim.vehicle_position().x(), 30.0);
@@ -408,10 +388,10 @@ TEST(Px4Emulation, AFreshClassifyIntentMakesTheSimulatorClassify) {
   rig.px4.take_payload_command(classify, rig.sim.time_s());
   EXPECT_EQ(rig.step().action, Action::hover);
 
-  const auto sp = setpoint(10, 30, 0.5f);
-  rig.take_off_towards(sp);
+  const auto setpoint = position_setpoint(10, 30, 0.5f);
+  rig.take_off_towards(setpoint);
   rig.px4.take_payload_command(classify, rig.sim.time_s());
-  rig.send(sp);
+  rig.send(setpoint);
   const Command flown = rig.step();
   EXPECT_EQ(flown.action, Action::classify);
   EXPECT_EQ(flown.target, target);
@@ -422,26 +402,26 @@ TEST(Px4Emulation, AFreshClassifyIntentMakesTheSimulatorClassify) {
   // Refreshed, it is the same command; stale after 0.5 s, the Simulator flies on without it.
   const double refreshed_s = rig.sim.time_s();
   rig.px4.take_payload_command(classify, refreshed_s);
-  rig.send(sp);
+  rig.send(setpoint);
   EXPECT_EQ(rig.step().sequence, flown.sequence);
   while (rig.sim.time_s() < refreshed_s + 0.5 - 1e-9) {
-    rig.send(sp);
+    rig.send(setpoint);
     EXPECT_EQ(rig.step().action, Action::classify);
   }
-  rig.send(sp);
+  rig.send(setpoint);
   const Command after = rig.step();
   EXPECT_EQ(after.action, Action::fly);
   EXPECT_NE(after.sequence, flown.sequence);
   EXPECT_EQ(rig.sim.active_command().action, Action::fly);
   // A later FLY command of the payload ends the intent at once.
   rig.px4.take_payload_command(classify, rig.sim.time_s());
-  rig.send(sp);
+  rig.send(setpoint);
   EXPECT_EQ(rig.step().action, Action::classify);
   Command fly;
   fly.sequence = 8;
   fly.action = Action::fly;
   rig.px4.take_payload_command(fly, rig.sim.time_s());
-  rig.send(sp);
+  rig.send(setpoint);
   EXPECT_EQ(rig.step().action, Action::fly);
   // In HOLD it classifies hovering.
   rig.px4.take_payload_command(classify, rig.sim.time_s());
@@ -449,47 +429,54 @@ TEST(Px4Emulation, AFreshClassifyIntentMakesTheSimulatorClassify) {
   const Command hovering = rig.step();
   EXPECT_EQ(hovering.action, Action::classify);
   EXPECT_TRUE(hovering.waypoints.empty());
+  // Each start and end of classifying is logged, the target by its id.
+  int starts = 0, ends = 0;
+  for (const Px4Event& event : rig.px4.take_events()) {
+    starts += event.text == "the payload classifies " + mission.agents[target].id;
+    ends += event.text == "the payload stops classifying";
+  }
+  EXPECT_EQ(starts, 3);
+  EXPECT_EQ(ends, 2);
 }
 
 TEST(Px4Emulation, RefusedSetpointsAreCountedByReasonAndChangeNothing) {
   Rig rig;
-  const auto good = setpoint(10, 30);
+  const auto good = position_setpoint(10, 30);
   auto nan = good;
   nan.x = std::numeric_limits<float>::quiet_NaN();
   auto infinite_yaw = good;
   infinite_yaw.yaw = std::numeric_limits<float>::infinity();
   auto body_frame = good;
   body_frame.coordinate_frame = 8;  // MAV_FRAME_BODY_NED
-  auto velocity = good;
-  velocity.type_mask = mav::kIgnoreAcceleration | mav::kIgnoreYawRate | 1 | 2 | 4;
+  auto velocity_only = good;        // the position's ignore bits set: a velocity setpoint
+  velocity_only.type_mask = mav::kIgnoreAcceleration | mav::kIgnoreYawRate | 1 | 2 | 4;
   auto other_system = good;
   other_system.target_system = 2;
   auto other_component = good;
   other_component.target_component = 5;
   const std::vector<mav::SetPositionTargetLocalNed> refused{
-      nan, infinite_yaw, body_frame, velocity, other_system, other_component};
+      nan, infinite_yaw, body_frame, velocity_only, other_system, other_component};
 
   // Refused setpoints are no stream: OFFBOARD stays refused after 1.5 s of them.
-  for (int k = 0; k < 30; ++k) {
-    for (const auto& sp : refused) rig.send(sp);
+  for (int step = 0; step < 30; ++step) {
+    for (const auto& setpoint : refused) rig.send(setpoint);
     rig.step();
   }
   EXPECT_EQ(rig.ask(kOffboard), mav::kResultTemporarilyRejected);
   const Px4EmulationCounts& counts = rig.px4.counts();
   EXPECT_EQ(counts.setpoints_taken, 0);
-  using R = SetpointRefusal;
-  EXPECT_EQ(counts.setpoints_refused[static_cast<std::size_t>(R::not_finite)], 60);
-  EXPECT_EQ(counts.setpoints_refused[static_cast<std::size_t>(R::not_local_ned)], 30);
-  EXPECT_EQ(counts.setpoints_refused[static_cast<std::size_t>(R::not_position_and_yaw)], 30);
-  EXPECT_EQ(counts.setpoints_refused[static_cast<std::size_t>(R::addressed_elsewhere)], 60);
+  EXPECT_EQ(refused_for(counts, SetpointRefusal::not_finite), 60);
+  EXPECT_EQ(refused_for(counts, SetpointRefusal::not_local_ned), 30);
+  EXPECT_EQ(refused_for(counts, SetpointRefusal::not_position_and_yaw), 30);
+  EXPECT_EQ(refused_for(counts, SetpointRefusal::addressed_elsewhere), 60);
   EXPECT_EQ(counts.setpoints_refused_total(), 180);
 
   // In OFFBOARD, flying a good setpoint: refused ones do not change the command flown.
   rig.take_off_towards(good);
   rig.send(good);
   const Command flown = rig.step();
-  for (const auto& sp : refused) {
-    rig.send(sp);
+  for (const auto& setpoint : refused) {
+    rig.send(setpoint);
     const Command next = rig.step();
     EXPECT_EQ(next.sequence, flown.sequence);
     EXPECT_EQ(next.waypoints, flown.waypoints);
@@ -498,12 +485,61 @@ TEST(Px4Emulation, RefusedSetpointsAreCountedByReasonAndChangeNothing) {
   EXPECT_EQ(rig.sim.refused_commands(), 0);
 }
 
+TEST(Px4Emulation, AnyMaskGivingPositionAndYawIsFlownAsAPositionButNotPx4SetpointTypes) {
+  Rig rig;
+  const auto plain = position_setpoint(10, 30);
+  rig.take_off_towards(plain);
+  rig.send(plain);
+  const Command flown = rig.step();
+  ASSERT_EQ(flown.action, Action::fly);
+
+  // Velocity and acceleration as feed-forward (their ignore bits clear, the fields set), yaw rate
+  // given, and the force flag: taken, but the vehicle still flies to the position (the same
+  // command), the rest ignored.
+  auto feed_forward = plain;
+  feed_forward.vx = 3.0f;
+  feed_forward.vy = -2.0f;
+  feed_forward.afx = 1.0f;
+  feed_forward.yaw_rate = 0.5f;
+  const long taken_before = rig.px4.counts().setpoints_taken;
+  for (const std::uint16_t mask :
+       {std::uint16_t{0}, std::uint16_t{mav::kIgnoreAcceleration | mav::kIgnoreYawRate},
+        std::uint16_t{mav::kIgnoreVelocity}, std::uint16_t{512 | mav::kIgnoreVelocity}}) {
+    feed_forward.type_mask = mask;
+    rig.send(feed_forward);
+    const Command next = rig.step();
+    EXPECT_EQ(next.sequence, flown.sequence) << "type_mask " << mask;
+    EXPECT_EQ(next.waypoints, flown.waypoints) << "type_mask " << mask;
+  }
+  EXPECT_EQ(rig.px4.counts().setpoints_taken, taken_before + 4);
+  EXPECT_EQ(rig.px4.counts().setpoints_refused_total(), 0);
+
+  // The yaw ignored, or z: not position and yaw. PX4's setpoint types (bits 12-15: takeoff
+  // 0x1000, land 0x2000, loiter 0x3000, idle 0x4000), whatever the rest: refused as such.
+  auto elsewhere = position_setpoint(40, 30);  // what a taken one would change
+  elsewhere.type_mask = mav::kPositionAndYaw | 1024;
+  rig.send(elsewhere);
+  elsewhere.type_mask = mav::kPositionAndYaw | 4;
+  rig.send(elsewhere);
+  for (const std::uint16_t setpoint_type : {0x1000, 0x2000, 0x3000, 0x4000, 0x8000}) {
+    elsewhere.type_mask = static_cast<std::uint16_t>(mav::kPositionAndYaw | setpoint_type);
+    rig.send(elsewhere);
+  }
+  const Command after = rig.step();
+  EXPECT_EQ(after.sequence, flown.sequence);
+  const Px4EmulationCounts& counts = rig.px4.counts();
+  EXPECT_EQ(refused_for(counts, SetpointRefusal::not_position_and_yaw), 2);
+  EXPECT_EQ(refused_for(counts, SetpointRefusal::px4_setpoint_type), 5);
+  EXPECT_STREQ(describe(SetpointRefusal::px4_setpoint_type),
+               "PX4 takeoff, land, loiter or idle setpoint");
+}
+
 TEST(Px4Emulation, ASetpointOutsideTheWorldIsRefusedByTheSimulatorOnce) {
   Rig rig;
-  const auto sp = setpoint(10, 30);
-  rig.take_off_towards(sp);
-  rig.fly_for(0.5, sp);
-  const auto outside = setpoint(10, 500);  // east 500: the world is 200 m wide
+  const auto setpoint = position_setpoint(10, 30);
+  rig.take_off_towards(setpoint);
+  rig.fly_for(0.5, setpoint);
+  const auto outside = position_setpoint(10, 500);  // east 500: the world is 200 m wide
   rig.fly_for(1.0, outside);
   EXPECT_EQ(rig.sim.refused_commands(), 1);
   EXPECT_EQ(rig.px4.counts().setpoints_taken, 21 + 10 + 20);
@@ -514,18 +550,19 @@ TEST(Px4Emulation, CommandsAreAnsweredAsPx4Does) {
   scenario.mission.vehicle.start = {30.0, 10.0};  // home: north 10, east 30
   Rig rig(scenario);
   rig.take_sent();
-  EXPECT_EQ(rig.ask(command(mav::kCommandRequestMessage, 242)), mav::kResultAccepted);
+  EXPECT_EQ(rig.ask(command_long(mav::kCommandRequestMessage, 242)), mav::kResultAccepted);
   const auto home = all_of<mav::HomePosition>(rig.sent);
   ASSERT_EQ(home.size(), 1u);
   EXPECT_FLOAT_EQ(home[0].x, 10.0f);
   EXPECT_FLOAT_EQ(home[0].y, 30.0f);
   EXPECT_FLOAT_EQ(home[0].z, 0.0f);
-  EXPECT_EQ(rig.ask(command(mav::kCommandRequestMessage, 33)), mav::kResultDenied);
-  EXPECT_EQ(rig.ask(command(mav::kCommandSetMessageInterval, 32, 50000)), mav::kResultAccepted);
-  EXPECT_EQ(rig.ask(command(mav::kCommandNavReturnToLaunch)), mav::kResultUnsupported);
-  EXPECT_EQ(rig.ask(set_mode(mav::kPx4MainPosctl)), mav::kResultUnsupported);
-  EXPECT_EQ(rig.ask(command(mav::kCommandDoSetMode, 0, 6, 0)), mav::kResultUnsupported);
-  EXPECT_EQ(rig.ask(command(mav::kCommandDoSetMode, 1, 6.5f, 0)), mav::kResultDenied);
+  EXPECT_EQ(rig.ask(command_long(mav::kCommandRequestMessage, 33)), mav::kResultDenied);
+  EXPECT_EQ(rig.ask(command_long(mav::kCommandSetMessageInterval, 32, 50000)),
+            mav::kResultAccepted);
+  EXPECT_EQ(rig.ask(command_long(mav::kCommandNavReturnToLaunch)), mav::kResultUnsupported);
+  EXPECT_EQ(rig.ask(px4_set_mode(mav::kPx4MainPosctl)), mav::kResultUnsupported);
+  EXPECT_EQ(rig.ask(command_long(mav::kCommandDoSetMode, 0, 6, 0)), mav::kResultUnsupported);
+  EXPECT_EQ(rig.ask(command_long(mav::kCommandDoSetMode, 1, 6.5f, 0)), mav::kResultDenied);
   EXPECT_EQ(rig.ask(kHold), mav::kResultAccepted);
 
   // The ack goes back to its asker.
@@ -565,10 +602,10 @@ TEST(Px4Emulation, TelemetryRatesOverTwoSeconds) {
   EXPECT_EQ(all_of<mav::PositionTargetLocalNed>(rig.sent).size(), 0u);
 
   // In OFFBOARD, in the air: the target every step too; a change of state is told at once.
-  const auto sp = setpoint(10, 150);
-  rig.take_off_towards(sp);  // two changes: OFFBOARD, armed (in the same step)
+  const auto setpoint = position_setpoint(10, 150);
+  rig.take_off_towards(setpoint);  // two changes: OFFBOARD, armed (in the same step)
   rig.take_sent();
-  rig.fly_for(2.0, sp);
+  rig.fly_for(2.0, setpoint);
   const std::vector<mav::Message> sent = rig.take_sent();
   EXPECT_EQ(all_of<mav::LocalPositionNed>(sent).size(), 40u);
   EXPECT_EQ(all_of<mav::PositionTargetLocalNed>(sent).size(), 40u);
@@ -577,8 +614,8 @@ TEST(Px4Emulation, TelemetryRatesOverTwoSeconds) {
   ASSERT_EQ(states.size(), 2u);
   EXPECT_EQ(states[0].landed_state, mav::kLandedInAir);
   const auto local = all_of<mav::LocalPositionNed>(sent);
-  for (std::size_t k = 1; k < local.size(); ++k)
-    EXPECT_EQ(local[k].time_boot_ms - local[k - 1].time_boot_ms, 50u);
+  for (std::size_t index = 1; index < local.size(); ++index)
+    EXPECT_EQ(local[index].time_boot_ms - local[index - 1].time_boot_ms, 50u);
 }
 
 }  // namespace

@@ -27,7 +27,8 @@ struct LiveOptions {
 
 // Flies the episode to its end, then prints the score as one JSON line on `out` (the scripted
 // demo's format) and returns 0; SIGINT or SIGTERM end it early the same way. Returns 2 for a
-// scenario that does not load, 1 when LCM cannot start.
+// scenario that does not load, 1 when LCM cannot start or poll(2) fails mid-flight (then after
+// the score line).
 int run_live(const LiveOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace aloft::sim_tool

@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -69,10 +70,12 @@ int main(int argc, char** argv) {
       app.add_option(
              "--mavlink", mavlink.link,
              "With --scenario: the vehicle is a PX4 autopilot in offboard mode on this MAVLink 2 "
-             "link (system 1, component 1), for aloft-mavlink or another offboard computer: "
+             "link (system --mavlink-system-id, component 1), for aloft-mavlink or another "
+             "offboard computer: "
              "HEARTBEAT, EXTENDED_SYS_STATE and HOME_POSITION at 1 Hz, LOCAL_POSITION_NED and "
              "ATTITUDE at 20 Hz (sim time; local NED origin at aloft's (0, 0), north = aloft +y); "
-             "it takes SET_POSITION_TARGET_LOCAL_NED (position and yaw) in OFFBOARD and "
+             "it takes SET_POSITION_TARGET_LOCAL_NED (position and yaw given; velocity and "
+             "acceleration feed-forward ignored) in OFFBOARD and "
              "COMMAND_LONG arm, DO_SET_MODE, NAV_LAND (in a finish area: the mission's finish), "
              "REQUEST_MESSAGE. The world stays on LCM, without ALOFT_VEHICLE_STATE, and "
              "ALOFT_COMMAND only sets the payload's classify target. SPEC: udp:BIND_HOST:PORT "
@@ -86,6 +89,14 @@ int main(int argc, char** argv) {
                  "frames validly signed with this key: FILE holds the 32-byte secret, mode 0600 "
                  "or stricter, as --bus-key's. Without it frames go unsigned and any is taken")
       ->type_name("FILE")
+      ->needs(mavlink_link);
+  int mavlink_system_id = 1;
+  app.add_option("--mavlink-system-id", mavlink_system_id,
+                 "With --mavlink: the autopilot's system id (PX4's MAV_SYS_ID, default 1): its "
+                 "frames go out as it, and it obeys only commands and setpoints for it (or for "
+                 "system 0, everyone)")
+      ->type_name("N")
+      ->check(CLI::Range(1, 255))
       ->needs(mavlink_link);
   app.add_option("--offboard-loss-timeout", mavlink.offboard_loss_timeout_s,
                  "With --mavlink: sim seconds without a setpoint after which OFFBOARD falls back "
@@ -118,6 +129,7 @@ int main(int argc, char** argv) {
   if (!aloft::bus::load_key_option(bus_options, "aloft-sim", live.bus_key, std::cerr)) return 2;
   live.bus_link_id = static_cast<std::uint8_t>(bus_options.link_id);
   if (mavlink.link.empty()) return aloft::sim_tool::run_live(live, std::cout, std::cerr);
+  mavlink.system_id = static_cast<std::uint8_t>(mavlink_system_id);
   if (!mavlink_key_file.empty()) {
     aloft::bus::KeyLoad loaded = aloft::bus::load_bus_key(mavlink_key_file);
     if (!loaded.key) {

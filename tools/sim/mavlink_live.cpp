@@ -8,14 +8,7 @@
 #include "signature.hpp"
 #include "signed_bus.hpp"
 
-#include <poll.h>
-#include <systemd/sd-daemon.h>
-#include <lcm/lcm-cpp.hpp>
-
-#include <cerrno>
 #include <cstdint>
-#include <cstring>
-#include <exception>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -31,8 +24,6 @@ constexpr std::uint8_t kSigningLinkId = 1;
 // Datagrams read per wake at most, so that a flood of them cannot hold the step back.
 constexpr int kMaxDatagramsPerWake = 64;
 constexpr std::size_t kReceiveBuffer_bytes = 65536;  // a whole UDP datagram
-
-std::uint64_t signature_now() { return bus::timestamp_of_unix_us(utime_now()); }
 
 // What the parser refused between two counts, by reason, zeros left out: "40 garbage bytes,
 // 1 bad checksum".
@@ -57,16 +48,17 @@ std::string describe_refusals(const mav::ParserCounts& before, const mav::Parser
 std::string describe_setpoint_refusals(const Px4EmulationCounts& before,
                                        const Px4EmulationCounts& after) {
   std::ostringstream text;
-  for (std::size_t k = 0; k < kSetpointRefusalKinds; ++k) {
-    const long n = after.setpoints_refused[k] - before.setpoints_refused[k];
-    if (n == 0) continue;
-    text << (text.tellp() > 0 ? ", " : "") << n << ' ' << describe(static_cast<SetpointRefusal>(k));
+  for (std::size_t kind = 0; kind < kSetpointRefusalKinds; ++kind) {
+    const long refused = after.setpoints_refused[kind] - before.setpoints_refused[kind];
+    if (refused == 0) continue;
+    text << (text.tellp() > 0 ? ", " : "") << refused << ' '
+         << describe(static_cast<SetpointRefusal>(kind));
   }
   return text.str();
 }
 
-// The vehicle's end of the link: reads frames into the emulation and sends what it asks, counting
-// both ways. Borrows the emulation.
+// The vehicle's end of the link: reads frames into the emulation and sends what it asks, as the
+// emulation's system and component, counting both ways. Borrows the emulation.
 class MavlinkVehicle {
  public:
   MavlinkVehicle(std::unique_ptr<mav::Link> link, std::optional<bus::BusKey> key, Px4Emulation& px4,
@@ -74,7 +66,7 @@ class MavlinkVehicle {
       : link_(std::move(link)),
         parser_(key),
         writer_(
-            1, mav::kComponentAutopilot,
+            px4.options().system_id, px4.options().component_id,
             key ? std::optional<mav::SigningIdentity>(mav::SigningIdentity{*key, kSigningLinkId})
                 : std::nullopt),
         px4_(px4),
@@ -98,7 +90,7 @@ class MavlinkVehicle {
       if (size == 0) break;
       bool took = false;
       parser_.feed(std::span<const std::uint8_t>(buffer_.data(), static_cast<std::size_t>(size)),
-                   signature_now(), [&](const mav::ReceivedFrame& frame) {
+                   bus::system_signature_timestamp(), [&](const mav::ReceivedFrame& frame) {
                      took = true;
                      if (!heard_) {
                        err_ << "aloft-sim: heard MAVLink system " << int{frame.header.system_id}
@@ -115,7 +107,8 @@ class MavlinkVehicle {
 
   void send_outgoing() {
     for (const mav::Message& message : px4_.take_outgoing()) {
-      const std::vector<std::uint8_t> frame = writer_.write(message, signature_now());
+      const std::vector<std::uint8_t> frame =
+          writer_.write(message, bus::system_signature_timestamp());
       if (link_->send(frame)) {
         ++frames_sent_;
         if (sending_failed_) err_ << "aloft-sim: sending on MAVLink again\n";
@@ -151,22 +144,24 @@ class MavlinkVehicle {
 
   // The end's line: everything counted, zeros included.
   void describe_summary(std::ostream& out) const {
-    const mav::ParserCounts& c = parser_.counts();
-    const Px4EmulationCounts& e = px4_.counts();
-    out << "MAVLink summary: " << c.frames_taken << " frames taken, " << frames_sent_ << " sent, "
-        << send_failures_ << " not sent; refused: " << describe_all(c) << "; setpoints "
-        << e.setpoints_taken << " taken, " << e.setpoints_refused_total() << " refused";
-    for (std::size_t k = 0; k < kSetpointRefusalKinds; ++k)
-      out << (k == 0 ? " (" : ", ") << e.setpoints_refused[k] << ' '
-          << describe(static_cast<SetpointRefusal>(k));
+    const mav::ParserCounts& parsed = parser_.counts();
+    const Px4EmulationCounts& emulated = px4_.counts();
+    out << "MAVLink summary: " << parsed.frames_taken << " frames taken, " << frames_sent_
+        << " sent, " << send_failures_ << " not sent; refused: " << describe_all(parsed)
+        << "; setpoints " << emulated.setpoints_taken << " taken, "
+        << emulated.setpoints_refused_total() << " refused";
+    for (std::size_t kind = 0; kind < kSetpointRefusalKinds; ++kind)
+      out << (kind == 0 ? " (" : ", ") << emulated.setpoints_refused[kind] << ' '
+          << describe(static_cast<SetpointRefusal>(kind));
     static constexpr const char* kResults[] = {"accepted", "temporarily rejected", "denied",
                                                "unsupported", "failed"};
     out << "); commands acked:";
-    for (std::size_t r = 0; r < e.commands_acked.size(); ++r)
-      out << (r == 0 ? " " : ", ") << e.commands_acked[r] << ' ' << kResults[r];
-    out << "; " << e.commands_elsewhere
-        << " for another system or component, not answered; offboard lost " << e.offboard_losses
-        << " time(s)";
+    for (std::size_t result = 0; result < emulated.commands_acked.size(); ++result)
+      out << (result == 0 ? " " : ", ") << emulated.commands_acked[result] << ' '
+          << kResults[result];
+    out << "; " << emulated.commands_elsewhere
+        << " for another system or component, not answered; offboard lost "
+        << emulated.offboard_losses << " time(s)";
   }
 
  private:
@@ -192,24 +187,6 @@ class MavlinkVehicle {
   Px4EmulationCounts emulated_reported_;
 };
 
-// Serves LCM and the link until the step is due (or a stop is asked for); false when poll(2)
-// itself fails, which ends the run.
-bool serve_until_due(const StepSchedule& schedule, lcm::LCM& lcm, MavlinkVehicle& vehicle,
-                     double now_s, std::ostream& err) {
-  while (!schedule.due() && !stop_requested() && !vehicle.failed()) {
-    pollfd fds[2] = {{lcm.getFileno(), POLLIN, 0}, {vehicle.poll_fd(), POLLIN, 0}};
-    const int ready = poll(fds, 2, schedule.wait_ms());
-    if (ready < 0) {
-      if (errno == EINTR) continue;
-      err << "aloft-sim: poll: " << std::strerror(errno) << '\n';
-      return false;
-    }
-    if (fds[0].revents != 0) lcm.handleTimeout(0);
-    if (fds[1].revents != 0) vehicle.receive(now_s);
-  }
-  return true;
-}
-
 void log_events(Px4Emulation& px4, std::ostream& err) {
   for (const Px4Event& event : px4.take_events())
     err << "aloft-sim: " << event.text << " at " << event.time_s << " s\n";
@@ -219,100 +196,82 @@ void log_events(Px4Emulation& px4, std::ostream& err) {
 
 int run_mavlink_live(const LiveOptions& live, const MavlinkOptions& options, std::ostream& out,
                      std::ostream& err) {
-  std::optional<Scenario> scenario = load_live_scenario(live.scenario, err);
-  if (!scenario) return 2;
-  const ChannelNames channels;
-  lcm::LCM lcm(live.lcm_url);
-  if (!lcm.good()) {
-    err << "aloft-sim: cannot start LCM on '" << live.lcm_url << "'\n";
+  LiveWorldOpening world_opening = LiveWorld::open(live, err);
+  if (!world_opening.world) return world_opening.exit_status;
+  mav::LinkOpening link_opening = mav::open_link(options.link);
+  if (!link_opening.link) {
+    err << "aloft-sim: --mavlink: cannot open " << link_opening.error << '\n';
     return 1;
   }
-  std::optional<Simulator> sim;
-  try {
-    sim.emplace(*scenario);
-  } catch (const std::exception& error) {
-    err << live.scenario << ": cannot simulate: " << error.what() << '\n';
-    return 2;
-  }
-  mav::LinkOpening opening = mav::open_link(options.link);
-  if (!opening.link) {
-    err << "aloft-sim: --mavlink: cannot open " << opening.error << '\n';
-    return 1;
-  }
-  const Mission& mission = sim->mission();
-  bus::SignedBus bus(lcm, live.bus_key, live.bus_link_id);
-  CommandInbox commands(mission);
-  bus.subscribe(channels.command,
-                [&commands](const std::string& channel, const std::uint8_t* data,
-                            std::size_t size) { commands.on_message(channel, data, size); });
-  stop_on_signals();
-  WorldPublisher world(bus, *sim, commands, err);
+  LiveWorld& world = *world_opening.world;
+  Simulator& sim = world.sim();
+  CommandInbox& commands = world.commands();
+  WorldPublisher& publisher = world.publisher();
   Px4EmulationOptions px4_options;
   px4_options.offboard_loss_timeout_s = options.offboard_loss_timeout_s;
   px4_options.payload_timeout_s = live.command_timeout_s;
-  Px4Emulation px4(mission, px4_options);
-  MavlinkVehicle vehicle(std::move(opening.link), options.key, px4, err);
+  px4_options.system_id = options.system_id;
+  Px4Emulation px4(world.mission(), px4_options);
+  MavlinkVehicle vehicle(std::move(link_opening.link), options.key, px4, err);
 
-  err << "aloft-sim: flying '" << mission.name << "' at " << live.rate
-      << "x real time, the vehicle as PX4 on MAVLink " << vehicle.link_description()
+  err << "aloft-sim: flying '" << world.mission().name << "' at " << live.rate
+      << "x real time, the vehicle as PX4 (system " << int{options.system_id} << ") on MAVLink "
+      << vehicle.link_description()
       << (options.key ? " (signed)" : " (no --mavlink-key: unsigned, any frame taken)")
       << ", the world on LCM '" << live.lcm_url << "'"
-      << (bus.signing() ? ", signed" : " (no --bus-key: an open bus)") << "\n";
-  world.publish_mission();
-  px4.report(*sim);  // it boots: telemetry from time 0
+      << (world.bus().signing() ? ", signed" : " (no --bus-key: an open bus)") << "\n";
+  px4.report(sim);  // it boots: telemetry from time 0
   vehicle.send_outgoing();
-  sd_notify(0, "READY=1\nSTATUS=flying the mission, the vehicle on MAVLink");
+  world.start("flying the mission, the vehicle on MAVLink");
 
-  StepSchedule schedule(live.rate);
-  long last_invalid_reported = 0;
+  double now_s = sim.time_s();  // the time of the step about to be flown, for the frames read
+  const PolledInput link_input{vehicle.poll_fd(), [&vehicle, &now_s] {
+                                 vehicle.receive(now_s);
+                                 return !vehicle.failed();
+                               }};
   bool payload_was_fresh = false;
   double next_report_s = kMissionPeriod_s;
   int refused_by_sim = 0;
   bool served = true;
 
-  while (!sim->ended() && !stop_requested()) {
-    const double now_s = sim->time_s();
+  while (!sim.ended() && !stop_requested()) {
+    now_s = sim.time_s();
     commands.set_time(now_s);
-    served = serve_until_due(schedule, lcm, vehicle, now_s, err);
-    if (!served || vehicle.failed()) break;
-    schedule.advance();
+    served = world.wait_for_step(&link_input);
+    if (!served) break;
     if (commands.take_fresh() && commands.latest())
       px4.take_payload_command(*commands.latest(), now_s);
     const bool payload_fresh = px4.payload_fresh(now_s);
     // A stale intent: aloftd may have restarted, and its streams may begin again.
     if (payload_was_fresh && !payload_fresh) commands.lost();
     payload_was_fresh = payload_fresh;
-    if (commands.invalid() > last_invalid_reported) {
-      err << "aloft-sim: refused " << commands.invalid() - last_invalid_reported
-          << " invalid command(s), last: " << commands.last_error() << '\n';
-      last_invalid_reported = commands.invalid();
-    }
+    world.report_invalid_commands();
 
-    const StepResult step = sim->step(kStep_s, px4.command_for_step(*sim));
-    if (sim->refused_commands() > refused_by_sim) {
+    const StepResult step = sim.step(kStep_s, px4.command_for_step(sim));
+    if (sim.refused_commands() > refused_by_sim) {
       err << "aloft-sim: the simulator refused the command of a setpoint at " << now_s
-          << " s: " << sim->last_refusal() << '\n';
-      refused_by_sim = sim->refused_commands();
+          << " s: " << sim.last_refusal() << '\n';
+      refused_by_sim = sim.refused_commands();
     }
-    px4.report(*sim);
+    px4.report(sim);
     vehicle.send_outgoing();
     log_events(px4, err);
-    world.publish_step(step);
-    if (sim->time_s() >= next_report_s) {
-      vehicle.report_refusals(sim->time_s());
+    publisher.publish_step(step);
+    if (sim.time_s() >= next_report_s - kPeriodTolerance_s) {
+      vehicle.report_refusals(sim.time_s());
       next_report_s += kMissionPeriod_s;
     }
   }
-  world.publish_score();
-  vehicle.report_refusals(sim->time_s());
+  publisher.publish_score();
+  vehicle.report_refusals(sim.time_s());
   log_events(px4, err);
 
   err << "aloft-sim: ";
-  world.describe_end(err);
+  publisher.describe_end(err);
   err << "\naloft-sim: ";
   vehicle.describe_summary(err);
   err << '\n';
-  write_summary_json(world.summary(), out);
+  write_summary_json(publisher.summary(), out);
   return vehicle.failed() || !served ? 1 : 0;
 }
 

@@ -10,6 +10,7 @@
 
 #include "bus_key.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -22,6 +23,7 @@ struct MavlinkOptions {
   // --mavlink-key: sign every frame sent (link id 1) and take only frames validly signed with it.
   std::optional<bus::BusKey> key;
   double offboard_loss_timeout_s = 1.0;  // PX4's COM_OF_LOSS_T, sim seconds
+  std::uint8_t system_id = 1;            // PX4's MAV_SYS_ID; the component is the autopilot, 1
 };
 
 // Flies the episode as run_live does, the vehicle on MAVLink; at its end (or on SIGINT or SIGTERM)

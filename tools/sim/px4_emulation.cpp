@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <utility>
 #include <variant>
 
@@ -23,16 +24,20 @@ constexpr std::uint32_t kHomePositionMessageId = 242;
 // The ignore bits of position x, y, z and yaw in POSITION_TARGET_TYPEMASK.
 constexpr std::uint16_t kIgnorePosition = 1 | 2 | 4;
 constexpr std::uint16_t kIgnoreYaw = 1024;
-static_assert((mav::kPositionAndYaw & (kIgnorePosition | kIgnoreYaw)) == 0);
+// Bits 12-15, outside MAVLink's definition of the mask: PX4 reads them as a setpoint type
+// (0x1000 takeoff, 0x2000 land, 0x3000 loiter, 0x4000 idle) and acts on it, which the emulation
+// does not, so it refuses them rather than fly them as positions.
+constexpr std::uint16_t kPx4SetpointType = 0xF000;
+static_assert((mav::kPositionAndYaw & (kIgnorePosition | kIgnoreYaw | kPx4SetpointType)) == 0);
 
 double wrapped(double angle_rad) {
-  const double r = std::remainder(angle_rad, 2.0 * std::numbers::pi);  // [-pi, pi]
-  return r == -std::numbers::pi ? std::numbers::pi : r;
+  const double wrapped_rad = std::remainder(angle_rad, 2.0 * std::numbers::pi);  // [-pi, pi]
+  return wrapped_rad == -std::numbers::pi ? std::numbers::pi : wrapped_rad;
 }
 
 std::uint32_t time_boot_ms(double time_s) {
-  const long long ms = std::llround(time_s * 1000.0);
-  return static_cast<std::uint32_t>(std::clamp<long long>(ms, 0, 0xFFFFFFFFLL));
+  const long long rounded_ms = std::llround(time_s * 1000.0);
+  return static_cast<std::uint32_t>(std::clamp<long long>(rounded_ms, 0, 0xFFFFFFFFLL));
 }
 
 // A COMMAND_LONG parameter that must be a whole number in [0, 255] (a mode number).
@@ -42,14 +47,14 @@ std::optional<std::uint8_t> small_whole(float value) {
   return static_cast<std::uint8_t>(value);
 }
 
-bool same_request(const Command& a, const Command& b) {
-  return a.action == b.action && a.waypoints == b.waypoints &&
-         a.camera_heading_rad == b.camera_heading_rad && a.target == b.target;
+bool same_request(const Command& wanted, const Command& flown) {
+  return wanted.action == flown.action && wanted.waypoints == flown.waypoints &&
+         wanted.camera_heading_rad == flown.camera_heading_rad && wanted.target == flown.target;
 }
 
-bool same_state(const mav::Heartbeat& a, const mav::Heartbeat& b) {
-  return a.base_mode == b.base_mode && a.custom_mode == b.custom_mode &&
-         a.system_status == b.system_status;
+bool same_state(const mav::Heartbeat& now, const mav::Heartbeat& told) {
+  return now.base_mode == told.base_mode && now.custom_mode == told.custom_mode &&
+         now.system_status == told.system_status;
 }
 
 }  // namespace
@@ -76,7 +81,8 @@ const char* describe(SetpointRefusal refusal) {
   switch (refusal) {
     case SetpointRefusal::addressed_elsewhere: return "addressed to another system or component";
     case SetpointRefusal::not_local_ned: return "not in MAV_FRAME_LOCAL_NED";
-    case SetpointRefusal::not_position_and_yaw: return "type_mask not position and yaw";
+    case SetpointRefusal::not_position_and_yaw: return "type_mask without position and yaw";
+    case SetpointRefusal::px4_setpoint_type: return "PX4 takeoff, land, loiter or idle setpoint";
     case SetpointRefusal::not_finite: return "not finite";
   }
   return "?";
@@ -84,7 +90,7 @@ const char* describe(SetpointRefusal refusal) {
 
 long Px4EmulationCounts::setpoints_refused_total() const {
   long total = 0;
-  for (const long n : setpoints_refused) total += n;
+  for (const long refused : setpoints_refused) total += refused;
   return total;
 }
 
@@ -93,7 +99,9 @@ double heading_of_yaw(double yaw_rad) { return wrapped(std::numbers::pi / 2.0 - 
 double yaw_of_heading(double heading_rad) { return wrapped(std::numbers::pi / 2.0 - heading_rad); }
 
 Px4Emulation::Px4Emulation(const Mission& mission, Px4EmulationOptions options)
-    : home_(mission.vehicle.start), options_(options) {}
+    : home_(mission.vehicle.start), options_(options) {
+  for (const AgentSpec& agent : mission.agents) agent_ids_.push_back(agent.id);
+}
 
 void Px4Emulation::receive(const mav::FrameHeader& header, const mav::Message& message,
                            double now_s) {
@@ -111,18 +119,22 @@ bool Px4Emulation::addressed_to_us(std::uint8_t target_system,
          (target_component == 0 || target_component == options_.component_id);
 }
 
-void Px4Emulation::on_setpoint(const mav::SetPositionTargetLocalNed& sp, double now_s) {
-  std::optional<SetpointRefusal> refusal;
-  if (!addressed_to_us(sp.target_system, sp.target_component))
-    refusal = SetpointRefusal::addressed_elsewhere;
-  else if (sp.coordinate_frame != mav::kFrameLocalNed)
-    refusal = SetpointRefusal::not_local_ned;
-  else if (sp.type_mask != mav::kPositionAndYaw)
-    refusal = SetpointRefusal::not_position_and_yaw;
-  else if (!std::isfinite(sp.x) || !std::isfinite(sp.y) || !std::isfinite(sp.z) ||
-           !std::isfinite(sp.yaw))
-    refusal = SetpointRefusal::not_finite;
-  if (refusal) {
+std::optional<SetpointRefusal> Px4Emulation::refusal_of(
+    const mav::SetPositionTargetLocalNed& setpoint) const {
+  if (!addressed_to_us(setpoint.target_system, setpoint.target_component))
+    return SetpointRefusal::addressed_elsewhere;
+  if (setpoint.coordinate_frame != mav::kFrameLocalNed) return SetpointRefusal::not_local_ned;
+  if ((setpoint.type_mask & (kIgnorePosition | kIgnoreYaw)) != 0)
+    return SetpointRefusal::not_position_and_yaw;
+  if ((setpoint.type_mask & kPx4SetpointType) != 0) return SetpointRefusal::px4_setpoint_type;
+  if (!std::isfinite(setpoint.x) || !std::isfinite(setpoint.y) || !std::isfinite(setpoint.z) ||
+      !std::isfinite(setpoint.yaw))
+    return SetpointRefusal::not_finite;
+  return std::nullopt;
+}
+
+void Px4Emulation::on_setpoint(const mav::SetPositionTargetLocalNed& setpoint, double now_s) {
+  if (const std::optional<SetpointRefusal> refusal = refusal_of(setpoint)) {
     ++counts_.setpoints_refused[static_cast<std::size_t>(*refusal)];
     return;
   }
@@ -130,7 +142,9 @@ void Px4Emulation::on_setpoint(const mav::SetPositionTargetLocalNed& sp, double 
   if (!stream_.latest_s || now_s - *stream_.latest_s > kMaxStreamGap_s + kTimeTolerance_s)
     stream_.run_start_s = now_s;
   stream_.latest_s = now_s;
-  setpoint_ = Setpoint{sp.x, sp.y, sp.z, sp.yaw};
+  // Velocity, acceleration and yaw rate, given or not, are not kept: the model's vehicle flies
+  // to the position at the mission's speed.
+  setpoint_ = Setpoint{setpoint.x, setpoint.y, setpoint.z, setpoint.yaw};
 }
 
 void Px4Emulation::on_command(const mav::FrameHeader& header, const mav::CommandLong& command,
@@ -281,11 +295,26 @@ Command Px4Emulation::command_for_step(const Simulator& sim) {
     }
   }
   if (!commanded_ || !same_request(wanted, last_command_)) {
+    log_payload_change(wanted, now_s);
     wanted.sequence = last_command_.sequence + 1;
     last_command_ = std::move(wanted);
     commanded_ = true;
   }
   return last_command_;
+}
+
+void Px4Emulation::log_payload_change(const Command& wanted, double now_s) {
+  const bool was_classifying = commanded_ && last_command_.action == Action::classify;
+  if (wanted.action == Action::classify &&
+      (!was_classifying || wanted.target != last_command_.target)) {
+    const bool known =
+        wanted.target >= 0 && static_cast<std::size_t>(wanted.target) < agent_ids_.size();
+    event(now_s,
+          "the payload classifies " + (known ? agent_ids_[static_cast<std::size_t>(wanted.target)]
+                                             : "agent " + std::to_string(wanted.target)));
+  } else if (wanted.action != Action::classify && was_classifying) {
+    event(now_s, "the payload stops classifying");
+  }
 }
 
 void Px4Emulation::report(const Simulator& sim) {
@@ -316,12 +345,12 @@ void Px4Emulation::report(const Simulator& sim) {
   }
   if (due(next_home_s_, false)) queue_home(now_s);
 
-  const std::uint32_t ms = time_boot_ms(now_s);
+  const std::uint32_t boot_ms = time_boot_ms(now_s);
   const Vec2& position = sim.vehicle_position();
   const Vec2 velocity = sim.vehicle_velocity();
   const float down_m = in_air_ && setpoint_ ? setpoint_->down_m : 0.0f;
   mav::LocalPositionNed local;
-  local.time_boot_ms = ms;
+  local.time_boot_ms = boot_ms;
   local.x = static_cast<float>(position.y());
   local.y = static_cast<float>(position.x());
   local.z = down_m;
@@ -329,12 +358,12 @@ void Px4Emulation::report(const Simulator& sim) {
   local.vy = static_cast<float>(velocity.x());
   outgoing_.push_back(local);
   mav::Attitude attitude;
-  attitude.time_boot_ms = ms;
+  attitude.time_boot_ms = boot_ms;
   attitude.yaw = static_cast<float>(yaw_of_heading(sim.camera().heading_rad()));
   outgoing_.push_back(attitude);
   if (mode_ == Px4Mode::offboard && setpoint_) {
     mav::PositionTargetLocalNed target;
-    target.time_boot_ms = ms;
+    target.time_boot_ms = boot_ms;
     target.x = setpoint_->north_m;
     target.y = setpoint_->east_m;
     target.z = setpoint_->down_m;

@@ -38,14 +38,19 @@ enum class Px4Mode { hold, offboard, land };
 std::uint32_t custom_mode_of(Px4Mode mode);
 const char* name_of(Px4Mode mode);
 
-// Why a SET_POSITION_TARGET_LOCAL_NED was refused (and then changes nothing).
+// Why a SET_POSITION_TARGET_LOCAL_NED was refused (and then changes nothing). A setpoint is
+// taken when its type_mask gives the position and the yaw (their ignore bits clear) and is no
+// PX4 setpoint type; velocity, acceleration and yaw rate may be given too, as feed-forward (PX4
+// adds them to its position control), but the model's vehicle ignores them: it flies straight to
+// the position at the mission's speed.
 enum class SetpointRefusal : std::size_t {
   addressed_elsewhere,   // target system (or component) neither 0 nor this autopilot's
   not_local_ned,         // coordinate_frame other than MAV_FRAME_LOCAL_NED
-  not_position_and_yaw,  // type_mask other than kPositionAndYaw
+  not_position_and_yaw,  // type_mask ignores x, y, z or yaw
+  px4_setpoint_type,     // type_mask bits 12-15: PX4's takeoff, land, loiter or idle setpoint
   not_finite,            // x, y, z or yaw NaN or infinite
 };
-inline constexpr std::size_t kSetpointRefusalKinds = 4;
+inline constexpr std::size_t kSetpointRefusalKinds = 5;
 const char* describe(SetpointRefusal refusal);
 
 struct Px4EmulationCounts {
@@ -61,7 +66,7 @@ struct Px4EmulationCounts {
 };
 
 // A change of the autopilot's state, for the log: "armed", "OFFBOARD", "offboard lost: HOLD",
-// "took off", "landed", ...
+// "took off", "landed", "the payload classifies t1", ...
 struct Px4Event {
   double time_s = 0.0;
   std::string text;
@@ -75,7 +80,7 @@ double yaw_of_heading(double heading_rad);
 
 class Px4Emulation {
  public:
-  // Copies what it needs of `mission` (the start, which is home).
+  // Copies what it needs of `mission` (the start, which is home; the agents' ids, for the log).
   explicit Px4Emulation(const Mission& mission, Px4EmulationOptions options = {});
 
   // One frame received at sim time now_s (the time of the step about to be flown). Answers go to
@@ -100,6 +105,7 @@ class Px4Emulation {
   Px4Mode mode() const { return mode_; }
   bool payload_fresh(double now_s) const;
   const Px4EmulationCounts& counts() const { return counts_; }
+  const Px4EmulationOptions& options() const { return options_; }
 
  private:
   struct Setpoint {
@@ -112,7 +118,10 @@ class Px4Emulation {
 
   // Target 0 is everyone (a broadcast), as in PX4.
   bool addressed_to_us(std::uint8_t target_system, std::uint8_t target_component) const;
+  std::optional<SetpointRefusal> refusal_of(
+      const mavlink::SetPositionTargetLocalNed& setpoint) const;
   void on_setpoint(const mavlink::SetPositionTargetLocalNed& setpoint, double now_s);
+  void log_payload_change(const Command& wanted, double now_s);
   void on_command(const mavlink::FrameHeader& header, const mavlink::CommandLong& command,
                   double now_s);
   std::uint8_t arm_disarm(const mavlink::CommandLong& command, double now_s);
@@ -127,6 +136,7 @@ class Px4Emulation {
   mavlink::Heartbeat heartbeat() const;
 
   Vec2 home_;  // aloft coordinates of the mission's start
+  std::vector<std::string> agent_ids_;
   Px4EmulationOptions options_;
 
   bool armed_ = false;
