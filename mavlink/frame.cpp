@@ -181,14 +181,15 @@ Step parse_v2(std::span<const std::uint8_t> rest, Parsing& parsing) {
   if (rest.size() < kHeaderSize_bytes) return {};
   const std::size_t length = rest[1];
   const FrameHeader header = header_of(rest);
+  ParserCounts& counts = parsing.counts;
+  // Decided on the header alone, so that a stray marker in noise is given up at once: only the
+  // marker is skipped, as for a bad checksum (another dialect's message cannot be checked).
+  const MessageInfo* info = find_message(header.message_id);
+  if (info == nullptr) return parsing.refuse(counts.unknown_id, "unknown " + about(header), 1);
   const bool is_signed = (header.incompat_flags & kIncompatSigned) != 0;
   const std::size_t size =
       kHeaderSize_bytes + length + kChecksumSize_bytes + (is_signed ? kSignatureSize_bytes : 0);
   if (rest.size() < size) return {};
-  ParserCounts& counts = parsing.counts;
-  const MessageInfo* info = find_message(header.message_id);
-  if (info == nullptr)
-    return parsing.refuse(counts.unknown_message, "unknown " + about(header), size);
 
   const std::uint16_t checksum =
       frame_checksum(rest.subspan(1, kHeaderSize_bytes - 1 + length), info->crc_extra);
@@ -202,12 +203,6 @@ Step parse_v2(std::span<const std::uint8_t> rest, Parsing& parsing) {
                               std::to_string(header.incompat_flags) + " on " + about(header),
                           size);
   }
-  if (length > info->size_bytes) {
-    return parsing.refuse(counts.bad_length,
-                          "payload of " + std::to_string(length) + " bytes, longer than " +
-                              std::to_string(info->size_bytes) + ", on " + about(header),
-                          size);
-  }
   if (parsing.key) {
     if (!is_signed)
       return parsing.refuse(counts.unsigned_refused, "unsigned " + about(header), size);
@@ -215,25 +210,25 @@ Step parse_v2(std::span<const std::uint8_t> rest, Parsing& parsing) {
       return *refused;
     }
   }
+  // A payload longer than aloft's definition holds extension fields newer than it: decoded
+  // with them ignored, as MAVLink 2 says.
   std::optional<Message> message =
       decode_payload(header.message_id, rest.subspan(kHeaderSize_bytes, length));
-  if (!message) {  // cannot happen after the checks above; refused rather than trusted
-    return parsing.refuse(counts.bad_length, "undecodable " + about(header), size);
-  }
+  if (!message) return parsing.refuse(counts.unhandled_message, "unhandled " + about(header), size);
   ++counts.frames_taken;
   parsing.taken.push_back(ReceivedFrame{header, std::move(*message), parsing.key.has_value()});
   return {Outcome::taken, size};
 }
 
 // `rest` begins with MAVLink 1's marker. Such frames are recognised only to be skipped whole:
-// one of a known id whose checksum holds is counted, anything else is garbage.
+// one of a common.xml id whose checksum holds is counted, anything else is garbage.
 Step parse_v1(std::span<const std::uint8_t> rest, Parsing& parsing) {
   if (rest.size() < kV1HeaderSize_bytes) return {};
+  const MessageInfo* info = find_message(rest[5]);
+  if (info == nullptr) return {Outcome::garbage, 1};
   const std::size_t length = rest[1];
   const std::size_t size = kV1HeaderSize_bytes + length + kChecksumSize_bytes;
   if (rest.size() < size) return {};
-  const MessageInfo* info = find_message(rest[5]);
-  if (info == nullptr) return {Outcome::garbage, 1};
   const std::uint16_t checksum =
       frame_checksum(rest.subspan(1, kV1HeaderSize_bytes - 1 + length), info->crc_extra);
   if (checksum != little_endian(rest.subspan(kV1HeaderSize_bytes + length, kChecksumSize_bytes))) {
@@ -275,6 +270,20 @@ void FrameParser::feed(std::span<const std::uint8_t> bytes, std::uint64_t now_ti
   // Handed on only once the parser's own state is whole again, so a handler that throws cannot
   // make a frame be delivered twice.
   for (const ReceivedFrame& frame : parsing.taken) on_frame(frame);
+}
+
+void FrameParser::end_datagram() {
+  if (buffer_.empty()) return;
+  counts_.truncated_bytes += static_cast<long>(buffer_.size());
+  // The buffer begins with a frame's start that was waiting for the rest of it.
+  const std::string what = buffer_[0] == kMagicV2 && buffer_.size() >= kHeaderSize_bytes
+                               ? " of " + about(header_of(buffer_)) + " claiming " +
+                                     std::to_string(buffer_[1]) + " payload bytes"
+                               : "";
+  last_refusal_ = "a frame" + what +
+                  " cut short at a datagram's end: " + std::to_string(buffer_.size()) +
+                  " bytes dropped";
+  buffer_.clear();
 }
 
 }  // namespace aloft::mavlink

@@ -1,7 +1,9 @@
 // MAVLink 2 framing: a FrameWriter turns messages into frames for one component (its system and
 // component ids, its own sequence numbers, signed when it has a key); a FrameParser finds frames
-// in a byte stream, checks each one's checksum and, with a key, its signature and timestamp, and
-// counts every byte and frame it refuses, by reason. Wire format (mavlink.io, "Serialization"):
+// in a byte stream (or datagrams: end_datagram), checks each one's checksum (of any common.xml
+// message: message_codec.hpp's table) and, with a key, its signature and timestamp, hands on the
+// ten messages of messages.hpp and counts every byte and frame it refuses, by reason.
+// Wire format (mavlink.io, "Serialization"):
 //   0xFD, len, incompat_flags, compat_flags, seq, sysid, compid, msgid (3 bytes, LE),
 //   payload (len bytes, trailing zeros cut), checksum (2 bytes, LE),
 //   and when incompat_flags has kIncompatSigned: link id, timestamp (6 bytes, LE, 10 µs since
@@ -73,24 +75,61 @@ class FrameWriter {
   bus::SenderClock clock_;
 };
 
-// What a FrameParser refused, since it was made. Every byte fed is either part of a taken frame,
-// part of a refused frame counted here, skipped (garbage_bytes), or still buffered.
+// What a FrameParser took and refused, since it was made. Every byte fed is part of a frame
+// taken, skipped looking for a frame (garbage_bytes), the start marker of a frame refused after
+// its header or checksum was read (bad_checksum, unknown_id: one byte each), part of a frame
+// refused whole (the other refusals), dropped at a datagram's end (truncated_bytes), or still
+// buffered (FrameParser::buffered_bytes()).
 struct ParserCounts {
   long frames_taken = 0;       // handed on
   long garbage_bytes = 0;      // skipped while looking for a start marker
+  long truncated_bytes = 0;    // left at a datagram's end (end_datagram): a frame cut short
   long bad_checksum = 0;       // a frame whose checksum did not match (its marker is skipped)
-  long unknown_message = 0;    // a frame of an id aloft does not know (skipped unchecked)
-  long bad_length = 0;         // longer than its message's definition
+  long unknown_id = 0;         // an id common.xml does not have (its marker is skipped)
+  long unhandled_message = 0;  // a common.xml message aloft does not decode (skipped whole)
   long mavlink1 = 0;           // MAVLink 1 frames (0xFE), skipped: aloft speaks MAVLink 2 only
   long unsupported_flags = 0;  // incompatibility flags other than signing
   long unsigned_refused = 0;   // with a key: no signature
   long bad_signature = 0;      // with a key: a tag that is not the key's
   long replayed = 0;           // with a key: not newer than its stream's last, or too old
-  long refused() const {
-    return bad_checksum + unknown_message + bad_length + mavlink1 + unsupported_flags +
-           unsigned_refused + bad_signature + replayed;
-  }
+  // Frames refused, for every reason (the byte counts and frames_taken left out).
+  long refused() const;
 };
+
+// One field of ParserCounts, for code that lists them all (logs, status messages, tests), so
+// that a count added to ParserCounts is added here once and reaches all of them.
+struct ParserCountField {
+  const char* name;   // the field's name: "bad_checksum"
+  const char* label;  // for logs: "bad checksum"
+  long ParserCounts::*count;
+  bool frames_refused;  // a count of refused frames, which refused() adds up
+};
+
+inline constexpr std::array kParserCountFields = {
+    ParserCountField{"frames_taken", "frames taken", &ParserCounts::frames_taken, false},
+    ParserCountField{"garbage_bytes", "garbage bytes", &ParserCounts::garbage_bytes, false},
+    ParserCountField{"truncated_bytes", "truncated bytes", &ParserCounts::truncated_bytes, false},
+    ParserCountField{"bad_checksum", "bad checksum", &ParserCounts::bad_checksum, true},
+    ParserCountField{"unknown_id", "unknown id", &ParserCounts::unknown_id, true},
+    ParserCountField{"unhandled_message", "unhandled message", &ParserCounts::unhandled_message,
+                     true},
+    ParserCountField{"mavlink1", "MAVLink 1", &ParserCounts::mavlink1, true},
+    ParserCountField{"unsupported_flags", "unsupported flags", &ParserCounts::unsupported_flags,
+                     true},
+    ParserCountField{"unsigned_refused", "unsigned", &ParserCounts::unsigned_refused, true},
+    ParserCountField{"bad_signature", "bad signature", &ParserCounts::bad_signature, true},
+    ParserCountField{"replayed", "replayed", &ParserCounts::replayed, true},
+};
+static_assert(sizeof(ParserCounts) == kParserCountFields.size() * sizeof(long),
+              "kParserCountFields lists every field of ParserCounts");
+
+inline long ParserCounts::refused() const {
+  long total = 0;
+  for (const ParserCountField& field : kParserCountFields) {
+    if (field.frames_refused) total += this->*field.count;
+  }
+  return total;
+}
 
 struct ReceivedFrame {
   FrameHeader header;
@@ -100,7 +139,7 @@ struct ReceivedFrame {
 
 class FrameParser {
  public:
-  // Without a key every well-formed frame of a known message is taken, signed or not (a
+  // Without a key every well-formed frame of a message aloft decodes is taken, signed or not (a
   // signature is then unchecked); with one, only frames validly signed with it whose timestamp
   // passes bus::ReplayGuard for their stream (link id, system id, component id).
   explicit FrameParser(std::optional<bus::BusKey> key = std::nullopt);
@@ -111,6 +150,17 @@ class FrameParser {
   void feed(std::span<const std::uint8_t> bytes, std::uint64_t now_timestamp,
             const std::function<void(const ReceivedFrame&)>& on_frame);
 
+  // Datagram links (Link::datagrams(): udp:, udpout:) call this after feeding each datagram;
+  // serial links never do, a frame may span their reads. MAVLink sends whole frames in a
+  // datagram, so what is still buffered (a frame cut short, as by a datagram larger than the
+  // receive buffer, or a false start whose length runs past the datagram, with whatever
+  // followed it) is dropped and counted as truncated_bytes. Then a stranger's tiny datagram
+  // that claims a long frame cannot swallow the next datagrams, and every frame taken lies
+  // wholly in the datagram just fed (the one Link::confirm_last_sender credits).
+  void end_datagram();
+
+  // Bytes held for a frame not yet whole.
+  std::size_t buffered_bytes() const { return buffer_.size(); }
   const ParserCounts& counts() const { return counts_; }
   // The last refusal in words ("bad checksum on msgid 84 from 1/1"), for logs; empty if none.
   const std::string& last_refusal() const { return last_refusal_; }

@@ -13,15 +13,17 @@
 #include <array>
 #include <cerrno>
 #include <charconv>
+#include <chrono>
 #include <cstring>
 #include <optional>
 #include <utility>
+#include <vector>
 
 namespace aloft::mavlink {
 namespace {
 
 constexpr int kDefaultBaud = 57600;
-// How long send() waits for a full serial device to take more bytes before giving up.
+// How long one send() waits, in all, for a full serial device to take its bytes.
 constexpr int kSerialWriteWait_ms = 200;
 
 std::string errno_text(int error) { return std::strerror(error); }
@@ -47,23 +49,33 @@ class FileDescriptor {
   int fd_ = -1;
 };
 
-// Waits up to timeout_ms for `fd` to become readable: 1 readable, 0 not yet, -1 the device hung
-// up or failed (errno-like text in `error`).
-int wait_readable(int fd, int timeout_ms, std::string& error) {
+enum class Readiness {
+  readable,       // receive() has bytes without waiting
+  not_yet,        // nothing within the wait, or interrupted by a signal
+  error_pending,  // hung up or an error reported on it (POLLHUP, POLLERR)
+  failed,         // poll(2) itself failed, or the descriptor is not open
+};
+
+// Waits up to timeout_ms for `fd` to become readable; `error` says why when it is not.
+Readiness wait_readable(int fd, int timeout_ms, std::string& error) {
   pollfd entry{fd, POLLIN, 0};
   const int ready = ::poll(&entry, 1, std::max(timeout_ms, 0));
   if (ready < 0) {
-    if (errno == EINTR) return 0;
+    if (errno == EINTR) return Readiness::not_yet;
     error = "poll: " + errno_text(errno);
-    return -1;
+    return Readiness::failed;
   }
-  if (ready == 0) return 0;
-  if (entry.revents & POLLIN) return 1;
-  if (entry.revents & (POLLHUP | POLLERR | POLLNVAL)) {
+  if (ready == 0) return Readiness::not_yet;
+  if (entry.revents & POLLIN) return Readiness::readable;
+  if (entry.revents & POLLNVAL) {
+    error = "the descriptor is not open";
+    return Readiness::failed;
+  }
+  if (entry.revents & (POLLHUP | POLLERR)) {
     error = "the device hung up or failed";
-    return -1;
+    return Readiness::error_pending;
   }
-  return 0;
+  return Readiness::not_yet;
 }
 
 struct Endpoint {
@@ -170,33 +182,40 @@ class UdpLink final : public Link {
 
   long receive(std::span<std::uint8_t> buffer, int timeout_ms) override {
     std::string why;
-    const int ready = wait_readable(socket_.get(), timeout_ms, why);
-    if (ready < 0) {
+    const Readiness readiness = wait_readable(socket_.get(), timeout_ms, why);
+    if (readiness == Readiness::failed) return ended(why);
+    if (readiness == Readiness::error_pending) {
       // A socket error (an ICMP report) is read, which clears it; a UDP socket outlives it.
       int pending = 0;
       socklen_t size = sizeof pending;
       ::getsockopt(socket_.get(), SOL_SOCKET, SO_ERROR, &pending, &size);
-      error_ = "'" + spec_ + "': " + (pending != 0 ? errno_text(pending) : why);
-      return 0;
+      return transient(pending != 0 ? errno_text(pending) : why);
     }
-    if (ready == 0) return 0;
+    if (readiness == Readiness::not_yet) return 0;
     Endpoint from;
     from.size = sizeof from.address;
+    // One datagram; MSG_TRUNC makes recvfrom give its whole size even when the buffer is smaller.
     const ssize_t got = ::recvfrom(socket_.get(), buffer.data(), buffer.size(), MSG_TRUNC,
                                    reinterpret_cast<sockaddr*>(&from.address), &from.size);
     if (got < 0) {
-      if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) return 0;
-      error_ = "'" + spec_ + "': receive: " + errno_text(errno);
-      return 0;
+      const int error = errno;
+      if (error == EAGAIN || error == EWOULDBLOCK || error == EINTR) return 0;
+      if (error == EBADF || error == ENOTSOCK || error == EFAULT || error == EINVAL) {
+        return ended("receive: " + errno_text(error));
+      }
+      return transient("receive: " + errno_text(error));
     }
     last_sender_ = from;
     if (static_cast<std::size_t>(got) > buffer.size()) {
-      error_ = "'" + spec_ + "': a datagram of " + std::to_string(got) + " bytes from " +
-               text_of(from) + " was cut to the buffer's " + std::to_string(buffer.size());
+      transient("a datagram of " + std::to_string(got) + " bytes from " + text_of(from) +
+                " was cut to the buffer's " + std::to_string(buffer.size()));
       return static_cast<long>(buffer.size());
     }
     return static_cast<long>(got);
   }
+
+  bool datagrams() const override { return true; }
+  long transient_errors() const override { return transient_errors_; }
 
   void confirm_last_sender() override {
     if (!sends_to_fixed_peer_ && last_sender_) peer_ = last_sender_;
@@ -210,6 +229,17 @@ class UdpLink final : public Link {
   int poll_fd() const override { return socket_.get(); }
 
  private:
+  // An error the link goes on after: said, counted, nothing received.
+  long transient(const std::string& why) {
+    error_ = "'" + spec_ + "': " + why;
+    ++transient_errors_;
+    return 0;
+  }
+  long ended(const std::string& why) {
+    error_ = "'" + spec_ + "': " + why;
+    return -1;
+  }
+
   Endpoint local_endpoint() const {
     Endpoint local;
     local.size = sizeof local.address;
@@ -223,6 +253,7 @@ class UdpLink final : public Link {
   std::optional<Endpoint> peer_;
   std::optional<Endpoint> last_sender_;
   std::string error_;
+  long transient_errors_ = 0;
 };
 
 class SerialLink final : public Link {
@@ -231,35 +262,41 @@ class SerialLink final : public Link {
       : spec_(std::move(spec)), device_(std::move(device)) {}
 
   bool send(std::span<const std::uint8_t> bytes) override {
-    std::size_t written = 0;
-    while (written < bytes.size()) {
-      const ssize_t wrote = ::write(device_.get(), bytes.data() + written, bytes.size() - written);
-      if (wrote > 0) {
-        written += static_cast<std::size_t>(wrote);
-        continue;
-      }
-      if (wrote < 0 && errno == EINTR) continue;
-      if (wrote < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
-        pollfd entry{device_.get(), POLLOUT, 0};
-        if (::poll(&entry, 1, kSerialWriteWait_ms) > 0 && (entry.revents & POLLOUT)) continue;
-        error_ = "'" + spec_ + "': the device takes no more bytes (" + std::to_string(written) +
-                 " of " + std::to_string(bytes.size()) + " written)";
+    // The rest of a frame started earlier goes first: a new frame after half of one would make
+    // the receiver drop both.
+    if (!unsent_.empty()) {
+      const Written finished = write_within_wait(unsent_);
+      unsent_.erase(unsent_.begin(), unsent_.begin() + static_cast<std::ptrdiff_t>(finished.bytes));
+      if (!unsent_.empty()) {
+        if (!finished.failed) {
+          error_ = "'" + spec_ + "': the device takes no more bytes (" +
+                   std::to_string(unsent_.size()) +
+                   " bytes of an earlier frame still to write; this one not started)";
+        }
         return false;
       }
-      error_ = "'" + spec_ + "': write: " + (wrote < 0 ? errno_text(errno) : "nothing written");
-      return false;
     }
-    return true;
+    const Written written = write_within_wait(bytes);
+    if (written.bytes == bytes.size()) return true;
+    if (written.bytes > 0) {
+      unsent_.assign(bytes.begin() + static_cast<std::ptrdiff_t>(written.bytes), bytes.end());
+    }
+    if (!written.failed) {
+      error_ = "'" + spec_ + "': the device takes no more bytes (" + std::to_string(written.bytes) +
+               " of " + std::to_string(bytes.size()) + " written" +
+               (written.bytes > 0 ? "; the rest goes first on the next send)" : ")");
+    }
+    return false;
   }
 
   long receive(std::span<std::uint8_t> buffer, int timeout_ms) override {
     std::string why;
-    const int ready = wait_readable(device_.get(), timeout_ms, why);
-    if (ready < 0) {
+    const Readiness readiness = wait_readable(device_.get(), timeout_ms, why);
+    if (readiness == Readiness::failed || readiness == Readiness::error_pending) {
       error_ = "'" + spec_ + "': " + why;
       return -1;
     }
-    if (ready == 0) return 0;
+    if (readiness == Readiness::not_yet) return 0;
     const ssize_t got = ::read(device_.get(), buffer.data(), buffer.size());
     if (got > 0) return static_cast<long>(got);
     if (got < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) return 0;
@@ -267,14 +304,56 @@ class SerialLink final : public Link {
     return -1;
   }
 
+  bool datagrams() const override { return false; }
+  // A tty's errors all end the link.
+  long transient_errors() const override { return 0; }
   std::string describe() const override { return spec_; }
   const std::string& error() const override { return error_; }
   int poll_fd() const override { return device_.get(); }
 
  private:
+  struct Written {
+    std::size_t bytes = 0;
+    bool failed = false;  // a write error other than a full device, said in error_
+  };
+
+  // Writes as much of `bytes` as the device takes within kSerialWriteWait_ms, retrying when a
+  // signal interrupts the write or the wait.
+  Written write_within_wait(std::span<const std::uint8_t> bytes) {
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::milliseconds(kSerialWriteWait_ms);
+    Written written;
+    while (written.bytes < bytes.size()) {
+      const ssize_t wrote =
+          ::write(device_.get(), bytes.data() + written.bytes, bytes.size() - written.bytes);
+      if (wrote > 0) {
+        written.bytes += static_cast<std::size_t>(wrote);
+        continue;
+      }
+      if (wrote < 0 && errno == EINTR) continue;
+      if (wrote < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+            deadline - std::chrono::steady_clock::now());
+        if (left.count() <= 0) break;  // full for the whole wait
+        pollfd entry{device_.get(), POLLOUT, 0};
+        if (::poll(&entry, 1, static_cast<int>(left.count())) < 0 && errno != EINTR) {
+          error_ = "'" + spec_ + "': poll: " + errno_text(errno);
+          written.failed = true;
+          break;
+        }
+        continue;  // writable, hung up (the write says so), interrupted, or the wait is over
+      }
+      error_ = "'" + spec_ + "': write: " + (wrote < 0 ? errno_text(errno) : "nothing written");
+      written.failed = true;
+      break;
+    }
+    return written;
+  }
+
   std::string spec_;
   FileDescriptor device_;
   std::string error_;
+  std::vector<std::uint8_t> unsent_;  // the rest of a frame the device took only part of
 };
 
 std::optional<speed_t> speed_of(long baud) {
@@ -327,13 +406,19 @@ LinkOpening open_udp(const std::string& spec, const std::string& rest, bool list
 LinkOpening open_serial(const std::string& spec, const std::string& rest) {
   std::string device = rest;
   long baud = kDefaultBaud;
+  // Only an all-digit suffix is a baud: device names may hold ':' themselves (udev's
+  // /dev/serial/by-path/pci-0000:00:14.0-usb-0:1:1.0-port0).
   const std::size_t colon = rest.rfind(':');
   if (colon != std::string::npos) {
-    const std::string baud_text = rest.substr(colon + 1);
-    const std::optional<long> number = number_of(baud_text);
-    if (!number) return failed(spec, "baud rate '" + baud_text + "' is not a number");
-    baud = *number;
-    device = rest.substr(0, colon);
+    const std::string suffix = rest.substr(colon + 1);
+    if (suffix.empty()) return failed(spec, "expected a baud rate after the last ':'");
+    if (std::all_of(suffix.begin(), suffix.end(),
+                    [](char digit) { return digit >= '0' && digit <= '9'; })) {
+      const std::optional<long> number = number_of(suffix);
+      if (!number) return failed(spec, "baud rate " + suffix + " is not a standard rate");
+      baud = *number;
+      device = rest.substr(0, colon);
+    }
   }
   if (device.empty()) return failed(spec, "expected serial:DEVICE[:BAUD]");
   const std::optional<speed_t> speed = speed_of(baud);

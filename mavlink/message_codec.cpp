@@ -7,6 +7,7 @@
 #include <array>
 #include <bit>
 #include <cstring>
+#include <iterator>
 #include <type_traits>
 #include <utility>
 
@@ -22,154 +23,154 @@ struct Definition;
 template <>
 struct Definition<Heartbeat> {
   static constexpr std::uint32_t id = 0;
-  template <typename M, typename Visitor>
-  static void fields(M& m, Visitor& v) {
-    v.field("type", m.type);
-    v.field("autopilot", m.autopilot);
-    v.field("base_mode", m.base_mode);
-    v.field("custom_mode", m.custom_mode);
-    v.field("system_status", m.system_status);
-    v.field("mavlink_version", m.mavlink_version);
+  template <typename MessageType, typename Visitor>
+  static void fields(MessageType& message, Visitor& visitor) {
+    visitor.field("type", message.type);
+    visitor.field("autopilot", message.autopilot);
+    visitor.field("base_mode", message.base_mode);
+    visitor.field("custom_mode", message.custom_mode);
+    visitor.field("system_status", message.system_status);
+    visitor.field("mavlink_version", message.mavlink_version);
   }
 };
 
 template <>
 struct Definition<Attitude> {
   static constexpr std::uint32_t id = 30;
-  template <typename M, typename Visitor>
-  static void fields(M& m, Visitor& v) {
-    v.field("time_boot_ms", m.time_boot_ms);
-    v.field("roll", m.roll);
-    v.field("pitch", m.pitch);
-    v.field("yaw", m.yaw);
-    v.field("rollspeed", m.rollspeed);
-    v.field("pitchspeed", m.pitchspeed);
-    v.field("yawspeed", m.yawspeed);
+  template <typename MessageType, typename Visitor>
+  static void fields(MessageType& message, Visitor& visitor) {
+    visitor.field("time_boot_ms", message.time_boot_ms);
+    visitor.field("roll", message.roll);
+    visitor.field("pitch", message.pitch);
+    visitor.field("yaw", message.yaw);
+    visitor.field("rollspeed", message.rollspeed);
+    visitor.field("pitchspeed", message.pitchspeed);
+    visitor.field("yawspeed", message.yawspeed);
   }
 };
 
 template <>
 struct Definition<LocalPositionNed> {
   static constexpr std::uint32_t id = 32;
-  template <typename M, typename Visitor>
-  static void fields(M& m, Visitor& v) {
-    v.field("time_boot_ms", m.time_boot_ms);
-    v.field("x", m.x);
-    v.field("y", m.y);
-    v.field("z", m.z);
-    v.field("vx", m.vx);
-    v.field("vy", m.vy);
-    v.field("vz", m.vz);
+  template <typename MessageType, typename Visitor>
+  static void fields(MessageType& message, Visitor& visitor) {
+    visitor.field("time_boot_ms", message.time_boot_ms);
+    visitor.field("x", message.x);
+    visitor.field("y", message.y);
+    visitor.field("z", message.z);
+    visitor.field("vx", message.vx);
+    visitor.field("vy", message.vy);
+    visitor.field("vz", message.vz);
   }
 };
 
 template <>
 struct Definition<CommandLong> {
   static constexpr std::uint32_t id = 76;
-  template <typename M, typename Visitor>
-  static void fields(M& m, Visitor& v) {
-    v.field("target_system", m.target_system);
-    v.field("target_component", m.target_component);
-    v.field("command", m.command);
-    v.field("confirmation", m.confirmation);
-    v.field("param1", m.param1);
-    v.field("param2", m.param2);
-    v.field("param3", m.param3);
-    v.field("param4", m.param4);
-    v.field("param5", m.param5);
-    v.field("param6", m.param6);
-    v.field("param7", m.param7);
+  template <typename MessageType, typename Visitor>
+  static void fields(MessageType& message, Visitor& visitor) {
+    visitor.field("target_system", message.target_system);
+    visitor.field("target_component", message.target_component);
+    visitor.field("command", message.command);
+    visitor.field("confirmation", message.confirmation);
+    visitor.field("param1", message.param1);
+    visitor.field("param2", message.param2);
+    visitor.field("param3", message.param3);
+    visitor.field("param4", message.param4);
+    visitor.field("param5", message.param5);
+    visitor.field("param6", message.param6);
+    visitor.field("param7", message.param7);
   }
 };
 
 template <>
 struct Definition<CommandAck> {
   static constexpr std::uint32_t id = 77;
-  template <typename M, typename Visitor>
-  static void fields(M& m, Visitor& v) {
-    v.field("command", m.command);
-    v.field("result", m.result);
-    v.extensions();
-    v.field("progress", m.progress);
-    v.field("result_param2", m.result_param2);
-    v.field("target_system", m.target_system);
-    v.field("target_component", m.target_component);
+  template <typename MessageType, typename Visitor>
+  static void fields(MessageType& message, Visitor& visitor) {
+    visitor.field("command", message.command);
+    visitor.field("result", message.result);
+    visitor.extensions();
+    visitor.field("progress", message.progress);
+    visitor.field("result_param2", message.result_param2);
+    visitor.field("target_system", message.target_system);
+    visitor.field("target_component", message.target_component);
   }
 };
 
 template <>
 struct Definition<SetPositionTargetLocalNed> {
   static constexpr std::uint32_t id = 84;
-  template <typename M, typename Visitor>
-  static void fields(M& m, Visitor& v) {
-    v.field("time_boot_ms", m.time_boot_ms);
-    v.field("target_system", m.target_system);
-    v.field("target_component", m.target_component);
-    v.field("coordinate_frame", m.coordinate_frame);
-    v.field("type_mask", m.type_mask);
-    v.field("x", m.x);
-    v.field("y", m.y);
-    v.field("z", m.z);
-    v.field("vx", m.vx);
-    v.field("vy", m.vy);
-    v.field("vz", m.vz);
-    v.field("afx", m.afx);
-    v.field("afy", m.afy);
-    v.field("afz", m.afz);
-    v.field("yaw", m.yaw);
-    v.field("yaw_rate", m.yaw_rate);
+  template <typename MessageType, typename Visitor>
+  static void fields(MessageType& message, Visitor& visitor) {
+    visitor.field("time_boot_ms", message.time_boot_ms);
+    visitor.field("target_system", message.target_system);
+    visitor.field("target_component", message.target_component);
+    visitor.field("coordinate_frame", message.coordinate_frame);
+    visitor.field("type_mask", message.type_mask);
+    visitor.field("x", message.x);
+    visitor.field("y", message.y);
+    visitor.field("z", message.z);
+    visitor.field("vx", message.vx);
+    visitor.field("vy", message.vy);
+    visitor.field("vz", message.vz);
+    visitor.field("afx", message.afx);
+    visitor.field("afy", message.afy);
+    visitor.field("afz", message.afz);
+    visitor.field("yaw", message.yaw);
+    visitor.field("yaw_rate", message.yaw_rate);
   }
 };
 
 template <>
 struct Definition<PositionTargetLocalNed> {
   static constexpr std::uint32_t id = 85;
-  template <typename M, typename Visitor>
-  static void fields(M& m, Visitor& v) {
-    v.field("time_boot_ms", m.time_boot_ms);
-    v.field("coordinate_frame", m.coordinate_frame);
-    v.field("type_mask", m.type_mask);
-    v.field("x", m.x);
-    v.field("y", m.y);
-    v.field("z", m.z);
-    v.field("vx", m.vx);
-    v.field("vy", m.vy);
-    v.field("vz", m.vz);
-    v.field("afx", m.afx);
-    v.field("afy", m.afy);
-    v.field("afz", m.afz);
-    v.field("yaw", m.yaw);
-    v.field("yaw_rate", m.yaw_rate);
+  template <typename MessageType, typename Visitor>
+  static void fields(MessageType& message, Visitor& visitor) {
+    visitor.field("time_boot_ms", message.time_boot_ms);
+    visitor.field("coordinate_frame", message.coordinate_frame);
+    visitor.field("type_mask", message.type_mask);
+    visitor.field("x", message.x);
+    visitor.field("y", message.y);
+    visitor.field("z", message.z);
+    visitor.field("vx", message.vx);
+    visitor.field("vy", message.vy);
+    visitor.field("vz", message.vz);
+    visitor.field("afx", message.afx);
+    visitor.field("afy", message.afy);
+    visitor.field("afz", message.afz);
+    visitor.field("yaw", message.yaw);
+    visitor.field("yaw_rate", message.yaw_rate);
   }
 };
 
 template <>
 struct Definition<HomePosition> {
   static constexpr std::uint32_t id = 242;
-  template <typename M, typename Visitor>
-  static void fields(M& m, Visitor& v) {
-    v.field("latitude", m.latitude);
-    v.field("longitude", m.longitude);
-    v.field("altitude", m.altitude);
-    v.field("x", m.x);
-    v.field("y", m.y);
-    v.field("z", m.z);
-    v.array("q", m.q);
-    v.field("approach_x", m.approach_x);
-    v.field("approach_y", m.approach_y);
-    v.field("approach_z", m.approach_z);
-    v.extensions();
-    v.field("time_usec", m.time_usec);
+  template <typename MessageType, typename Visitor>
+  static void fields(MessageType& message, Visitor& visitor) {
+    visitor.field("latitude", message.latitude);
+    visitor.field("longitude", message.longitude);
+    visitor.field("altitude", message.altitude);
+    visitor.field("x", message.x);
+    visitor.field("y", message.y);
+    visitor.field("z", message.z);
+    visitor.array("q", message.q);
+    visitor.field("approach_x", message.approach_x);
+    visitor.field("approach_y", message.approach_y);
+    visitor.field("approach_z", message.approach_z);
+    visitor.extensions();
+    visitor.field("time_usec", message.time_usec);
   }
 };
 
 template <>
 struct Definition<ExtendedSysState> {
   static constexpr std::uint32_t id = 245;
-  template <typename M, typename Visitor>
-  static void fields(M& m, Visitor& v) {
-    v.field("vtol_state", m.vtol_state);
-    v.field("landed_state", m.landed_state);
+  template <typename MessageType, typename Visitor>
+  static void fields(MessageType& message, Visitor& visitor) {
+    visitor.field("vtol_state", message.vtol_state);
+    visitor.field("landed_state", message.landed_state);
   }
 };
 
@@ -178,31 +179,55 @@ constexpr std::size_t kStatusTextSize_bytes = 50;
 template <>
 struct Definition<StatusText> {
   static constexpr std::uint32_t id = 253;
-  template <typename M, typename Visitor>
-  static void fields(M& m, Visitor& v) {
-    v.field("severity", m.severity);
-    v.text("text", m.text, kStatusTextSize_bytes);
-    v.extensions();
-    v.field("id", m.id);
-    v.field("chunk_seq", m.chunk_seq);
+  template <typename MessageType, typename Visitor>
+  static void fields(MessageType& message, Visitor& visitor) {
+    visitor.field("severity", message.severity);
+    visitor.text("text", message.text, kStatusTextSize_bytes);
+    visitor.extensions();
+    visitor.field("id", message.id);
+    visitor.field("chunk_seq", message.chunk_seq);
   }
 };
 
-// The table framing reads, in the order of Message's alternatives. CRC_EXTRA and the sizes are
-// common.xml's (as mavgen and the mavlink-mappings package give them); the unit tests check them
-// against what the definitions above compute.
-constexpr std::array<MessageInfo, std::variant_size_v<Message>> kMessages = {{
-    {0, "HEARTBEAT", 50, 9, 9},
-    {30, "ATTITUDE", 39, 28, 28},
-    {32, "LOCAL_POSITION_NED", 185, 28, 28},
-    {76, "COMMAND_LONG", 152, 33, 33},
-    {77, "COMMAND_ACK", 143, 3, 10},
-    {84, "SET_POSITION_TARGET_LOCAL_NED", 143, 53, 53},
-    {85, "POSITION_TARGET_LOCAL_NED", 140, 51, 51},
-    {242, "HOME_POSITION", 104, 52, 60},
-    {245, "EXTENDED_SYS_STATE", 130, 2, 2},
-    {253, "STATUSTEXT", 83, 51, 54},
-}};
+// Every message of common.xml, by id: what framing checks each frame's checksum and skips it
+// whole with. Generated from the mavlink-mappings package (the file says how and from which
+// version); the unit tests check the ten rows aloft decodes against what the definitions above
+// compute.
+constexpr MessageInfo kCommonMessages[] = {
+#include "common_messages.inc"
+};
+
+constexpr bool sorted_by_id() {
+  for (std::size_t row = 1; row < std::size(kCommonMessages); ++row) {
+    if (kCommonMessages[row - 1].id >= kCommonMessages[row].id) return false;
+  }
+  return true;
+}
+static_assert(sorted_by_id(), "common_messages.inc lists each id once, in increasing order");
+
+constexpr const MessageInfo* common_message(std::uint32_t id) {
+  const MessageInfo* const end = std::end(kCommonMessages);
+  const MessageInfo* const found = std::lower_bound(
+      std::begin(kCommonMessages), end, id,
+      [](const MessageInfo& info, std::uint32_t wanted) { return info.id < wanted; });
+  return found != end && found->id == id ? found : nullptr;
+}
+
+// The rows of the ten messages aloft decodes, in the order of Message's alternatives.
+template <std::size_t... I>
+constexpr std::array<const MessageInfo*, sizeof...(I)> decoded_rows(std::index_sequence<I...>) {
+  return {common_message(Definition<std::variant_alternative_t<I, Message>>::id)...};
+}
+constexpr std::array<const MessageInfo*, std::variant_size_v<Message>> kDecodedMessages =
+    decoded_rows(std::make_index_sequence<std::variant_size_v<Message>>{});
+
+constexpr bool every_decoded_message_is_common() {
+  for (const MessageInfo* info : kDecodedMessages) {
+    if (info == nullptr) return false;
+  }
+  return true;
+}
+static_assert(every_decoded_message_is_common(), "each message aloft decodes is in common.xml");
 
 template <typename T>
 constexpr const char* type_name() {
@@ -254,10 +279,11 @@ class LayoutCollector {
 MessageLayout layout_from(std::vector<FieldLayout> fields) {
   // Extensions stay in definition order after the base fields, which sort by element size.
   const auto first_extension = std::stable_partition(
-      fields.begin(), fields.end(), [](const FieldLayout& f) { return !f.extension; });
-  std::stable_sort(fields.begin(), first_extension, [](const FieldLayout& a, const FieldLayout& b) {
-    return a.element_size_bytes > b.element_size_bytes;
-  });
+      fields.begin(), fields.end(), [](const FieldLayout& field) { return !field.extension; });
+  std::stable_sort(fields.begin(), first_extension,
+                   [](const FieldLayout& first, const FieldLayout& second) {
+                     return first.element_size_bytes > second.element_size_bytes;
+                   });
   MessageLayout layout;
   std::size_t offset = 0;
   for (FieldLayout& field : fields) {
@@ -419,34 +445,30 @@ const MessageLayout* layout_of_alternative(std::uint32_t id) {
   }
 }
 
-// The table's order is the variant's: checked once, at compile time.
-template <std::size_t... I>
-constexpr bool table_follows_variant(std::index_sequence<I...>) {
-  return ((kMessages[I].id == Definition<std::variant_alternative_t<I, Message>>::id) && ...);
-}
-static_assert(table_follows_variant(std::make_index_sequence<std::variant_size_v<Message>>{}),
-              "kMessages lists the messages in the order of Message's alternatives");
-
 }  // namespace
 
-const MessageInfo* find_message(std::uint32_t id) {
-  for (const MessageInfo& info : kMessages) {
-    if (info.id == id) return &info;
-  }
-  return nullptr;
+std::span<const MessageInfo> common_messages() { return kCommonMessages; }
+
+const MessageInfo* find_message(std::uint32_t id) { return common_message(id); }
+
+bool decodes(std::uint32_t id) {
+  return std::any_of(kDecodedMessages.begin(), kDecodedMessages.end(),
+                     [id](const MessageInfo* info) { return info->id == id; });
 }
 
-const MessageInfo& info_of(const Message& message) { return kMessages[message.index()]; }
+const MessageInfo& info_of(const Message& message) { return *kDecodedMessages[message.index()]; }
 
 std::vector<std::uint8_t> encode_payload(const Message& message) {
-  return std::visit([](const auto& m) { return encode(m); }, message);
+  return std::visit([](const auto& alternative) { return encode(alternative); }, message);
 }
 
 std::optional<Message> decode_payload(std::uint32_t id, std::span<const std::uint8_t> payload) {
-  const MessageInfo* info = find_message(id);
-  if (info == nullptr || payload.size() > info->size_bytes) return std::nullopt;
-  std::vector<std::uint8_t> extended(info->size_bytes, 0);
-  std::copy(payload.begin(), payload.end(), extended.begin());
+  if (!decodes(id)) return std::nullopt;
+  const MessageInfo& info = *find_message(id);
+  // Shorter: the missing bytes read as zero. Longer: the bytes past aloft's definition are
+  // extension fields newer than it, which MAVLink 2 says a receiver ignores.
+  std::vector<std::uint8_t> extended(info.size_bytes, 0);
+  std::copy_n(payload.begin(), std::min(payload.size(), extended.size()), extended.begin());
   return decode_alternative(id, extended);
 }
 

@@ -131,9 +131,11 @@ void write_mavlink_seeds() {
 
   // Every refusal once, between frames that are taken.
   std::vector<std::uint8_t> refusals = {'n', 'o', 'i', 's', 'e'};
-  append_bytes(refusals, raw_frame(true, 0, {0, 0, 4, 3, 2, 12, 0x81, 4, 3}, 50));    // MAVLink 1
-  append_bytes(refusals, raw_frame(false, 1, {1, 2, 3, 4}, 124));                     // unknown id
-  append_bytes(refusals, raw_frame(false, 0, std::vector<std::uint8_t>(12, 5), 50));  // too long
+  append_bytes(refusals, raw_frame(true, 0, {0, 0, 4, 3, 2, 12, 0x81, 4, 3}, 50));  // MAVLink 1
+  append_bytes(refusals, raw_frame(false, 1, {1, 2, 3, 4}, 124));    // unhandled (SYS_STATUS)
+  append_bytes(refusals, raw_frame(false, 0x012345, {1, 2, 3}, 0));  // unknown id
+  // Longer than aloft's HEARTBEAT: taken, the extra bytes ignored.
+  append_bytes(refusals, raw_frame(false, 0, std::vector<std::uint8_t>(12, 5), 50));
   append_bytes(refusals, raw_frame(false, 245, {1, 2}, 130, 0x04));  // unsupported flags
   std::vector<std::uint8_t> corrupted = plain.write(samples[5]);
   corrupted[14] ^= 0x20;

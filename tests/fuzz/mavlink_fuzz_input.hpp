@@ -1,8 +1,10 @@
-// The input format of the mavlink_frame fuzz target, shared with make_corpus.cpp, which writes its
-// seeds: one control byte, then the bytes as they came off a MAVLink link. The control byte's bit 0
-// gives the parser the fixed key (bytes 0, 1, ..., 31, as the bus_signature target's), bits 1-4
-// pick the message whose decode_payload gets the bytes too (modulo the ten), bits 5-7 the size of
-// the pieces the stream is fed in the second time.
+// The input format of the mavlink_frame fuzz target (targets/mavlink_frame.cpp), written down once
+// for the target that reads it and for make_corpus.cpp, which writes its seeds in it: one control
+// byte, then the bytes as they came off a MAVLink link. The control byte's bit 0 gives the parser
+// the fixed key (bytes 0, 1, ..., 31, as the bus_signature target's), bits 1-4 pick the message
+// whose decode_payload gets the bytes too (modulo the ten), bits 5-7 the size of the pieces the
+// stream is fed in the second time (and the datagrams of the third). Plain values and pure
+// functions; the key is built once, on first use, and only read after: any thread may call them.
 #pragma once
 
 #include "bus_key.hpp"

@@ -48,9 +48,9 @@ std::string hex_of(const Bytes& bytes) {
 std::optional<Bytes> bytes_of_hex(const std::string& text) {
   if (text.size() % 2 != 0) return std::nullopt;
   Bytes bytes;
-  for (std::size_t i = 0; i < text.size(); i += 2) {
+  for (std::size_t at = 0; at < text.size(); at += 2) {
     unsigned value = 0;
-    if (std::sscanf(text.c_str() + i, "%2x", &value) != 1) return std::nullopt;
+    if (std::sscanf(text.c_str() + at, "%2x", &value) != 1) return std::nullopt;
     bytes.push_back(static_cast<std::uint8_t>(value));
   }
   return bytes;
@@ -60,96 +60,100 @@ double exact(float value) { return static_cast<double>(value); }
 
 // Each message's fields by their common.xml names, written out from the structs themselves (not
 // through the codec's definitions), so a field the codec misplaces shows.
-json fields_of(const Heartbeat& m) {
-  return {{"type", m.type},
-          {"autopilot", m.autopilot},
-          {"base_mode", m.base_mode},
-          {"custom_mode", m.custom_mode},
-          {"system_status", m.system_status},
-          {"mavlink_version", m.mavlink_version}};
+json fields_of(const Heartbeat& message) {
+  return {{"type", message.type},
+          {"autopilot", message.autopilot},
+          {"base_mode", message.base_mode},
+          {"custom_mode", message.custom_mode},
+          {"system_status", message.system_status},
+          {"mavlink_version", message.mavlink_version}};
 }
-json fields_of(const Attitude& m) {
-  return {{"time_boot_ms", m.time_boot_ms},  {"roll", exact(m.roll)},
-          {"pitch", exact(m.pitch)},         {"yaw", exact(m.yaw)},
-          {"rollspeed", exact(m.rollspeed)}, {"pitchspeed", exact(m.pitchspeed)},
-          {"yawspeed", exact(m.yawspeed)}};
+json fields_of(const Attitude& message) {
+  return {{"time_boot_ms", message.time_boot_ms},  {"roll", exact(message.roll)},
+          {"pitch", exact(message.pitch)},         {"yaw", exact(message.yaw)},
+          {"rollspeed", exact(message.rollspeed)}, {"pitchspeed", exact(message.pitchspeed)},
+          {"yawspeed", exact(message.yawspeed)}};
 }
-json fields_of(const LocalPositionNed& m) {
-  return {{"time_boot_ms", m.time_boot_ms},
-          {"x", exact(m.x)},
-          {"y", exact(m.y)},
-          {"z", exact(m.z)},
-          {"vx", exact(m.vx)},
-          {"vy", exact(m.vy)},
-          {"vz", exact(m.vz)}};
+json fields_of(const LocalPositionNed& message) {
+  return {{"time_boot_ms", message.time_boot_ms},
+          {"x", exact(message.x)},
+          {"y", exact(message.y)},
+          {"z", exact(message.z)},
+          {"vx", exact(message.vx)},
+          {"vy", exact(message.vy)},
+          {"vz", exact(message.vz)}};
 }
-json fields_of(const CommandLong& m) {
-  return {{"target_system", m.target_system},
-          {"target_component", m.target_component},
-          {"command", m.command},
-          {"confirmation", m.confirmation},
-          {"param1", exact(m.param1)},
-          {"param2", exact(m.param2)},
-          {"param3", exact(m.param3)},
-          {"param4", exact(m.param4)},
-          {"param5", exact(m.param5)},
-          {"param6", exact(m.param6)},
-          {"param7", exact(m.param7)}};
+json fields_of(const CommandLong& message) {
+  return {{"target_system", message.target_system},
+          {"target_component", message.target_component},
+          {"command", message.command},
+          {"confirmation", message.confirmation},
+          {"param1", exact(message.param1)},
+          {"param2", exact(message.param2)},
+          {"param3", exact(message.param3)},
+          {"param4", exact(message.param4)},
+          {"param5", exact(message.param5)},
+          {"param6", exact(message.param6)},
+          {"param7", exact(message.param7)}};
 }
-json fields_of(const CommandAck& m) {
-  return {{"command", m.command},
-          {"result", m.result},
-          {"progress", m.progress},
-          {"result_param2", m.result_param2},
-          {"target_system", m.target_system},
-          {"target_component", m.target_component}};
+json fields_of(const CommandAck& message) {
+  return {{"command", message.command},
+          {"result", message.result},
+          {"progress", message.progress},
+          {"result_param2", message.result_param2},
+          {"target_system", message.target_system},
+          {"target_component", message.target_component}};
 }
 template <typename Setpoint>
-json setpoint_fields(const Setpoint& m) {
-  return {{"time_boot_ms", m.time_boot_ms},
-          {"coordinate_frame", m.coordinate_frame},
-          {"type_mask", m.type_mask},
-          {"x", exact(m.x)},
-          {"y", exact(m.y)},
-          {"z", exact(m.z)},
-          {"vx", exact(m.vx)},
-          {"vy", exact(m.vy)},
-          {"vz", exact(m.vz)},
-          {"afx", exact(m.afx)},
-          {"afy", exact(m.afy)},
-          {"afz", exact(m.afz)},
-          {"yaw", exact(m.yaw)},
-          {"yaw_rate", exact(m.yaw_rate)}};
+json setpoint_fields(const Setpoint& message) {
+  return {{"time_boot_ms", message.time_boot_ms},
+          {"coordinate_frame", message.coordinate_frame},
+          {"type_mask", message.type_mask},
+          {"x", exact(message.x)},
+          {"y", exact(message.y)},
+          {"z", exact(message.z)},
+          {"vx", exact(message.vx)},
+          {"vy", exact(message.vy)},
+          {"vz", exact(message.vz)},
+          {"afx", exact(message.afx)},
+          {"afy", exact(message.afy)},
+          {"afz", exact(message.afz)},
+          {"yaw", exact(message.yaw)},
+          {"yaw_rate", exact(message.yaw_rate)}};
 }
-json fields_of(const SetPositionTargetLocalNed& m) {
-  json fields = setpoint_fields(m);
-  fields["target_system"] = m.target_system;
-  fields["target_component"] = m.target_component;
+json fields_of(const SetPositionTargetLocalNed& message) {
+  json fields = setpoint_fields(message);
+  fields["target_system"] = message.target_system;
+  fields["target_component"] = message.target_component;
   return fields;
 }
-json fields_of(const PositionTargetLocalNed& m) { return setpoint_fields(m); }
-json fields_of(const HomePosition& m) {
-  return {{"latitude", m.latitude},
-          {"longitude", m.longitude},
-          {"altitude", m.altitude},
-          {"x", exact(m.x)},
-          {"y", exact(m.y)},
-          {"z", exact(m.z)},
-          {"q", {exact(m.q[0]), exact(m.q[1]), exact(m.q[2]), exact(m.q[3])}},
-          {"approach_x", exact(m.approach_x)},
-          {"approach_y", exact(m.approach_y)},
-          {"approach_z", exact(m.approach_z)},
-          {"time_usec", std::to_string(m.time_usec)}};
+json fields_of(const PositionTargetLocalNed& message) { return setpoint_fields(message); }
+json fields_of(const HomePosition& message) {
+  return {
+      {"latitude", message.latitude},
+      {"longitude", message.longitude},
+      {"altitude", message.altitude},
+      {"x", exact(message.x)},
+      {"y", exact(message.y)},
+      {"z", exact(message.z)},
+      {"q", {exact(message.q[0]), exact(message.q[1]), exact(message.q[2]), exact(message.q[3])}},
+      {"approach_x", exact(message.approach_x)},
+      {"approach_y", exact(message.approach_y)},
+      {"approach_z", exact(message.approach_z)},
+      {"time_usec", std::to_string(message.time_usec)}};
 }
-json fields_of(const ExtendedSysState& m) {
-  return {{"vtol_state", m.vtol_state}, {"landed_state", m.landed_state}};
+json fields_of(const ExtendedSysState& message) {
+  return {{"vtol_state", message.vtol_state}, {"landed_state", message.landed_state}};
 }
-json fields_of(const StatusText& m) {
-  return {{"severity", m.severity}, {"text", m.text}, {"id", m.id}, {"chunk_seq", m.chunk_seq}};
+json fields_of(const StatusText& message) {
+  return {{"severity", message.severity},
+          {"text", message.text},
+          {"id", message.id},
+          {"chunk_seq", message.chunk_seq}};
 }
 
 json fields_of(const Message& message) {
-  return std::visit([](const auto& m) { return fields_of(m); }, message);
+  return std::visit([](const auto& alternative) { return fields_of(alternative); }, message);
 }
 
 json frame_line(const Message& message, const Bytes& frame, const char* variant) {
@@ -190,24 +194,18 @@ int write_frames(const aloft::bus::BusKey& key, std::uint8_t link_id, std::uint6
   }
   // Each message at its defaults: mostly zeros, so the payload is cut.
   for (const Message& sample : samples) {
-    const Message defaults =
-        std::visit([](const auto& m) -> Message { return std::decay_t<decltype(m)>{}; }, sample);
+    const Message defaults = std::visit(
+        [](const auto& alternative) -> Message { return std::decay_t<decltype(alternative)>{}; },
+        sample);
     std::cout << frame_line(defaults, plain.write(defaults), "defaults").dump() << '\n';
   }
   return 0;
 }
 
 json counts_of(const ParserCounts& counts) {
-  return {{"frames_taken", counts.frames_taken},
-          {"garbage_bytes", counts.garbage_bytes},
-          {"bad_checksum", counts.bad_checksum},
-          {"unknown_message", counts.unknown_message},
-          {"bad_length", counts.bad_length},
-          {"mavlink1", counts.mavlink1},
-          {"unsupported_flags", counts.unsupported_flags},
-          {"unsigned_refused", counts.unsigned_refused},
-          {"bad_signature", counts.bad_signature},
-          {"replayed", counts.replayed}};
+  json fields = json::object();
+  for (const ParserCountField& field : kParserCountFields) fields[field.name] = counts.*field.count;
+  return fields;
 }
 
 int read_frames(const aloft::bus::BusKey& key, std::uint64_t now_timestamp) {
@@ -239,6 +237,7 @@ int read_frames(const aloft::bus::BusKey& key, std::uint64_t now_timestamp) {
                         {"signature_verified", frame.signature_verified},
                         {"fields", fields_of(frame.message)}});
     });
+    parser.end_datagram();  // each line is one datagram's worth
     std::cout << json{{"frames", frames},
                       {"counts", counts_of(parser.counts())},
                       {"last_refusal", parser.last_refusal()}}

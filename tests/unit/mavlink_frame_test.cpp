@@ -1,7 +1,9 @@
 // mavlink/frame: frames as MAVLink 2 writes them (header, cut payload, checksum with CRC_EXTRA,
 // sequence numbers, signature), and a parser that takes them in any split, skips and counts
-// garbage, bad checksums, unknown ids, long payloads, MAVLink 1 frames and unsupported flags,
-// and with a key refuses unsigned, wrongly signed and replayed frames.
+// garbage, bad checksums, ids outside common.xml, common messages aloft does not decode, MAVLink
+// 1 frames and unsupported flags, takes payloads longer than its definitions, drops what a
+// datagram leaves unfinished, with a key refuses unsigned, wrongly signed and replayed frames,
+// and accounts for every byte fed.
 #include "frame.hpp"
 
 #include "checksum.hpp"
@@ -10,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -119,14 +122,15 @@ TEST(MavlinkFrame, EveryMessageRoundTripsWithItsHeader) {
   FrameWriter writer(1, 191);
   FrameParser parser;
   const std::vector<Message> samples = sample_messages();
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const std::vector<ReceivedFrame> frames = parse(parser, writer.write(samples[i]));
-    ASSERT_EQ(frames.size(), 1u) << info_of(samples[i]).name;
-    EXPECT_TRUE(frames[0].message == samples[i]) << info_of(samples[i]).name;
-    EXPECT_EQ(frames[0].header.message_id, info_of(samples[i]).id);
+  for (std::size_t sequence = 0; sequence < samples.size(); ++sequence) {
+    const Message& sample = samples[sequence];
+    const std::vector<ReceivedFrame> frames = parse(parser, writer.write(sample));
+    ASSERT_EQ(frames.size(), 1u) << info_of(sample).name;
+    EXPECT_TRUE(frames[0].message == sample) << info_of(sample).name;
+    EXPECT_EQ(frames[0].header.message_id, info_of(sample).id);
     EXPECT_EQ(frames[0].header.system_id, 1);
     EXPECT_EQ(frames[0].header.component_id, 191);
-    EXPECT_EQ(frames[0].header.sequence, i);
+    EXPECT_EQ(frames[0].header.sequence, sequence);
     EXPECT_EQ(frames[0].header.incompat_flags, 0);
     EXPECT_FALSE(frames[0].signature_verified);
   }
@@ -175,8 +179,8 @@ TEST(MavlinkFrame, AnEmptyPayloadReadsAsAllZero) {
 
 TEST(MavlinkFrame, SequenceNumbersCountUpAndWrapAt256) {
   FrameWriter writer(1, 1);
-  for (int i = 0; i < 600; ++i) {
-    EXPECT_EQ(writer.write(Heartbeat{})[4], static_cast<std::uint8_t>(i % 256)) << i;
+  for (int frame = 0; frame < 600; ++frame) {
+    EXPECT_EQ(writer.write(Heartbeat{})[4], static_cast<std::uint8_t>(frame % 256)) << frame;
   }
 }
 
@@ -194,9 +198,10 @@ TEST(MavlinkFrame, AnySplitOfTheStreamGivesTheSameFrames) {
       ASSERT_EQ(collected.frames.size(), count) << "cut at " << cut;
       EXPECT_EQ(parser.counts().refused(), 0) << cut;
       EXPECT_EQ(parser.counts().garbage_bytes, 0) << cut;
-      for (std::size_t i = 0; i < count; ++i) {
-        EXPECT_TRUE(collected.frames[i].message == sample_messages()[i]) << cut << ' ' << i;
-        EXPECT_EQ(collected.frames[i].signature_verified, signing);
+      for (std::size_t index = 0; index < count; ++index) {
+        EXPECT_TRUE(collected.frames[index].message == sample_messages()[index])
+            << cut << ' ' << index;
+        EXPECT_EQ(collected.frames[index].signature_verified, signing);
       }
     }
     // And byte by byte.
@@ -212,11 +217,11 @@ TEST(MavlinkFrame, GarbageBetweenFramesIsCountedExactly) {
   Bytes stream;
   std::size_t garbage_total = 0;
   const std::vector<Message> samples = sample_messages();
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const Bytes noise = garbage(i * 7 + 1, static_cast<unsigned>(i));
+  for (std::size_t index = 0; index < samples.size(); ++index) {
+    const Bytes noise = garbage(index * 7 + 1, static_cast<unsigned>(index));
     garbage_total += noise.size();
     append(stream, noise);
-    append(stream, writer.write(samples[i]));
+    append(stream, writer.write(samples[index]));
   }
   const Bytes tail = garbage(33, 99);
   append(stream, tail);
@@ -225,7 +230,9 @@ TEST(MavlinkFrame, GarbageBetweenFramesIsCountedExactly) {
   FrameParser parser;
   const std::vector<ReceivedFrame> frames = parse(parser, stream);
   ASSERT_EQ(frames.size(), samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) EXPECT_TRUE(frames[i].message == samples[i]);
+  for (std::size_t index = 0; index < samples.size(); ++index) {
+    EXPECT_TRUE(frames[index].message == samples[index]);
+  }
   EXPECT_EQ(parser.counts().garbage_bytes, static_cast<long>(garbage_total));
   EXPECT_EQ(parser.counts().refused(), 0);
 }
@@ -235,8 +242,8 @@ TEST(MavlinkFrame, ABadChecksumSkipsOnlyTheMarker) {
   Bytes corrupted = writer.write(Attitude{1, 0.5f, 0.25f, 0.125f, 1, 2, 3});
   corrupted[12] ^= 0x40;  // a payload byte
   bool marker_inside = false;
-  for (std::size_t i = 1; i < corrupted.size(); ++i) {
-    marker_inside = marker_inside || corrupted[i] == kMagicV2 || corrupted[i] == kMagicV1;
+  for (std::size_t at = 1; at < corrupted.size(); ++at) {
+    marker_inside = marker_inside || corrupted[at] == kMagicV2 || corrupted[at] == kMagicV1;
   }
   ASSERT_FALSE(marker_inside) << "the test's frame must hold no marker after its first byte";
   Bytes stream = corrupted;
@@ -269,28 +276,89 @@ TEST(MavlinkFrame, AFrameHiddenInsideAFalseStartIsFound) {
   EXPECT_EQ(parser.counts().garbage_bytes, 9 + 40);
 }
 
-TEST(MavlinkFrame, AnUnknownIdIsSkippedWhole) {
-  Bytes stream = raw_v2(1, garbage(31, 1), 124);  // SYS_STATUS: not one of aloft's
-  append(stream, raw_v2(0x012345, garbage(20, 2), 0));
+TEST(MavlinkFrame, AnUnhandledCommonMessageIsCheckedThenSkippedWhole) {
+  // SYS_STATUS (id 1, CRC_EXTRA 124): common.xml's, not one of aloft's ten.
+  Bytes stream = raw_v2(1, garbage(31, 1), 124);
   FrameWriter writer(1, 1);
   append(stream, writer.write(Heartbeat{}));
   FrameParser parser;
   const std::vector<ReceivedFrame> frames = parse(parser, stream);
   ASSERT_EQ(frames.size(), 1u);
-  EXPECT_EQ(parser.counts().unknown_message, 2);
+  EXPECT_EQ(parser.counts().unhandled_message, 1);
   EXPECT_EQ(parser.counts().garbage_bytes, 0);
-  EXPECT_NE(parser.last_refusal().find("msgid 74565"), std::string::npos) << parser.last_refusal();
+  EXPECT_NE(parser.last_refusal().find("unhandled msgid 1 (SYS_STATUS) from 1/1"),
+            std::string::npos)
+      << parser.last_refusal();
+
+  // With another CRC_EXTRA its checksum fails: only the marker is skipped.
+  Bytes wrong = raw_v2(1, garbage(31, 1), 125);
+  FrameParser second;
+  EXPECT_TRUE(parse(second, wrong).empty());
+  EXPECT_EQ(second.counts().bad_checksum, 1);
+  EXPECT_EQ(second.counts().unhandled_message, 0);
 }
 
-TEST(MavlinkFrame, APayloadLongerThanItsMessageIsRefused) {
+TEST(MavlinkFrame, AFalseStartOfAnUnhandledMessageNoLongerEatsTheFramesAfterIt) {
+  // Serial noise: a stray marker and a plausible header of SYS_STATUS claiming 40 bytes, then
+  // good frames. Its checksum fails, so only its marker is skipped and the frames are found.
+  FrameWriter writer(1, 1);
+  Bytes stream = {kMagicV2, 40, 0, 0, 0, 1, 1, 1, 0, 0};
+  const std::vector<Message> samples = sample_messages();
+  for (const Message& sample : samples) append(stream, writer.write(sample));
   FrameParser parser;
-  Bytes payload = garbage(10, 3);  // HEARTBEAT has 9 bytes
-  EXPECT_TRUE(parse(parser, raw_v2(0, payload, 50)).empty());
-  EXPECT_EQ(parser.counts().bad_length, 1);
-  EXPECT_EQ(parser.counts().bad_checksum, 0);
-  EXPECT_EQ(parser.counts().garbage_bytes, 0);
-  payload.pop_back();
-  EXPECT_EQ(parse(parser, raw_v2(0, payload, 50)).size(), 1u);
+  const std::vector<ReceivedFrame> frames = parse(parser, stream);
+  ASSERT_EQ(frames.size(), samples.size());
+  for (std::size_t index = 0; index < samples.size(); ++index) {
+    EXPECT_TRUE(frames[index].message == samples[index]) << index;
+  }
+  EXPECT_EQ(parser.counts().bad_checksum, 1);
+  EXPECT_EQ(parser.counts().garbage_bytes, 9);
+  EXPECT_EQ(parser.counts().unhandled_message, 0);
+}
+
+TEST(MavlinkFrame, AnIdOutsideCommonXmlSkipsOnlyItsMarkerAsSoonAsItsHeaderIsIn) {
+  // Another dialect's message (or noise) cannot have its checksum checked: it is treated as a
+  // bad one, decided on the header alone.
+  const Bytes unknown = raw_v2(0x012345, {1, 2, 3}, 0);
+  for (std::size_t at = 1; at < unknown.size(); ++at) {
+    ASSERT_NE(unknown[at], kMagicV2) << "the test's frame must hold no marker after its first";
+    ASSERT_NE(unknown[at], kMagicV1);
+  }
+  FrameParser parser;
+  EXPECT_TRUE(parse(parser, Bytes(unknown.begin(), unknown.begin() + 10)).empty());
+  EXPECT_EQ(parser.counts().unknown_id, 1);
+  EXPECT_EQ(parser.buffered_bytes(), 0u);  // not waiting for the 3 bytes it claims
+  EXPECT_EQ(parser.counts().garbage_bytes, 9);
+  EXPECT_NE(parser.last_refusal().find("unknown msgid 74565"), std::string::npos)
+      << parser.last_refusal();
+
+  Bytes stream = unknown;
+  FrameWriter writer(1, 1);
+  append(stream, writer.write(Heartbeat{}));
+  FrameParser second;
+  EXPECT_EQ(parse(second, stream).size(), 1u);
+  EXPECT_EQ(second.counts().unknown_id, 1);
+  EXPECT_EQ(second.counts().garbage_bytes, static_cast<long>(unknown.size() - 1));
+  EXPECT_EQ(second.counts().refused(), 1);
+}
+
+TEST(MavlinkFrame, APayloadLongerThanItsMessageIsTakenWithTheExtraBytesIgnored) {
+  // A sender with a newer common.xml sends extension fields aloft does not know.
+  Heartbeat heartbeat;
+  heartbeat.custom_mode = 0x01020304;
+  heartbeat.type = kTypeQuadrotor;
+  heartbeat.mavlink_version = 3;
+  Bytes payload = encode_payload(heartbeat);  // HEARTBEAT has 9 bytes
+  for (const std::size_t length : {10u, 40u, 255u}) {
+    Bytes longer = payload;
+    longer.resize(length, 0x5A);
+    FrameParser parser;
+    const std::vector<ReceivedFrame> frames = parse(parser, raw_v2(0, longer, 50));
+    ASSERT_EQ(frames.size(), 1u) << length << ": " << parser.last_refusal();
+    EXPECT_TRUE(frames[0].message == Message{heartbeat}) << length;
+    EXPECT_EQ(parser.counts().refused(), 0) << length;
+    EXPECT_EQ(parser.counts().garbage_bytes, 0) << length;
+  }
 }
 
 TEST(MavlinkFrame, UnsupportedIncompatibilityFlagsAreRefused) {
@@ -329,7 +397,9 @@ TEST(MavlinkFrame, ASignedFrameCarriesLinkIdTimestampAndTag) {
   EXPECT_EQ(frame[2], kIncompatSigned);
   EXPECT_EQ(frame[unsigned_size], 3);  // link id
   std::uint64_t timestamp = 0;
-  for (int i = 5; i >= 0; --i) timestamp = (timestamp << 8) | frame[unsigned_size + 1 + i];
+  for (int byte = 5; byte >= 0; --byte) {
+    timestamp = (timestamp << 8) | frame[unsigned_size + 1 + static_cast<std::size_t>(byte)];
+  }
   EXPECT_EQ(timestamp, kNow);
   // The next frame in the same 10 µs still gets a newer timestamp.
   const Bytes next = writer.write(Heartbeat{}, kNow);
@@ -341,10 +411,10 @@ TEST(MavlinkFrame, SignedFramesVerifyWithTheKey) {
   FrameParser parser(key_of(7));
   const std::vector<ReceivedFrame> frames = parse(parser, all_samples(writer));
   ASSERT_EQ(frames.size(), sample_messages().size());
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    EXPECT_TRUE(frames[i].signature_verified);
-    EXPECT_TRUE(frames[i].message == sample_messages()[i]);
-    EXPECT_EQ(frames[i].header.incompat_flags, kIncompatSigned);
+  for (std::size_t index = 0; index < frames.size(); ++index) {
+    EXPECT_TRUE(frames[index].signature_verified);
+    EXPECT_TRUE(frames[index].message == sample_messages()[index]);
+    EXPECT_EQ(frames[index].header.incompat_flags, kIncompatSigned);
   }
   EXPECT_EQ(parser.counts().refused(), 0);
 }
@@ -405,8 +475,8 @@ TEST(MavlinkFrame, AReplayedFrameIsRefused) {
 TEST(MavlinkFrame, StreamsAreKeptPerLinkSystemAndComponent) {
   // Another link id, system or component is its own stream with its own timestamps.
   FrameParser parser(key_of(7));
-  FrameWriter a(1, 1, identity(7, 3));
-  EXPECT_EQ(parse(parser, a.write(Heartbeat{}, kNow + 100)).size(), 1u);
+  FrameWriter first_stream(1, 1, identity(7, 3));
+  EXPECT_EQ(parse(parser, first_stream.write(Heartbeat{}, kNow + 100)).size(), 1u);
   FrameWriter other_link(1, 1, identity(7, 4));
   FrameWriter other_system(2, 1, identity(7, 3));
   FrameWriter other_component(1, 2, identity(7, 3));
@@ -424,38 +494,229 @@ TEST(MavlinkFrame, AnOldCaptureIsRefusedByAFreshReceiver) {
   EXPECT_EQ(parser.counts().replayed, 1);
 }
 
+// Datagrams (udp: links): end_datagram after each.
+std::vector<ReceivedFrame> parse_datagram(FrameParser& parser, const Bytes& datagram) {
+  std::vector<ReceivedFrame> frames = parse(parser, datagram);
+  parser.end_datagram();
+  return frames;
+}
+
+TEST(MavlinkFrame, ATinyDatagramClaimingALongFrameCannotHoldBackTheNext) {
+  FrameWriter writer(1, 1);
+  const std::vector<Message> traffic_messages = {Heartbeat{}, Attitude{1, 0.5f, 0.25f, 0.125f},
+                                                 LocalPositionNed{7, 1, 2, 3, 4, 5, 6}};
+  Bytes traffic;
+  for (const Message& message : traffic_messages) append(traffic, writer.write(message));
+  ASSERT_LT(traffic.size(), 270u);
+  // A stranger's 10 bytes claiming a signed HEARTBEAT of 255 bytes: 280 bytes of frame.
+  const Bytes jam = {kMagicV2, 0xFF, kIncompatSigned, 0, 0, 0, 0, 0, 0, 0};
+
+  FrameParser parser;
+  EXPECT_TRUE(parse_datagram(parser, jam).empty());
+  EXPECT_EQ(parser.counts().truncated_bytes, 10);
+  EXPECT_EQ(parser.buffered_bytes(), 0u);
+  EXPECT_NE(parser.last_refusal().find("msgid 0 (HEARTBEAT) from 0/0 claiming 255 payload bytes "
+                                       "cut short at a datagram's end: 10 bytes dropped"),
+            std::string::npos)
+      << parser.last_refusal();
+  const std::vector<ReceivedFrame> frames = parse_datagram(parser, traffic);
+  ASSERT_EQ(frames.size(), traffic_messages.size());
+  for (std::size_t index = 0; index < frames.size(); ++index) {
+    EXPECT_TRUE(frames[index].message == traffic_messages[index]) << index;
+  }
+  EXPECT_EQ(parser.counts().truncated_bytes, 10);
+  EXPECT_EQ(parser.counts().refused(), 0);
+
+  // The review's datagram, FD FF 01 00 00 00 00 FF FF FF, names an id outside common.xml: its
+  // marker is skipped at once, datagram or not.
+  FrameParser second;
+  EXPECT_TRUE(parse_datagram(second, {0xFD, 0xFF, 0x01, 0, 0, 0, 0, 0xFF, 0xFF, 0xFF}).empty());
+  EXPECT_EQ(second.counts().unknown_id, 1);
+  EXPECT_EQ(second.counts().garbage_bytes, 9);
+  EXPECT_EQ(parse_datagram(second, traffic).size(), traffic_messages.size());
+
+  // Without end_datagram (a byte stream, as a serial link's) the jam holds the traffic back
+  // until 280 bytes have come: why datagram links must call it.
+  FrameParser stream;
+  EXPECT_TRUE(parse(stream, jam).empty());
+  EXPECT_TRUE(parse(stream, traffic).empty());
+  EXPECT_EQ(stream.buffered_bytes(), jam.size() + traffic.size());
+}
+
+TEST(MavlinkFrame, AFrameCutShortAtADatagramsEndIsDroppedNotCompletedByTheNext) {
+  // A datagram cut by the receive buffer, or a frame split across two datagrams: no frame is
+  // taken from the datagram that only completes it, so confirm_last_sender cannot credit it.
+  FrameWriter writer(1, 1);
+  const Bytes frame = writer.write(std::get<HomePosition>(sample_messages()[7]));
+  const std::size_t half = frame.size() / 2;
+  FrameParser parser;
+  EXPECT_TRUE(parse_datagram(parser, Bytes(frame.begin(), frame.begin() + half)).empty());
+  EXPECT_EQ(parser.counts().truncated_bytes, static_cast<long>(half));
+  EXPECT_TRUE(parse_datagram(parser, Bytes(frame.begin() + half, frame.end())).empty());
+  EXPECT_EQ(parser.counts().frames_taken, 0);
+  // The next whole frame is taken.
+  EXPECT_EQ(parse_datagram(parser, writer.write(Heartbeat{})).size(), 1u);
+  // A datagram that ends on a frame's end leaves nothing to drop.
+  EXPECT_EQ(parser.counts().truncated_bytes, static_cast<long>(half));
+  EXPECT_EQ(parser.buffered_bytes(), 0u);
+}
+
 TEST(MavlinkFrame, RefusalsAndGarbageTogetherAreCountedByReason) {
   FrameWriter writer(1, 1);
   Bytes stream = garbage(5, 1);
-  append(stream, raw_v2(1, {1, 2, 3}, 0));         // unknown
-  append(stream, raw_v2(0, Bytes(12, 1), 50));     // too long
+  append(stream, raw_v2(1, {1, 2, 3}, 124));      // unhandled (SYS_STATUS)
+  const Bytes unknown = raw_v2(3, {1, 2, 3}, 0);  // an id outside common.xml: the rest is garbage
+  ASSERT_EQ(std::count(unknown.begin() + 1, unknown.end(), kMagicV2) +
+                std::count(unknown.begin() + 1, unknown.end(), kMagicV1),
+            0);
+  append(stream, unknown);
+  append(stream, raw_v2(0, Bytes(12, 1), 50));     // longer than HEARTBEAT: taken
   append(stream, raw_v1(245, {1, 2}, 130));        // MAVLink 1
   append(stream, raw_v2(245, {1, 2}, 130, 0x80));  // unsupported flags
   append(stream, writer.write(Heartbeat{}));
+  Bytes cut = writer.write(Attitude{});
+  cut.resize(cut.size() - 1);  // the datagram ends before its frame does
+  append(stream, cut);
   FrameParser parser;
-  EXPECT_EQ(parse(parser, stream).size(), 1u);
+  EXPECT_EQ(parse_datagram(parser, stream).size(), 2u);
   const ParserCounts& counts = parser.counts();
-  EXPECT_EQ(counts.garbage_bytes, 5);
-  EXPECT_EQ(counts.unknown_message, 1);
-  EXPECT_EQ(counts.bad_length, 1);
+  EXPECT_EQ(counts.garbage_bytes, 5 + static_cast<long>(unknown.size()) - 1);
+  EXPECT_EQ(counts.truncated_bytes, static_cast<long>(cut.size()));
+  EXPECT_EQ(counts.unhandled_message, 1);
+  EXPECT_EQ(counts.unknown_id, 1);
   EXPECT_EQ(counts.mavlink1, 1);
   EXPECT_EQ(counts.unsupported_flags, 1);
   EXPECT_EQ(counts.bad_checksum, 0);
   EXPECT_EQ(counts.refused(), 4);
-  EXPECT_EQ(counts.frames_taken, 1);
+  EXPECT_EQ(counts.frames_taken, 2);
 }
 
-TEST(MavlinkFrame, RandomBytesNeverCrashAndAreAllAccountedFor) {
-  std::mt19937 engine(2024);
-  FrameParser parser(key_of(1));
-  for (int round = 0; round < 2000; ++round) {
-    Bytes bytes(engine() % 64);
-    for (std::uint8_t& byte : bytes) byte = static_cast<std::uint8_t>(engine());
-    if (round % 3 == 0 && !bytes.empty()) bytes[0] = kMagicV2;
-    parse(parser, bytes);
+TEST(MavlinkFrame, TheCountFieldsTableListsEveryCountOnce) {
+  ParserCounts counts;
+  long value = 1;
+  for (const ParserCountField& field : kParserCountFields) counts.*field.count = value++;
+  // Each field written once: the values are 1, 2, ..., in the struct's order.
+  const std::vector<long> expected = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
+  const std::vector<long> got = {
+      counts.frames_taken,  counts.garbage_bytes,     counts.truncated_bytes,
+      counts.bad_checksum,  counts.unknown_id,        counts.unhandled_message,
+      counts.mavlink1,      counts.unsupported_flags, counts.unsigned_refused,
+      counts.bad_signature, counts.replayed};
+  EXPECT_EQ(got, expected);
+  EXPECT_EQ(counts.refused(), 4 + 5 + 6 + 7 + 8 + 9 + 10 + 11);
+  EXPECT_STREQ(kParserCountFields[3].name, "bad_checksum");
+  EXPECT_STREQ(kParserCountFields[3].label, "bad checksum");
+}
+
+// Where the bytes fed to a parser went, checked one byte at a time.
+class Accounting {
+ public:
+  explicit Accounting(FrameParser& parser) : parser_(parser) {}
+
+  // Feeds `bytes` one at a time. After each, the bytes it let go (the byte fed, plus the
+  // buffered bytes it no longer holds) must be exactly the garbage, marker and frame bytes it
+  // counted: with no frame taken or refused whole, garbage plus one per bad checksum or unknown
+  // id; otherwise the rest lies in those frames, 8 (MAVLink 1's smallest) to 280 bytes each.
+  void feed(const Bytes& bytes) {
+    for (const std::uint8_t byte : bytes) {
+      const ParserCounts before = parser_.counts();
+      const long buffered_before = static_cast<long>(parser_.buffered_bytes());
+      parser_.feed(Bytes{byte}, kNow, [](const ReceivedFrame&) {});
+      ++fed_;
+      const ParserCounts& after = parser_.counts();
+      const long let_go = 1 + buffered_before - static_cast<long>(parser_.buffered_bytes());
+      const long single_bytes = change(before, after, &ParserCounts::garbage_bytes) +
+                                change(before, after, &ParserCounts::bad_checksum) +
+                                change(before, after, &ParserCounts::unknown_id);
+      const long whole_frames = change(before, after, &ParserCounts::frames_taken) +
+                                (after.refused() - before.refused()) -
+                                change(before, after, &ParserCounts::bad_checksum) -
+                                change(before, after, &ParserCounts::unknown_id);
+      const long in_whole_frames = let_go - single_bytes;
+      if (whole_frames == 0) {
+        ASSERT_EQ(in_whole_frames, 0) << "byte " << fed_;
+      } else {
+        ASSERT_GE(in_whole_frames, 8 * whole_frames) << "byte " << fed_;
+        ASSERT_LE(in_whole_frames, static_cast<long>(kMaxFrameSize_bytes) * whole_frames)
+            << "byte " << fed_;
+      }
+      in_whole_frames_ += in_whole_frames;
+    }
   }
-  EXPECT_EQ(parser.counts().frames_taken, 0);
-  EXPECT_GT(parser.counts().garbage_bytes, 0);
+
+  // The datagram's end: what was buffered is dropped, all of it counted.
+  void end_datagram() {
+    const long buffered = static_cast<long>(parser_.buffered_bytes());
+    const long truncated_before = parser_.counts().truncated_bytes;
+    parser_.end_datagram();
+    ASSERT_EQ(parser_.counts().truncated_bytes - truncated_before, buffered);
+    ASSERT_EQ(parser_.buffered_bytes(), 0u);
+  }
+
+  // Every byte fed: garbage, a skipped marker, in a frame taken or refused whole, dropped at a
+  // datagram's end, or still buffered.
+  void expect_all_accounted_for() const {
+    const ParserCounts& counts = parser_.counts();
+    EXPECT_EQ(fed_, counts.garbage_bytes + counts.bad_checksum + counts.unknown_id +
+                        in_whole_frames_ + counts.truncated_bytes +
+                        static_cast<long>(parser_.buffered_bytes()));
+  }
+
+  long in_whole_frames() const { return in_whole_frames_; }
+
+ private:
+  static long change(const ParserCounts& before, const ParserCounts& after,
+                     long ParserCounts::*count) {
+    return after.*count - before.*count;
+  }
+
+  FrameParser& parser_;
+  long fed_ = 0;
+  long in_whole_frames_ = 0;
+};
+
+TEST(MavlinkFrame, RandomBytesNeverCrashAndAreAllAccountedFor) {
+  // Random datagrams, a third starting with MAVLink 2's marker and a sixth with MAVLink 1's,
+  // and every fifth a sample frame after the noise: with a key (nothing can be taken) and
+  // without; as datagrams, and as one stream.
+  for (const bool keyed : {true, false}) {
+    for (const bool datagrams : {true, false}) {
+      std::mt19937 engine(2024);
+      FrameParser parser(keyed ? std::optional(key_of(1)) : std::nullopt);
+      Accounting accounting(parser);
+      FrameWriter writer(1, 1);
+      long frames_inserted = 0;
+      for (int round = 0; round < 2000; ++round) {
+        Bytes bytes(engine() % 64);
+        for (std::uint8_t& byte : bytes) byte = static_cast<std::uint8_t>(engine());
+        if (round % 3 == 0 && !bytes.empty()) bytes[0] = kMagicV2;
+        if (round % 6 == 1 && !bytes.empty()) bytes[0] = kMagicV1;
+        if (round % 5 == 0) {
+          append(bytes, writer.write(sample_messages()[engine() % sample_messages().size()]));
+          ++frames_inserted;
+        }
+        accounting.feed(bytes);
+        if (datagrams) accounting.end_datagram();
+      }
+      SCOPED_TRACE(std::string(keyed ? "keyed" : "no key") +
+                   (datagrams ? ", datagrams" : ", a stream"));
+      accounting.expect_all_accounted_for();
+      const ParserCounts& counts = parser.counts();
+      EXPECT_GT(counts.garbage_bytes, 0);
+      EXPECT_GT(counts.bad_checksum + counts.unknown_id, 0);
+      EXPECT_GT(accounting.in_whole_frames(), 0);
+      if (keyed) {
+        EXPECT_EQ(counts.frames_taken, 0);
+        EXPECT_GT(counts.unsigned_refused, 0);
+      } else {
+        EXPECT_GT(counts.frames_taken, 0);
+        EXPECT_LE(counts.frames_taken, frames_inserted);
+      }
+      if (datagrams) {
+        EXPECT_GT(counts.truncated_bytes, 0);
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -1,7 +1,12 @@
 // mavlink/link: real sockets and a real pseudo-terminal. Two UDP links on loopback trade frames
-// both ways; a udp: link answers only a peer whose datagram held a frame; a serial link moves
-// bytes through a pty pair and reports the other end hanging up; bad specs are refused with a
-// message naming them. Fixed ports in 17040-17060 (the test plan's 17000-17100 range).
+// both ways, a datagram per receive; a udp: link answers only a peer whose datagram held a frame;
+// a datagram cut to the buffer is a transient error; a serial link moves bytes through a pty
+// pair, takes device names with ':', finishes a frame it could write only part of before the
+// next, rides out signals, and reports the other end hanging up; bad specs are refused with a
+// message naming them. Fixed ports 17041-17061: below Linux's ephemeral range (32768-60999), so
+// no socket the kernel binds for another program (udpout:'s own, a test's) can hold one, and
+// clear of MAVLink's usual ports (14540-14580 PX4 SITL and offboard, 14550 ground stations), so a
+// simulator or ground station running on the machine does not answer; odd numbers, one per test.
 #include "link.hpp"
 
 #include "frame.hpp"
@@ -11,10 +16,12 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <stdlib.h>
+#include <sys/time.h>
 #include <termios.h>
 #include <unistd.h>
 
 #include <array>
+#include <csignal>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -49,8 +56,11 @@ std::vector<ReceivedFrame> receive_frames(Link& link, FrameParser& parser) {
   if (got <= 0) return frames;
   parser.feed(std::span(buffer).first(static_cast<std::size_t>(got)), 0,
               [&](const ReceivedFrame& frame) { frames.push_back(frame); });
+  if (link.datagrams()) parser.end_datagram();
   return frames;
 }
+
+void append(Bytes& to, const Bytes& bytes) { to.insert(to.end(), bytes.begin(), bytes.end()); }
 
 Heartbeat heartbeat_of(std::uint8_t type) {
   Heartbeat heartbeat;
@@ -139,16 +149,47 @@ TEST(MavlinkLink, GarbageFromAnotherSenderDoesNotHijackThePeer) {
   EXPECT_EQ(intruder->receive(buffer, 200), 0);
 }
 
-TEST(MavlinkLink, ADatagramLargerThanTheBufferIsCutAndSaysSo) {
+TEST(MavlinkLink, AUdpReceiveReturnsOneDatagramAtATime) {
+  std::unique_ptr<Link> listener = opened("udp:127.0.0.1:17055");
+  std::unique_ptr<Link> sender = opened("udpout:127.0.0.1:17055");
+  ASSERT_TRUE(listener && sender);
+  EXPECT_TRUE(listener->datagrams());
+  EXPECT_TRUE(sender->datagrams());
+  const std::vector<Bytes> datagrams = {Bytes(5, 0x11), Bytes(7, 0x22), Bytes(9, 0x33)};
+  for (const Bytes& datagram : datagrams) ASSERT_TRUE(sender->send(datagram));
+  std::array<std::uint8_t, 2048> buffer{};
+  for (const Bytes& datagram : datagrams) {
+    const long got = listener->receive(buffer, kWait_ms);
+    ASSERT_EQ(got, static_cast<long>(datagram.size()));
+    EXPECT_EQ(Bytes(buffer.begin(), buffer.begin() + got), datagram);
+  }
+  EXPECT_EQ(listener->transient_errors(), 0);
+}
+
+TEST(MavlinkLink, ADatagramLargerThanTheBufferIsCutCountedAndItsFrameDropped) {
   std::unique_ptr<Link> listener = opened("udp:127.0.0.1:17053");
   std::unique_ptr<Link> sender = opened("udpout:127.0.0.1:17053");
   ASSERT_TRUE(listener && sender);
-  ASSERT_TRUE(sender->send(Bytes(100, 0x42)));
+  FrameWriter vehicle(1, 1);
+  const Bytes frame = vehicle.write(LocalPositionNed{7, 1, 2, 3, 4, 5, 6});
+  ASSERT_TRUE(sender->send(frame));
   std::array<std::uint8_t, 10> small{};
   EXPECT_EQ(listener->receive(small, kWait_ms), 10);
-  EXPECT_NE(listener->error().find("a datagram of 100 bytes from 127.0.0.1:"), std::string::npos)
+  EXPECT_NE(listener->error().find("a datagram of " + std::to_string(frame.size()) +
+                                   " bytes from 127.0.0.1:"),
+            std::string::npos)
       << listener->error();
   EXPECT_NE(listener->error().find("was cut to the buffer's 10"), std::string::npos);
+  EXPECT_EQ(listener->transient_errors(), 1);
+  // Its owner drops the cut frame at the datagram's end...
+  FrameParser parser;
+  parser.feed(small, 0, [](const ReceivedFrame&) { ADD_FAILURE() << "a cut frame was taken"; });
+  parser.end_datagram();
+  EXPECT_EQ(parser.counts().truncated_bytes, 10);
+  // ... and the link goes on: the next datagram comes whole.
+  ASSERT_TRUE(sender->send(frame));
+  EXPECT_EQ(receive_frames(*listener, parser).size(), 1u);
+  EXPECT_EQ(listener->transient_errors(), 1);
 }
 
 struct PseudoTerminal {
@@ -171,9 +212,9 @@ struct PseudoTerminal {
     while (got.size() < wanted) {
       pollfd entry{master, POLLIN, 0};
       if (::poll(&entry, 1, kWait_ms) <= 0) break;
-      const ssize_t n = ::read(master, buffer.data(), buffer.size());
-      if (n <= 0) break;
-      got.insert(got.end(), buffer.begin(), buffer.begin() + n);
+      const ssize_t read_bytes = ::read(master, buffer.data(), buffer.size());
+      if (read_bytes <= 0) break;
+      got.insert(got.end(), buffer.begin(), buffer.begin() + read_bytes);
     }
     return got;
   }
@@ -245,6 +286,141 @@ TEST(MavlinkLink, ASerialLinkIsRaw8N1WithoutFlowControlAtItsBaud) {
   }
 }
 
+TEST(MavlinkLink, ASerialDeviceNameMayHoldColons) {
+  // udev names adapters by their bus path: a symbolic link of such a name to the pty.
+  PseudoTerminal pty;
+  ASSERT_FALSE(pty.slave_path.empty());
+  std::string directory = "/tmp/aloft-serial-XXXXXX";
+  ASSERT_NE(::mkdtemp(directory.data()), nullptr);
+  const std::string path = directory + "/pci-0000:00:14.0-usb-0:1:1.0-port0";
+  ASSERT_EQ(::symlink(pty.slave_path.c_str(), path.c_str()), 0);
+  for (const auto& [suffix, speed] : {std::pair<std::string, speed_t>{"", B57600},
+                                      std::pair<std::string, speed_t>{":115200", B115200}}) {
+    std::unique_ptr<Link> link = opened("serial:" + path + suffix);
+    ASSERT_TRUE(link) << suffix;
+    EXPECT_FALSE(link->datagrams());
+    const termios settings = settings_of(path);
+    EXPECT_EQ(::cfgetospeed(&settings), speed) << suffix;
+    const Bytes bytes = {1, 2, 3};
+    ASSERT_TRUE(link->send(bytes)) << link->error();
+    EXPECT_EQ(pty.read_master(bytes.size()), bytes) << suffix;
+  }
+  ::unlink(path.c_str());
+  ::rmdir(directory.c_str());
+}
+
+// Bytes waiting at the master, read until none comes for a moment.
+Bytes drain(int master) {
+  Bytes got;
+  std::array<std::uint8_t, 4096> buffer{};
+  for (;;) {
+    pollfd entry{master, POLLIN, 0};
+    if (::poll(&entry, 1, 100) <= 0) break;
+    const ssize_t read_bytes = ::read(master, buffer.data(), buffer.size());
+    if (read_bytes <= 0) break;
+    got.insert(got.end(), buffer.begin(), buffer.begin() + read_bytes);
+  }
+  return got;
+}
+
+TEST(MavlinkLink, ASerialFrameWrittenInPartIsFinishedBeforeTheNext) {
+  // Nobody reads the pty: its queue fills, and a frame goes in only in part. The rest must go
+  // out before the next frame, or the receiver sees half a frame and drops it with the next.
+  PseudoTerminal pty;
+  ASSERT_FALSE(pty.slave_path.empty());
+  std::unique_ptr<Link> link = opened("serial:" + pty.slave_path);
+  ASSERT_TRUE(link);
+  FrameWriter writer(1, 191);
+  StatusText text;
+  text.text = "a frame must not be cut in two by a full device";
+  const std::size_t frame_size = writer.write(text).size();
+  Bytes on_the_wire;
+  long frames_whole = 0;
+  bool started_in_part = false;
+  for (int filling = 0; filling < 10 && !started_in_part; ++filling) {
+    while (link->send(writer.write(text))) ++frames_whole;
+    // Full: what is there is whole frames, and maybe the start of one.
+    append(on_the_wire, drain(pty.master));
+    started_in_part = on_the_wire.size() % frame_size != 0;
+  }
+  ASSERT_TRUE(started_in_part) << "the device always filled at a frame's end";
+  EXPECT_NE(link->error().find("the rest goes first on the next send"), std::string::npos)
+      << link->error();
+  ASSERT_TRUE(link->send(writer.write(text))) << link->error();
+  append(on_the_wire, drain(pty.master));
+
+  FrameParser parser;
+  long taken = 0;
+  parser.feed(on_the_wire, 0, [&](const ReceivedFrame&) { ++taken; });
+  EXPECT_EQ(taken, frames_whole + 2);  // the one started in part, and the last
+  EXPECT_EQ(parser.counts().garbage_bytes, 0);
+  EXPECT_EQ(parser.counts().refused(), 0);
+  EXPECT_EQ(parser.buffered_bytes(), 0u);
+}
+
+// What the SIGALRM handler of the test below reads from the pty's master, where only plain
+// globals and read(2) are safe.
+int master_for_signal = -1;
+std::array<std::uint8_t, 1 << 17> read_in_signal;
+volatile std::sig_atomic_t read_in_signal_size = 0;
+
+extern "C" void read_master_in_signal(int) {
+  for (;;) {
+    const auto at = static_cast<std::size_t>(read_in_signal_size);
+    const ssize_t got =
+        ::read(master_for_signal, read_in_signal.data() + at, read_in_signal.size() - at);
+    if (got <= 0) break;
+    read_in_signal_size = static_cast<std::sig_atomic_t>(at + static_cast<std::size_t>(got));
+  }
+}
+
+TEST(MavlinkLink, ASerialSendRidesOutASignalWhileItWaitsForTheDevice) {
+  PseudoTerminal pty;
+  ASSERT_FALSE(pty.slave_path.empty());
+  std::unique_ptr<Link> link = opened("serial:" + pty.slave_path);
+  ASSERT_TRUE(link);
+  ASSERT_EQ(::fcntl(pty.master, F_SETFL, ::fcntl(pty.master, F_GETFL) | O_NONBLOCK), 0);
+  // Fill the device through a second descriptor until it stays full.
+  const int filler = ::open(pty.slave_path.c_str(), O_WRONLY | O_NOCTTY | O_NONBLOCK);
+  ASSERT_GE(filler, 0);
+  const Bytes junk(4096, 0x55);
+  for (int round = 0; round < 100; ++round) {
+    long wrote = 0;
+    for (const std::size_t size : {junk.size(), std::size_t{1}}) {
+      for (ssize_t got; (got = ::write(filler, junk.data(), size)) > 0;) wrote += got;
+    }
+    pollfd entry{filler, POLLOUT, 0};
+    if (wrote == 0 && ::poll(&entry, 1, 20) == 0) break;
+  }
+  ::close(filler);
+
+  // While send waits for room, a signal comes (no SA_RESTART: the wait is interrupted), and
+  // its handler makes room by reading the master.
+  master_for_signal = pty.master;
+  read_in_signal_size = 0;
+  struct sigaction action {};
+  action.sa_handler = read_master_in_signal;
+  struct sigaction previous {};
+  ASSERT_EQ(::sigaction(SIGALRM, &action, &previous), 0);
+  itimerval timer{};
+  timer.it_value.tv_usec = 30'000;
+  ASSERT_EQ(::setitimer(ITIMER_REAL, &timer, nullptr), 0);
+  FrameWriter writer(1, 191);
+  const Bytes frame = writer.write(heartbeat_of(kTypeOnboardController));
+  const bool sent = link->send(frame);
+  const itimerval off{};
+  ::setitimer(ITIMER_REAL, &off, nullptr);
+  ::sigaction(SIGALRM, &previous, nullptr);
+  EXPECT_GT(read_in_signal_size, 0) << "the signal came after send() had returned";
+  ASSERT_TRUE(sent) << link->error();
+
+  Bytes on_the_wire(read_in_signal.begin(), read_in_signal.begin() + read_in_signal_size);
+  append(on_the_wire, drain(pty.master));
+  ASSERT_GE(on_the_wire.size(), frame.size());
+  EXPECT_EQ(Bytes(on_the_wire.end() - static_cast<std::ptrdiff_t>(frame.size()), on_the_wire.end()),
+            frame);
+}
+
 TEST(MavlinkLink, BadSpecsAreRefusedNamingThem) {
   EXPECT_EQ(refusal("tcp:127.0.0.1:5760"),
             "'tcp:127.0.0.1:5760': unknown link kind 'tcp' (expected udp:BIND_HOST:PORT, "
@@ -271,8 +447,14 @@ TEST(MavlinkLink, BadSpecsAreRefusedNamingThem) {
                       "192.0.2.1:17047"),
             std::string::npos);
   EXPECT_EQ(refusal("serial:"), "'serial:': expected serial:DEVICE[:BAUD]");
+  // Text after the last ':' that is not all digits is part of the device's name.
   EXPECT_EQ(refusal("serial:/dev/ttyUSB0:fast"),
-            "'serial:/dev/ttyUSB0:fast': baud rate 'fast' is not a number");
+            "'serial:/dev/ttyUSB0:fast': cannot open /dev/ttyUSB0:fast: No such file or directory");
+  EXPECT_EQ(refusal("serial:/dev/ttyUSB0:"),
+            "'serial:/dev/ttyUSB0:': expected a baud rate after the last ':'");
+  EXPECT_EQ(refusal("serial:/dev/ttyUSB0:99999999999999999999"),
+            "'serial:/dev/ttyUSB0:99999999999999999999': baud rate 99999999999999999999 is not a "
+            "standard rate");
   EXPECT_EQ(refusal("serial:/dev/ttyUSB0:12345")
                 .rfind("'serial:/dev/ttyUSB0:12345': baud rate 12345 is not a standard rate", 0),
             0u);

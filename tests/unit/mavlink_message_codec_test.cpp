@@ -1,8 +1,8 @@
-// mavlink/message_codec: the table holds common.xml's ids, CRC_EXTRA and sizes (recomputed here
-// from the field definitions, as mavgen does), the fields sit where MAVLink 2 puts them (offsets
-// as the mavlink-mappings package lists them, and two layouts worked out by hand), every
-// message survives a round trip, and short payloads read as zero-extended while long ones are
-// refused.
+// mavlink/message_codec: the table holds common.xml's ids, CRC_EXTRA and sizes (for the ten
+// aloft decodes recomputed here from the field definitions, as mavgen does; for others spot
+// checks), the fields sit where MAVLink 2 puts them (offsets as the mavlink-mappings package
+// lists them, and two layouts worked out by hand), every message survives a round trip, short
+// payloads read as zero-extended and long ones with the extra bytes ignored.
 #include "message_codec.hpp"
 #include "message_layout.hpp"
 
@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -134,11 +135,12 @@ const std::map<std::uint32_t, std::vector<std::pair<std::string, std::size_t>>> 
 TEST(MavlinkMessageCodec, TheTableHoldsCommonXmlsIdsNamesCrcExtrasAndSizes) {
   const std::vector<Message> samples = sample_messages();
   ASSERT_EQ(samples.size(), kExpected.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const Expected& expected = kExpected[i];
+  for (std::size_t index = 0; index < samples.size(); ++index) {
+    const Expected& expected = kExpected[index];
     const MessageInfo* info = find_message(expected.id);
     ASSERT_NE(info, nullptr) << expected.name;
-    EXPECT_EQ(&info_of(samples[i]), info) << expected.name;
+    EXPECT_TRUE(decodes(expected.id)) << expected.name;
+    EXPECT_EQ(&info_of(samples[index]), info) << expected.name;
     EXPECT_EQ(info->id, expected.id);
     EXPECT_STREQ(info->name, expected.name);
     EXPECT_EQ(info->crc_extra, expected.crc_extra) << expected.name;
@@ -162,16 +164,55 @@ TEST(MavlinkMessageCodec, FieldsSitAtTheOffsetsOfTheWireOrder) {
     const MessageLayout* layout = layout_of(id);
     ASSERT_NE(layout, nullptr) << id;
     ASSERT_EQ(layout->fields.size(), offsets.size()) << id;
-    for (std::size_t i = 0; i < offsets.size(); ++i) {
-      EXPECT_EQ(layout->fields[i].name, offsets[i].first) << id;
-      EXPECT_EQ(layout->fields[i].offset_bytes, offsets[i].second) << id << ' ' << offsets[i].first;
+    for (std::size_t index = 0; index < offsets.size(); ++index) {
+      const auto& [name, offset_bytes] = offsets[index];
+      EXPECT_EQ(layout->fields[index].name, name) << id;
+      EXPECT_EQ(layout->fields[index].offset_bytes, offset_bytes) << id << ' ' << name;
     }
   }
 }
 
-TEST(MavlinkMessageCodec, UnknownIdsHaveNoDefinition) {
-  for (const std::uint32_t id : {1u, 31u, 33u, 75u, 86u, 241u, 254u, 0xFFFFFFu, 0x1000000u}) {
+TEST(MavlinkMessageCodec, TheCommonTableHoldsEveryCommonXmlMessageOnceByIncreasingId) {
+  const std::span<const MessageInfo> table = common_messages();
+  EXPECT_EQ(table.size(), 216u);  // minimal.xml 1, standard.xml 1, common.xml 214
+  for (std::size_t index = 1; index < table.size(); ++index) {
+    EXPECT_LT(table[index - 1].id, table[index].id) << table[index].name;
+  }
+  for (const MessageInfo& info : table) {
+    EXPECT_EQ(find_message(info.id), &info) << info.name;
+    EXPECT_LE(info.base_size_bytes, info.size_bytes) << info.name;
+    EXPECT_GT(info.base_size_bytes, 0) << info.name;
+  }
+  // Spot checks against pymavlink's generated tables (independent of mavlink-mappings).
+  const std::vector<Expected> others = {
+      {1, "SYS_STATUS", 124, 31, 43},          {22, "PARAM_VALUE", 220, 25, 25},
+      {24, "GPS_RAW_INT", 24, 30, 52},         {33, "GLOBAL_POSITION_INT", 104, 28, 28},
+      {75, "COMMAND_INT", 158, 35, 35},        {147, "BATTERY_STATUS", 154, 36, 54},
+      {148, "AUTOPILOT_VERSION", 178, 60, 78}, {256, "SETUP_SIGNING", 71, 42, 42},
+  };
+  for (const Expected& expected : others) {
+    const MessageInfo* info = find_message(expected.id);
+    ASSERT_NE(info, nullptr) << expected.name;
+    EXPECT_STREQ(info->name, expected.name);
+    EXPECT_EQ(info->crc_extra, expected.crc_extra) << expected.name;
+    EXPECT_EQ(info->base_size_bytes, expected.base_size_bytes) << expected.name;
+    EXPECT_EQ(info->size_bytes, expected.size_bytes) << expected.name;
+  }
+}
+
+TEST(MavlinkMessageCodec, CommonMessagesAloftDoesNotDecodeHaveARowButNoDecoder) {
+  for (const std::uint32_t id : {1u, 31u, 33u, 75u, 86u, 241u, 254u}) {
+    EXPECT_NE(find_message(id), nullptr) << id;
+    EXPECT_FALSE(decodes(id)) << id;
+    EXPECT_EQ(layout_of(id), nullptr) << id;
+    EXPECT_FALSE(decode_payload(id, std::vector<std::uint8_t>(4, 1)).has_value()) << id;
+  }
+}
+
+TEST(MavlinkMessageCodec, IdsOutsideCommonXmlHaveNoRow) {
+  for (const std::uint32_t id : {3u, 8u, 0xABCDu, 0xFFFFFFu, 0x1000000u}) {
     EXPECT_EQ(find_message(id), nullptr) << id;
+    EXPECT_FALSE(decodes(id)) << id;
     EXPECT_EQ(layout_of(id), nullptr) << id;
     EXPECT_FALSE(decode_payload(id, std::vector<std::uint8_t>(4, 1)).has_value()) << id;
   }
@@ -285,14 +326,18 @@ TEST(MavlinkMessageCodec, AMavlink1PayloadLeavesTheExtensionsZero) {
   EXPECT_TRUE(*decoded == Message{ack});
 }
 
-TEST(MavlinkMessageCodec, LongerPayloadsAreRefused) {
+TEST(MavlinkMessageCodec, LongerPayloadsAreReadWithTheExtraBytesIgnored) {
+  // Extension fields of a newer definition than aloft's: MAVLink 2 says a receiver ignores them.
   for (const Message& message : sample_messages()) {
     const MessageInfo& info = info_of(message);
     std::vector<std::uint8_t> payload = encode_payload(message);
-    payload.push_back(0);
-    EXPECT_FALSE(decode_payload(info.id, payload).has_value()) << info.name;
-    EXPECT_FALSE(decode_payload(info.id, std::vector<std::uint8_t>(255, 0x55)).has_value())
-        << info.name;
+    for (const std::size_t length : {payload.size() + 1, std::size_t{255}}) {
+      std::vector<std::uint8_t> longer = payload;
+      longer.resize(length, 0xA5);
+      const std::optional<Message> decoded = decode_payload(info.id, longer);
+      ASSERT_TRUE(decoded.has_value()) << info.name << ' ' << length;
+      EXPECT_TRUE(*decoded == message) << info.name << ' ' << length;
+    }
   }
 }
 

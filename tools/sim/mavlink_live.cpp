@@ -38,19 +38,11 @@ std::uint64_t signature_now() { return bus::timestamp_of_unix_us(utime_now()); }
 // 1 bad checksum".
 std::string describe_refusals(const mav::ParserCounts& before, const mav::ParserCounts& after) {
   std::ostringstream text;
-  const auto add = [&](long then, long now, const char* what) {
-    if (now == then) return;
-    text << (text.tellp() > 0 ? ", " : "") << now - then << ' ' << what;
-  };
-  add(before.garbage_bytes, after.garbage_bytes, "garbage bytes");
-  add(before.bad_checksum, after.bad_checksum, "bad checksum");
-  add(before.unknown_message, after.unknown_message, "unknown message");
-  add(before.bad_length, after.bad_length, "bad length");
-  add(before.mavlink1, after.mavlink1, "MAVLink 1");
-  add(before.unsupported_flags, after.unsupported_flags, "unsupported flags");
-  add(before.unsigned_refused, after.unsigned_refused, "unsigned");
-  add(before.bad_signature, after.bad_signature, "bad signature");
-  add(before.replayed, after.replayed, "replayed");
+  for (const mav::ParserCountField& field : mav::kParserCountFields) {
+    const long added = after.*field.count - before.*field.count;
+    if (field.count == &mav::ParserCounts::frames_taken || added == 0) continue;
+    text << (text.tellp() > 0 ? ", " : "") << added << ' ' << field.label;
+  }
   return text.str();
 }
 
@@ -95,6 +87,10 @@ class MavlinkVehicle {
         failed_ = true;
         break;
       }
+      if (link_->transient_errors() != transient_errors_seen_) {
+        err_ << "aloft-sim: MAVLink link at " << now_s << " s: " << link_->error() << '\n';
+        transient_errors_seen_ = link_->transient_errors();
+      }
       if (size == 0) break;
       bool took = false;
       parser_.feed(std::span<const std::uint8_t>(buffer_.data(), static_cast<std::size_t>(size)),
@@ -107,6 +103,7 @@ class MavlinkVehicle {
                      }
                      px4_.receive(frame.header, frame.message, now_s);
                    });
+      if (link_->datagrams()) parser_.end_datagram();  // a frame cut short cannot eat the next
       // Only a datagram with a frame the parser took may become the peer (udp: links).
       if (took) link_->confirm_last_sender();
     }
@@ -172,11 +169,10 @@ class MavlinkVehicle {
  private:
   static std::string describe_all(const mav::ParserCounts& c) {
     std::ostringstream text;
-    text << c.garbage_bytes << " garbage bytes, " << c.bad_checksum << " bad checksum, "
-         << c.unknown_message << " unknown message, " << c.bad_length << " bad length, "
-         << c.mavlink1 << " MAVLink 1, " << c.unsupported_flags << " unsupported flags, "
-         << c.unsigned_refused << " unsigned, " << c.bad_signature << " bad signature, "
-         << c.replayed << " replayed";
+    for (const mav::ParserCountField& field : mav::kParserCountFields) {
+      if (field.count == &mav::ParserCounts::frames_taken) continue;
+      text << (text.tellp() > 0 ? ", " : "") << c.*field.count << ' ' << field.label;
+    }
     return text.str();
   }
 
@@ -188,6 +184,7 @@ class MavlinkVehicle {
   std::vector<std::uint8_t> buffer_;
   bool failed_ = false, heard_ = false, sending_failed_ = false;
   long frames_sent_ = 0, send_failures_ = 0;
+  long transient_errors_seen_ = 0;
   mav::ParserCounts parsed_reported_;
   Px4EmulationCounts emulated_reported_;
 };

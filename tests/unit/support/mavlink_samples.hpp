@@ -1,6 +1,9 @@
 // One message of each kind aloft speaks over MAVLink, every field set to a distinctive non-zero
 // value (negative where the type is signed, fractions that binary floats cannot hold exactly, a
-// 64-bit time above 2^53), for the codec, framing, wire and fuzz-seed tests.
+// 64-bit time above 2^53), so that a field misplaced or misread shows. Shared test data for the
+// codec and framing unit tests, the wire test's mavlink_wire_frames and the fuzz seeds
+// (make_corpus.cpp), so they all exercise the same values. Each call returns a new vector the
+// caller owns, in the order of Message's alternatives; any thread may call it.
 #pragma once
 
 #include "messages.hpp"
