@@ -14,10 +14,9 @@
 #include "lcm_codec.hpp"
 #include "link.hpp"
 #include "signature.hpp"
+#include "signed_bus.hpp"
 
 #include <gtest/gtest.h>
-
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <array>
@@ -25,7 +24,6 @@
 #include <cmath>
 #include <csignal>
 #include <cstdint>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <numbers>
@@ -91,25 +89,6 @@ std::unique_ptr<ChildProcess> start_sim(int lcm_port, int mavlink_port, double r
   return std::make_unique<ChildProcess>(argv, kWork + "/" + tag + "-sim");
 }
 
-// A 32-byte key file, mode 0600, of bytes drawn from `seed` (tests only: a real key comes from
-// /dev/urandom).
-std::string write_key(const std::string& name, unsigned seed) {
-  const std::string path = kWork + "/" + name + ".key";
-  std::mt19937 engine(seed);
-  std::array<char, 32> bytes{};
-  for (char& b : bytes) b = static_cast<char>(engine() & 0xFF);
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), bytes.size());
-  chmod(path.c_str(), 0600);
-  return path;
-}
-
-std::array<std::uint8_t, 32> key_bytes(unsigned seed) {
-  std::mt19937 engine(seed);
-  std::array<std::uint8_t, 32> bytes{};
-  for (auto& b : bytes) b = static_cast<std::uint8_t>(engine() & 0xFF);
-  return bytes;
-}
-
 // The value at quantile q (0..1) of `samples`, by the nearest rank.
 double quantile(std::vector<double> samples, double q) {
   std::sort(samples.begin(), samples.end());
@@ -121,13 +100,6 @@ double quantile(std::vector<double> samples, double q) {
 double heading_gap_rad(double a, double b) {
   const double d = std::remainder(a - b, 2.0 * std::numbers::pi);
   return std::abs(d);
-}
-
-std::uint64_t now_timestamp() {
-  const auto unix_us = std::chrono::duration_cast<std::chrono::microseconds>(
-                           std::chrono::system_clock::now().time_since_epoch())
-                           .count();
-  return bus::timestamp_of_unix_us(unix_us);
 }
 
 TEST(MavlinkHil, AMissionFlownThroughTheBridgeScoresAsTheLcmPathDoes) {
@@ -216,8 +188,10 @@ TEST(MavlinkHil, SignedLinksCountForgedFramesAndTheBridgeHoldsWithinHalfASecondO
   // streaming its hold so the sim stays in OFFBOARD, and says so.
   const int lcm_port = 7742, mavlink_port = 14742;
   const double scale = 5.0;
-  const std::string bus_key = write_key("mavlink-hil-bus", 1);
-  const std::string mavlink_key = write_key("mavlink-hil-link", 2);
+  const std::string bus_key = kWork + "/mavlink-hil-bus.key";
+  const std::string mavlink_key = kWork + "/mavlink-hil-link.key";
+  write_bus_key(bus_key, 1);
+  write_bus_key(mavlink_key, 2);
   BusProbe probe(url_of(lcm_port));
   StatusProbe status(url_of(lcm_port));
   auto daemon = start_daemon(lcm_port, scale, 3, "mavlink-signed", {"--bus-key", bus_key});
@@ -248,13 +222,16 @@ TEST(MavlinkHil, SignedLinksCountForgedFramesAndTheBridgeHoldsWithinHalfASecondO
     std::replace(junk.begin(), junk.end(), std::uint8_t{mavlink::kMagicV2}, std::uint8_t{0});
     stranger.link->send(junk);
   }
-  mavlink::FrameWriter forger(1, 1, mavlink::SigningIdentity{bus::BusKey(key_bytes(99)), 1});
+  mavlink::FrameWriter forger(
+      1, 1, mavlink::SigningIdentity{write_bus_key(kWork + "/forger.key", 99), 1});
   mavlink::FrameWriter plain(1, 1);
   mavlink::LocalPositionNed fake;  // the vehicle, somewhere else
   fake.x = 150.0F;
   fake.y = 150.0F;
-  for (int i = 0; i < kForged; ++i) stranger.link->send(forger.write(fake, now_timestamp()));
-  for (int i = 0; i < kUnsigned; ++i) stranger.link->send(plain.write(fake, now_timestamp()));
+  for (int i = 0; i < kForged; ++i)
+    stranger.link->send(forger.write(fake, bus::system_signature_timestamp()));
+  for (int i = 0; i < kUnsigned; ++i)
+    stranger.link->send(plain.write(fake, bus::system_signature_timestamp()));
   const auto counted = [&] {
     const auto s = status.last();
     return s && s->bad_signature >= kForged && s->unsigned_refused >= kUnsigned &&
@@ -399,7 +376,7 @@ TEST(MavlinkHil, CommandLatencyFromTheBusToTheWireAndThroughTheSim) {
       const long got = autopilot.link->receive(buffer, 2);
       if (got <= 0) continue;
       const double received = wall_now_s();
-      parser.feed({buffer.data(), static_cast<std::size_t>(got)}, now_timestamp(),
+      parser.feed({buffer.data(), static_cast<std::size_t>(got)}, bus::system_signature_timestamp(),
                   [&](const mavlink::ReceivedFrame& frame) {
                     const auto* setpoint =
                         std::get_if<mavlink::SetPositionTargetLocalNed>(&frame.message);
@@ -432,7 +409,12 @@ TEST(MavlinkHil, CommandLatencyFromTheBusToTheWireAndThroughTheSim) {
     }
     ASSERT_TRUE(warm) << bridge->stderr_text() << sim->stderr_text();
     ++sequence;
+    // Each command at a random phase of the sim's 0.05 s step: the loop below would otherwise
+    // lock onto it (it publishes a fixed time after a state arrived, just after a step).
+    std::mt19937 engine(5);
+    std::uniform_int_distribution<int> phase_us(0, 50'000);
     for (int i = 0; i < kSamples; ++i) {
+      std::this_thread::sleep_for(std::chrono::microseconds(phase_us(engine)));
       const double heading = headings[i % 2];
       const double sent = wall_now_s();
       probe.publish_raw("ALOFT_COMMAND", hover_command(sequence++, heading));

@@ -379,9 +379,10 @@ mavlink_status_t sample_mavlink_status(Distinct& d) {
   m.frames_received = d.int64();
   m.frames_sent = d.int64();
   m.garbage_bytes = d.int64();
+  m.truncated_bytes = d.int64();
   m.bad_checksum = d.int64();
-  m.unknown_message = d.int64();
-  m.bad_length = d.int64();
+  m.unknown_id = d.int64();
+  m.unhandled_message = d.int64();
   m.mavlink1 = d.int64();
   m.unsupported_flags = d.int64();
   m.unsigned_refused = d.int64();
@@ -702,9 +703,10 @@ void expect_same(const mavlink_status_t& expected, const mavlink_status_t& actua
   ALOFT_EXPECT_FIELD(frames_received);
   ALOFT_EXPECT_FIELD(frames_sent);
   ALOFT_EXPECT_FIELD(garbage_bytes);
+  ALOFT_EXPECT_FIELD(truncated_bytes);
   ALOFT_EXPECT_FIELD(bad_checksum);
-  ALOFT_EXPECT_FIELD(unknown_message);
-  ALOFT_EXPECT_FIELD(bad_length);
+  ALOFT_EXPECT_FIELD(unknown_id);
+  ALOFT_EXPECT_FIELD(unhandled_message);
   ALOFT_EXPECT_FIELD(mavlink1);
   ALOFT_EXPECT_FIELD(unsupported_flags);
   ALOFT_EXPECT_FIELD(unsigned_refused);

@@ -117,8 +117,9 @@ TEST(MavlinkStatus, EveryFigureLandsInItsField) {
   f.frames_sent = 12;
   f.parser.garbage_bytes = 13;
   f.parser.bad_checksum = 14;
-  f.parser.unknown_message = 15;
-  f.parser.bad_length = 16;
+  f.parser.unknown_id = 15;
+  f.parser.unhandled_message = 16;
+  f.parser.truncated_bytes = 25;
   f.parser.mavlink1 = 17;
   f.parser.unsupported_flags = 18;
   f.parser.unsigned_refused = 19;
@@ -143,8 +144,9 @@ TEST(MavlinkStatus, EveryFigureLandsInItsField) {
   EXPECT_EQ(m.frames_sent, 12);
   EXPECT_EQ(m.garbage_bytes, 13);
   EXPECT_EQ(m.bad_checksum, 14);
-  EXPECT_EQ(m.unknown_message, 15);
-  EXPECT_EQ(m.bad_length, 16);
+  EXPECT_EQ(m.unknown_id, 15);
+  EXPECT_EQ(m.unhandled_message, 16);
+  EXPECT_EQ(m.truncated_bytes, 25);
   EXPECT_EQ(m.mavlink1, 17);
   EXPECT_EQ(m.unsupported_flags, 18);
   EXPECT_EQ(m.unsigned_refused, 19);

@@ -618,5 +618,24 @@ TEST(Px4Emulation, TelemetryRatesOverTwoSeconds) {
     EXPECT_EQ(local[index].time_boot_ms - local[index - 1].time_boot_ms, 50u);
 }
 
+TEST(Px4Emulation, EachStepsAttitudeComesBeforeItsPosition) {
+  // A bridge reporting the vehicle on each LOCAL_POSITION_NED takes the newest ATTITUDE's yaw:
+  // it must be the same step's.
+  Rig rig;
+  rig.fly_for(1.0, std::nullopt);
+  std::optional<std::uint32_t> attitude_ms;
+  int positions = 0;
+  for (const mav::Message& message : rig.sent) {
+    if (const auto* attitude = std::get_if<mav::Attitude>(&message))
+      attitude_ms = attitude->time_boot_ms;
+    if (const auto* position = std::get_if<mav::LocalPositionNed>(&message)) {
+      ASSERT_TRUE(attitude_ms);
+      EXPECT_EQ(*attitude_ms, position->time_boot_ms);
+      ++positions;
+    }
+  }
+  EXPECT_EQ(positions, 20);
+}
+
 }  // namespace
 }  // namespace aloft::sim_tool

@@ -174,7 +174,10 @@ class Runtime {
         log_->critical("the MAVLink link failed: {}", link_.error());
         return false;
       }
-      if (got == 0) return true;
+      if (got == 0) {
+        report_transient_errors();
+        return true;
+      }
       const double now = clock_.now_s();
       bool from_the_autopilot = false;
       parser_.feed(std::span<const std::uint8_t>(buffer_.data(), static_cast<std::size_t>(got)),
@@ -183,6 +186,9 @@ class Runtime {
                      from_the_autopilot = from_the_autopilot || from_target(frame.header);
                      on_frame(now, frame);
                    });
+      // A datagram holds whole frames: what is left of one cannot be completed by the next
+      // datagram (a stranger's few bytes would otherwise swallow the autopilot's next frames).
+      if (link_.datagrams()) parser_.end_datagram();
       // Only a frame the parser took, and from the autopilot's ids, makes its sender the peer
       // (udp:): garbage, or another system's frames, from elsewhere cannot turn the link.
       if (from_the_autopilot) {
@@ -194,6 +200,15 @@ class Runtime {
       }
     }
     return true;
+  }
+
+  // A socket error that did not end the link (an ICMP error queued on it, a datagram cut short):
+  // said once per new count, with the link's words for the last.
+  void report_transient_errors() {
+    const long errors = link_.transient_errors();
+    if (errors == transient_errors_reported_) return;
+    log_->warn("MAVLink link: {} transient error(s) so far, last: {}", errors, link_.error());
+    transient_errors_reported_ = errors;
   }
 
   void tick(double now) {
@@ -617,6 +632,7 @@ class Runtime {
   bus::BusCounts bus_reported_;
   std::string last_state_logged_;
   bool peer_logged_ = false;
+  long transient_errors_reported_ = 0;
   bool first_setpoint_logged_ = false;
   bool home_moved_reported_ = false;
 };

@@ -89,9 +89,10 @@ mavlink_status_t status_message(const StatusFigures& figures, std::int64_t utime
   message.frames_sent = figures.frames_sent;
   const mavlink::ParserCounts& parser = figures.parser;
   message.garbage_bytes = parser.garbage_bytes;
+  message.truncated_bytes = parser.truncated_bytes;
   message.bad_checksum = parser.bad_checksum;
-  message.unknown_message = parser.unknown_message;
-  message.bad_length = parser.bad_length;
+  message.unknown_id = parser.unknown_id;
+  message.unhandled_message = parser.unhandled_message;
   message.mavlink1 = parser.mavlink1;
   message.unsupported_flags = parser.unsupported_flags;
   message.unsigned_refused = parser.unsigned_refused;

@@ -349,6 +349,13 @@ void Px4Emulation::report(const Simulator& sim) {
   const Vec2& position = sim.vehicle_position();
   const Vec2 velocity = sim.vehicle_velocity();
   const float down_m = in_air_ && setpoint_ ? setpoint_->down_m : 0.0f;
+  // ATTITUDE before LOCAL_POSITION_NED: a bridge that reports the vehicle on each position (as
+  // aloft-mavlink does) then gives this step's heading, not the step before's. PX4 streams
+  // ATTITUDE faster than the position, so there too the newest attitude is never the older one.
+  mav::Attitude attitude;
+  attitude.time_boot_ms = boot_ms;
+  attitude.yaw = static_cast<float>(yaw_of_heading(sim.camera().heading_rad()));
+  outgoing_.push_back(attitude);
   mav::LocalPositionNed local;
   local.time_boot_ms = boot_ms;
   local.x = static_cast<float>(position.y());
@@ -357,10 +364,6 @@ void Px4Emulation::report(const Simulator& sim) {
   local.vx = static_cast<float>(velocity.y());
   local.vy = static_cast<float>(velocity.x());
   outgoing_.push_back(local);
-  mav::Attitude attitude;
-  attitude.time_boot_ms = boot_ms;
-  attitude.yaw = static_cast<float>(yaw_of_heading(sim.camera().heading_rad()));
-  outgoing_.push_back(attitude);
   if (mode_ == Px4Mode::offboard && setpoint_) {
     mav::PositionTargetLocalNed target;
     target.time_boot_ms = boot_ms;
