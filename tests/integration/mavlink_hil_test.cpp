@@ -371,7 +371,7 @@ TEST(MavlinkHil, CommandLatencyFromTheBusToTheWireAndThroughTheSim) {
         pending_since = wall_now_s();
         probe.publish_raw("ALOFT_COMMAND", hover_command(sequence++, heading));
         ++published;
-        next_command = now + 0.1;
+        next_command = now + 0.03;
       }
       const long got = autopilot.link->receive(buffer, 2);
       if (got <= 0) continue;
@@ -429,12 +429,8 @@ TEST(MavlinkHil, CommandLatencyFromTheBusToTheWireAndThroughTheSim) {
           },
           2.0);
       if (seen) round_trip_ms.push_back((*seen - sent) * 1000.0);
-      // Commands keep coming as aloftd's do (20 Hz), so the bridge never holds on its own.
-      const double until = wall_now_s() + 0.15;
-      while (wall_now_s() < until) {
-        probe.publish_raw("ALOFT_COMMAND", hover_command(sequence - 1, heading));
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      }
+      // The next command comes within 0.1 s (the phase, and this one's trip of at most a step
+      // and a half), well inside the bridge's command timeout (0.5 s): it never holds on its own.
     }
     sim->send(SIGTERM);
     bridge->send(SIGTERM);
