@@ -4,8 +4,10 @@
 #include "aloft/geometry/segment.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <queue>
 #include <stdexcept>
 #include <string>
@@ -36,6 +38,41 @@ bool boxes_overlap(const Box& u, const Box& v) {
 
 Box grown(const Box& box, double by_m) {
   return {box.min - Vec2(by_m, by_m), box.max + Vec2(by_m, by_m)};
+}
+
+Vec2 closest_point_on_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double length_sq = ab.squaredNorm();
+  const double t = length_sq > 0.0 ? std::clamp((p - a).dot(ab) / length_sq, 0.0, 1.0) : 0.0;
+  return a + t * ab;
+}
+
+// The exit search of a start inside the margin (path_planner.hpp): rings of kExitDirections
+// candidates, kExitRings of them kExitRingsPerMargin apart per margin beyond the nearest possible.
+constexpr int kExitDirections = 32;
+constexpr int kExitRings = 17;
+constexpr double kExitRingsPerMargin = 8.0;
+// An exit segment may come this much (relative) nearer to an obstacle than its start, for rounding:
+// a segment straight away from the nearest wall starts exactly at that distance.
+constexpr double kExitClearanceSlack = 1e-9;
+
+// Unit rotations (cos, sin) in search order: 0, +step, −step, +2·step, …, π.
+const std::array<Vec2, kExitDirections>& exit_rotations() {
+  static const std::array<Vec2, kExitDirections> rotations = [] {
+    std::array<Vec2, kExitDirections> table;
+    const double step_rad = 2.0 * std::numbers::pi / kExitDirections;
+    for (int i = 0; i < kExitDirections; ++i) {
+      const int turns = (i + 1) / 2;
+      const double angle_rad = (i % 2 == 1 ? turns : -turns) * step_rad;
+      table[i] = {std::cos(angle_rad), std::sin(angle_rad)};
+    }
+    return table;
+  }();
+  return rotations;
+}
+
+Vec2 rotated(const Vec2& v, const Vec2& rotation) {
+  return {rotation.x() * v.x() - rotation.y() * v.y(), rotation.y() * v.x() + rotation.x() * v.y()};
 }
 
 // A roadmap node and the two directions of the inflated outline leaving it (towards its
@@ -177,6 +214,9 @@ struct PathPlanner::Impl {
   void add_nodes(double max_step_rad);
   void add_edges();
   std::optional<Path> search(const Vec2& a, const Vec2& b) const;
+  std::optional<Path> plan_between_free(const Vec2& a, const Vec2& b) const;
+  std::optional<Vec2> exit_point(const Vec2& a) const;
+  bool exit_segment_clear(const Vec2& a, const Vec2& p, double clearance_sq) const;
 };
 
 // Exact 2D: p is outside every no_fly polygon (the boundary is not free) and at least
@@ -211,6 +251,60 @@ bool PathPlanner::Impl::segment_free(const Vec2& a, const Vec2& b) const {
     }
   }
   return true;
+}
+
+// Exact 2D: segment ap stays at least sqrt(clearance_sq) from every obstacle (clearance_sq > 0, so
+// it touches none).
+bool PathPlanner::Impl::exit_segment_clear(const Vec2& a, const Vec2& p,
+                                           double clearance_sq) const {
+  const Box span = grown({a.cwiseMin(p), a.cwiseMax(p)}, std::sqrt(clearance_sq));
+  for (const Polygon& polygon : no_fly) {
+    if (!boxes_overlap(span, polygon.bounds())) continue;
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+      if (squared_distance_segment_to_segment(a, p, polygon.vertex(i), polygon.edge_end(i)) <
+          clearance_sq)
+        return false;
+    }
+  }
+  return true;
+}
+
+// The exit of a start inside the margin (path_planner.hpp), or nothing. `a` is finite, in the
+// bounds and not free.
+std::optional<Vec2> PathPlanner::Impl::exit_point(const Vec2& a) const {
+  // The nearest obstacle point; only polygons within the margin can hold it, since a is not free.
+  double nearest_sq = kInfinity;
+  Vec2 nearest = a;
+  for (std::size_t k = 0; k < no_fly.size(); ++k) {
+    const Polygon& polygon = no_fly[k];
+    if (!no_fly_boxes[k].contains(a)) continue;
+    if (polygon.contains(a)) return std::nullopt;  // inside or on an obstacle: no way out
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+      const Vec2 q = closest_point_on_segment(a, polygon.vertex(i), polygon.edge_end(i));
+      const double d_sq = (a - q).squaredNorm();
+      if (d_sq < nearest_sq) {
+        nearest_sq = d_sq;
+        nearest = q;
+      }
+    }
+  }
+  if (!(nearest_sq > 0.0) || !(nearest_sq < kInfinity)) return std::nullopt;
+  const double nearest_m = std::sqrt(nearest_sq);
+  const Vec2 away = (a - nearest) / nearest_m;
+  // As far beyond the margin as the roadmap's nodes, so that rounding never makes a' not free.
+  const double extra_m = margin_m * kNodeRelativeOffset + kNodeAbsoluteOffset_m;
+  const double first_radius_m = std::max(0.0, margin_m - nearest_m) + extra_m;
+  const double ring_step_m = margin_m / kExitRingsPerMargin;
+  const double clearance_sq = nearest_sq * (1.0 - kExitClearanceSlack);
+  for (int ring = 0; ring < kExitRings; ++ring) {
+    const double radius_m = first_radius_m + ring * ring_step_m;
+    for (const Vec2& rotation : exit_rotations()) {
+      const Vec2 p = a + radius_m * rotated(away, rotation);
+      if (!bounds.contains(p) || !point_free(p, margin_m)) continue;
+      if (exit_segment_clear(a, p, clearance_sq)) return p;
+    }
+  }
+  return std::nullopt;
 }
 
 // Per polygon: whether p is nearer to it than its outline's reach.
@@ -356,10 +450,24 @@ bool PathPlanner::is_free(const Vec2& p) const {
   return p.allFinite() && impl_->bounds.contains(p) && impl_->point_free(p, impl_->margin_m);
 }
 
+std::optional<Path> PathPlanner::Impl::plan_between_free(const Vec2& a, const Vec2& b) const {
+  if (segment_free(a, b)) return Path{{a, b}, (b - a).norm()};
+  return search(a, b);
+}
+
 std::optional<Path> PathPlanner::plan(const Vec2& a, const Vec2& b) const {
-  if (!is_free(a) || !is_free(b)) return std::nullopt;
-  if (impl_->segment_free(a, b)) return Path{{a, b}, (b - a).norm()};
-  return impl_->search(a, b);
+  if (!is_free(b)) return std::nullopt;
+  if (is_free(a)) return impl_->plan_between_free(a, b);
+  if (!a.allFinite() || !impl_->bounds.contains(a)) return std::nullopt;
+  const std::optional<Vec2> exit = impl_->exit_point(a);
+  if (!exit) return std::nullopt;
+  const double exit_m = (*exit - a).norm();
+  if (*exit == b) return Path{{a, b}, exit_m};
+  std::optional<Path> rest = impl_->plan_between_free(*exit, b);
+  if (!rest) return std::nullopt;
+  rest->waypoints.insert(rest->waypoints.begin(), a);
+  rest->length_m += exit_m;
+  return rest;
 }
 
 double PathPlanner::safety_margin_m() const { return impl_->margin_m; }

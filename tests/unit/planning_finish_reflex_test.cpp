@@ -4,6 +4,7 @@
 #include "aloft/planning/finish_reflex.hpp"
 
 #include "aloft/world/random_world.hpp"
+#include "aloft/world/scenario_loader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -47,6 +48,28 @@ TEST(FinishReflex, GoalsLieTheInsetInsideTheirAreaOrOnItsMiddle) {
   EXPECT_EQ(goal_inside(area, {-10.0, -10.0}, 2.0), Vec2(2.0, 1.5));  // y: thinner than 2 × 2 m
   EXPECT_EQ(goal_inside(area, {30.0, 1.0}, 1.0), Vec2(19.0, 1.0));
   EXPECT_EQ(goal_inside(area, {5.0, 1.0}, 1.0), Vec2(5.0, 1.0));  // already inside
+}
+
+// A vehicle inside the margin (1.72 m below default.yaml's L building) still has a reflex: the
+// path leaves the margin first. Before, no path left it and greedy hovered there to the end.
+TEST(FinishReflex, FliesFromInsideTheMargin) {
+  const ScenarioLoadResult loaded =
+      load_scenario_file(std::string(ALOFT_SOURCE_DIR) + "/config/scenarios/default.yaml");
+  ASSERT_TRUE(loaded.scenario);
+  const Mission& mission = loaded.scenario->mission;
+  const PlanningContext context(mission, PlannerParameters{});
+  const Vec2 vehicle{121.71, 28.28};
+  ASSERT_FALSE(context.path_planner().is_free(vehicle));
+  const auto reflex = finish_reflex(context, vehicle, 0.0, 2.0);
+  ASSERT_TRUE(reflex);
+  ASSERT_FALSE(reflex->inside);
+  ASSERT_GE(reflex->path.waypoints.size(), 3u);
+  EXPECT_EQ(reflex->path.waypoints.front(), vehicle);
+  EXPECT_TRUE(context.path_planner().is_free(reflex->path.waypoints[1]));
+  bool inside = false;
+  for (const FinishArea& area : mission.finish_areas)
+    inside = inside || area.area.contains(reflex->path.waypoints.back());
+  EXPECT_TRUE(inside);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "aloft/planning/finish_reflex.hpp"
 #include "aloft/world/random_world.hpp"
+#include "aloft/world/scenario_loader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -55,6 +56,31 @@ TEST(GreedyPlanner, IsTheFinishReflexWithTheArrivalToleranceAndAMetreInside) {
     EXPECT_FALSE(late.has_action);
     EXPECT_EQ(late.problem.nodes.size(), 1u);
   }
+}
+
+// From inside the margin (1.72 m below default.yaml's L building, as seen in flight) greedy flies
+// out instead of hovering: before, the reflex found no path and every plan had no action.
+TEST(GreedyPlanner, FliesOutOfTheMargin) {
+  const ScenarioLoadResult loaded =
+      load_scenario_file(std::string(ALOFT_SOURCE_DIR) + "/config/scenarios/default.yaml");
+  ASSERT_TRUE(loaded.scenario);
+  const Mission& mission = loaded.scenario->mission;
+  const PlanningContext context(mission, PlannerParameters{});
+  const BeliefSnapshot belief;  // unread
+  MissionProgress progress;
+  progress.classified.assign(mission.agents.size(), false);
+  GreedyPlanner planner(1.0);
+  const Vec2 vehicle{121.71, 28.28};
+  ASSERT_FALSE(context.path_planner().is_free(vehicle));
+  Rng rng(3);
+  const Plan plan = planner.plan({context, belief, vehicle, 0.0, progress, {}, {}}, rng);
+  ASSERT_TRUE(plan.has_action);
+  EXPECT_EQ(plan.action.kind, ActionKind::fly);
+  ASSERT_EQ(plan.problem.edges.size(), 1u);
+  const Path& path = plan.problem.edges[0].path;
+  ASSERT_GE(path.waypoints.size(), 3u);
+  EXPECT_EQ(path.waypoints.front(), vehicle);
+  EXPECT_TRUE(context.path_planner().is_free(path.waypoints[1]));
 }
 
 }  // namespace

@@ -425,10 +425,144 @@ TEST(PathPlanner, NothingWhenAnEndIsNotFree) {
                           Vec2(std::nan(""), 0), Vec2(kInfinity, 0)}) {
     EXPECT_FALSE(planner.is_free(bad)) << bad.transpose();
     EXPECT_FALSE(planner.plan(free, bad)) << bad.transpose();
-    EXPECT_FALSE(planner.plan(bad, free)) << bad.transpose();
   }
+  // As a start, only a point inside the margin (11.5, 0) has a way out (tested below); inside or
+  // on the obstacle, outside the bounds or not finite: nothing.
+  for (const Vec2& bad : {Vec2(0, 0), Vec2(10, 0), Vec2(10, 10), Vec2(-3, 10), Vec2(101, 0),
+                          Vec2(101, 101), Vec2(std::nan(""), 0), Vec2(kInfinity, 0)})
+    EXPECT_FALSE(planner.plan(bad, free)) << bad.transpose();
   EXPECT_TRUE(planner.is_free({12.0, 0}));   // exactly the margin away counts as free
   EXPECT_TRUE(planner.is_free({100, 100}));  // the bounds are closed
+}
+
+TEST(PathPlanner, AFreeStartGetsTheSamePathAsBefore) {
+  // Recorded from the planner before starts inside the margin were planned (the free case must
+  // not change): round the square from west to east over its south side.
+  const Mission mission = mission_with({rectangle(-10, -10, 10, 10)});
+  const PathPlanner planner(mission, kMargin_m);
+  const std::vector<Vec2> expected{{-30, 0},
+                                   {-11.134098549145479, -11.697298424081694},
+                                   {-10.398242450730812, -12.0021},
+                                   {10.398242450730814, -12.0021},
+                                   {11.134098549145479, -11.697298424081694},
+                                   {30, 0}};
+  const auto path = planner.plan({-30, 0}, {30, 0});
+  ASSERT_TRUE(path);
+  ASSERT_EQ(path->waypoints.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_DOUBLE_EQ(path->waypoints[i].x(), expected[i].x()) << i;
+    EXPECT_DOUBLE_EQ(path->waypoints[i].y(), expected[i].y()) << i;
+  }
+  EXPECT_DOUBLE_EQ(path->length_m, 66.785356676318230);
+}
+
+// A path from a start inside the margin: its first segment goes from a to a free exit and comes
+// no nearer to any obstacle than a is (so touches none); the rest is a valid path from the exit.
+void expect_leaves_the_margin(const Mission& mission, const CollisionWorld& collision,
+                              const PathPlanner& planner, const Path& path, const Vec2& a,
+                              const Vec2& b) {
+  ASSERT_FALSE(planner.is_free(a));
+  ASSERT_GE(path.waypoints.size(), 3u);
+  EXPECT_EQ(path.waypoints.front(), a);
+  const Vec2 exit = path.waypoints[1];
+  EXPECT_TRUE(planner.is_free(exit)) << exit.transpose();
+  EXPECT_GE(collision.clearance(exit), kMargin_m - 1e-6) << exit.transpose();
+  const double start_clearance_m = exact_distance(collision.polygons(), a, a);
+  EXPECT_GT(start_clearance_m, 0.0);
+  EXPECT_GE(exact_distance(collision.polygons(), a, exit), start_clearance_m * (1.0 - 1e-9))
+      << a.transpose() << " -> " << exit.transpose();
+  EXPECT_TRUE(collision.is_segment_free(a, exit, 0.0));
+  EXPECT_NEAR(path.length_m, polyline_length(path.waypoints), 1e-9 * (1.0 + path.length_m));
+  const Path rest{{path.waypoints.begin() + 1, path.waypoints.end()},
+                  path.length_m - (exit - a).norm()};
+  expect_valid(mission, collision, rest, exit, b);
+}
+
+TEST(PathPlanner, AStartInsideTheMarginBesideAWallLeavesItStraightAway) {
+  const Mission mission = mission_with({rectangle(-10, -10, 10, 10)});
+  const CollisionWorld collision(no_fly_of(mission));
+  const PathPlanner planner(mission, kMargin_m);
+  ExactReference reference(mission, kMargin_m);
+  for (const double from_wall_m : {0.3, 1.7}) {
+    SCOPED_TRACE("from the wall " + std::to_string(from_wall_m));
+    const Vec2 a{10.0 + from_wall_m, 3.0};
+    // Straight out, at the nodes' distance beyond the margin (the nearest free point but 2.1 mm).
+    const Vec2 expected_exit{10.0 + kNodeRadius_m, 3.0};
+    for (const Vec2& b : {Vec2(50, 3), Vec2(-50, 0), Vec2(0, 60), Vec2(30, -40)}) {
+      SCOPED_TRACE("to " + std::to_string(b.x()) + ", " + std::to_string(b.y()));
+      const auto path = planner.plan(a, b);
+      ASSERT_TRUE(path);
+      expect_leaves_the_margin(mission, collision, planner, *path, a, b);
+      EXPECT_NEAR(path->waypoints[1].x(), expected_exit.x(), 1e-9);
+      EXPECT_NEAR(path->waypoints[1].y(), expected_exit.y(), 1e-9);
+      // From the exit on, the planner's usual near-optimal path.
+      const double rest_m = path->length_m - (expected_exit - a).norm();
+      EXPECT_LE(rest_m, 1.02 * reference.shortest(expected_exit, b));
+    }
+    const auto out = planner.plan(a, {50, 3});
+    ASSERT_TRUE(out);
+    EXPECT_EQ(out->waypoints.size(), 3u);
+    EXPECT_NEAR(out->length_m, 40.0 - from_wall_m, 1e-9);
+  }
+  // Near a convex corner the way out is along its diagonal, away from the vertex.
+  const Vec2 a{11, 11};
+  const auto path = planner.plan(a, {50, 50});
+  ASSERT_TRUE(path);
+  expect_leaves_the_margin(mission, collision, planner, *path, a, {50, 50});
+  const Vec2 diagonal = (path->waypoints[1] - Vec2(10, 10)) / kNodeRadius_m;
+  EXPECT_NEAR(diagonal.x(), std::sqrt(0.5), 1e-9);
+  EXPECT_NEAR(diagonal.y(), std::sqrt(0.5), 1e-9);
+}
+
+TEST(PathPlanner, AStartInsideTheMarginOfAReflexCornerOrANarrowGapFindsAWayOut) {
+  const Box bounds{{0, 0}, {200, 200}};
+  // default.yaml's L-shaped building: its inner corner at (125, 45).
+  const Polygon l_building({{110, 30}, {150, 30}, {150, 45}, {125, 45}, {125, 70}, {110, 70}});
+  const Mission l_mission = mission_with({l_building}, bounds);
+  const CollisionWorld l_collision(no_fly_of(l_mission));
+  const PathPlanner l_planner(l_mission, kMargin_m);
+  // 1.5 m from both walls of the inner corner, 1.7 m from the bottom wall (as seen in flight),
+  // and 0.3 m from the wall at x = 150.
+  for (const Vec2& a : {Vec2(126.5, 46.5), Vec2(121.71, 28.28), Vec2(150.3, 40.0)}) {
+    for (const Vec2& b : {Vec2(180, 180), Vec2(185, 15), Vec2(100, 100)}) {
+      SCOPED_TRACE(std::to_string(a.x()) + ", " + std::to_string(a.y()) + " to " +
+                   std::to_string(b.x()) + ", " + std::to_string(b.y()));
+      const auto path = l_planner.plan(a, b);
+      ASSERT_TRUE(path);
+      expect_leaves_the_margin(l_mission, l_collision, l_planner, *path, a, b);
+    }
+  }
+  // In a 3 m gap (narrower than 2 × margin, so nothing passes it) the way out is along the gap,
+  // never nearer to its walls than the start.
+  const Mission gap = mission_with({rectangle(49, 0, 51, 48.5), rectangle(49, 51.5, 51, 100)},
+                                   {{0, 0}, {100, 100}});
+  const CollisionWorld gap_collision(no_fly_of(gap));
+  const PathPlanner gap_planner(gap, kMargin_m);
+  const Vec2 a{50, 50};
+  const auto west = gap_planner.plan(a, {20, 50});
+  ASSERT_TRUE(west);
+  expect_leaves_the_margin(gap, gap_collision, gap_planner, *west, a, {20, 50});
+  // Out of the gap: 2 m from the walls' corners at (49, 48.5) and (49, 51.5).
+  EXPECT_LE(west->waypoints[1].x(), 49.0 - std::sqrt(kMargin_m * kMargin_m - 1.5 * 1.5));
+  EXPECT_GT(west->waypoints[1].x(), 49.0 - kMargin_m - 0.5);
+  EXPECT_NEAR(west->waypoints[1].y(), 50.0, 1e-9);
+}
+
+TEST(PathPlanner, NothingWhenNoFreePointIsInReachOfAStartInsideTheMargin) {
+  // The bottom of a slot 3 m wide and 12 m deep: the nearest free point is 11 m away, farther
+  // than the exit search looks (r0 + 2 × margin).
+  const Polygon slotted(
+      {{0, 0}, {20, 0}, {20, 20}, {11.5, 20}, {11.5, 8}, {8.5, 8}, {8.5, 20}, {0, 20}});
+  const Mission mission = mission_with({slotted});
+  const PathPlanner planner(mission, kMargin_m);
+  const Vec2 a{10, 9};
+  ASSERT_FALSE(planner.is_free(a));
+  EXPECT_FALSE(planner.plan(a, {-50, 50}));
+  // Near its mouth the way out is up the slot.
+  const auto path = planner.plan({10, 19}, {10, 50});
+  ASSERT_TRUE(path);
+  const CollisionWorld collision(no_fly_of(mission));
+  expect_leaves_the_margin(mission, collision, planner, *path, {10, 19}, {10, 50});
 }
 
 TEST(PathPlanner, IgnoresObstaclesThatOnlyBlockSight) {
@@ -529,6 +663,47 @@ TEST(PathPlanner, RandomWorldsGiveValidNearOptimalSymmetricPaths) {
   EXPECT_GT(planned, kWorlds * kPairs * 9 / 10);
   std::printf("planned %d, unreachable %d, worst length / optimum %.5f\n", planned, unreachable,
               worst_ratio);
+}
+
+// Starts inside the margin all over the random worlds: every way out found is valid, the rest of
+// the path as well, and almost every such start has one (the rest stand in narrow gaps or pockets).
+TEST(PathPlanner, RandomStartsInsideTheMarginLeaveItByValidPaths) {
+  constexpr int kWorlds = 30;
+  constexpr int kStarts = 100;
+  int with_exit = 0, without = 0;
+  for (int w = 0; w < kWorlds; ++w) {
+    const Scenario scenario = make_random_world(7000 + w);
+    const Mission& mission = scenario.mission;
+    const CollisionWorld collision(no_fly_of(mission));
+    const PathPlanner planner(mission, kMargin_m);
+    Rng rng(91 + w);
+    for (int k = 0; k < kStarts;) {
+      const Vec2 a{rng.uniform(mission.bounds.min.x(), mission.bounds.max.x()),
+                   rng.uniform(mission.bounds.min.y(), mission.bounds.max.y())};
+      const double clearance_m = collision.clearance(a);
+      if (!(clearance_m > 0.0 && clearance_m < kMargin_m) || planner.is_free(a)) continue;
+      ++k;
+      const Vec2 b = random_free_point(rng, planner, mission.bounds);
+      SCOPED_TRACE("world " + std::to_string(7000 + w) + " start " + std::to_string(k));
+      const auto path = planner.plan(a, b);
+      const auto again = planner.plan(a, b);
+      ASSERT_EQ(path.has_value(), again.has_value());
+      if (!path) {
+        ++without;
+        continue;
+      }
+      EXPECT_EQ(path->waypoints, again->waypoints);
+      // The way out does not depend on the goal.
+      const auto elsewhere = planner.plan(a, random_free_point(rng, planner, mission.bounds));
+      if (elsewhere) {
+        EXPECT_EQ(elsewhere->waypoints[1], path->waypoints[1]);
+      }
+      ++with_exit;
+      expect_leaves_the_margin(mission, collision, planner, *path, a, b);
+    }
+  }
+  EXPECT_GT(with_exit, kWorlds * kStarts * 95 / 100);
+  std::printf("starts inside the margin with a way out %d, without %d\n", with_exit, without);
 }
 
 }  // namespace

@@ -7,8 +7,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include "aloft/belief/estimator.hpp"
 #include "aloft/core/random.hpp"
+#include "aloft/planning/planner.hpp"
 #include "aloft/planning/problem.hpp"
+#include "aloft/world/scenario_loader.hpp"
 
 namespace aloft {
 namespace {
@@ -311,6 +314,56 @@ TEST(PlanningGenerateProblemWithPlanner, PathsAroundABuildingPrunedByTheirLength
   EXPECT_EQ(lengths[1][0], kNone);
   EXPECT_EQ(lengths[0][3], 20.0);
   EXPECT_LT(problem.pruned_paths, problem.planned_paths);
+}
+
+// A vehicle that strayed inside the margin (seen in flight: 1.72 m below default.yaml's L-shaped
+// building, whose bottom wall is y = 30) gets edges from node 0 again, each leaving the margin
+// first; before, every path from it was refused and every replan could only hover.
+TEST(PlanningGenerateProblemWithPlanner, AnAgentInsideTheMarginHasFlyEdgesFromItsNode) {
+  const ScenarioLoadResult loaded =
+      load_scenario_file(std::string(ALOFT_SOURCE_DIR) + "/config/scenarios/default.yaml");
+  ASSERT_TRUE(loaded.scenario);
+  const Mission& mission = loaded.scenario->mission;
+  const PlannerParameters parameters;
+  const PlanningContext context(mission, parameters);
+  const PathPlanner& planner = context.path_planner();
+  const Vec2 agent{121.71, 28.28};
+  ASSERT_FALSE(planner.is_free(agent));
+  ASSERT_NEAR(mission.obstacles[1].polygon.distance(agent), 1.72, 1e-9);  // the L building
+
+  // The problem over the agent and the two finish areas' middles.
+  const std::vector<Vec2> nodes{agent, {180.0, 180.0}, {185.0, 15.0}};
+  const Problem problem = generate_problem(nodes, planner, parameters.prune_alpha);
+  ASSERT_FALSE(problem.edges_from[0].empty());
+  for (const int e : problem.edges_from[0]) {
+    const Path& path = problem.edges[e].path;
+    ASSERT_GE(path.waypoints.size(), 3u);
+    EXPECT_EQ(path.waypoints.front(), agent);
+    for (std::size_t i = 1; i < path.waypoints.size(); ++i)
+      EXPECT_TRUE(planner.is_free(path.waypoints[i])) << path.waypoints[i].transpose();
+    // Straight down, away from the wall, to the nodes' distance beyond the margin.
+    EXPECT_NEAR(path.waypoints[1].x(), agent.x(), 1e-9);
+    EXPECT_NEAR(path.waypoints[1].y(), 30.0 - 2.0021, 1e-9);
+  }
+
+  // The whole replan: points are selected (reachable from the agent) and the action leaves it.
+  Rng belief_rng(1);
+  Estimator estimator(mission, belief_rng);
+  const std::vector<std::optional<Vec2>> none(mission.agents.size());
+  for (int k = 0; k < 10; ++k)
+    estimator.tick(0.1, Camera::omnidirectional(agent, 60.0), none, belief_rng);
+  const auto belief = estimator.snapshot();
+  MissionProgress progress;
+  progress.classified.assign(mission.agents.size(), false);
+  Rng rng(5);
+  const Plan plan =
+      replan(context, parameters, *belief, agent, belief->time_s, progress, Deadline::never(), rng);
+  ASSERT_GT(plan.problem.nodes.size(), 1u);
+  EXPECT_EQ(plan.problem.nodes[0], agent);
+  EXPECT_FALSE(plan.problem.edges_from[0].empty());
+  ASSERT_TRUE(plan.has_action);
+  ASSERT_EQ(plan.action.kind, ActionKind::fly);
+  EXPECT_EQ(plan.problem.edges[plan.action.edge].from, 0);
 }
 
 }  // namespace

@@ -28,6 +28,23 @@
 //   query's segment checks use exact 2D segment–polygon distances with a bounding-box cull (4–12x
 //   faster than FCL here, docs/benchmarks.md), as does `is_free`. Both decide "free" as distance
 //   ≥ margin; FCL's answer differs only within about 1e-6 m of the margin.
+// - A start inside the margin: a real vehicle strays into it (an autopilot cutting a corner within
+//   its acceptance radius, tracking error, wind), and a planner that refused such a start would
+//   leave it hovering there for the rest of the mission, every replan offering nothing. So when
+//   `a` is not free but lies in the bounds and strictly outside every no_fly polygon, `plan` first
+//   leaves the margin by one straight exit segment a → a' and then plans from a' as from any free
+//   point. The exit a' is the first free candidate, in this order, whose segment from a never comes
+//   nearer to any obstacle than a already is (so it touches none): radii r0 + k·margin/8,
+//   k = 0..16, where r0 = margin − d(a) plus the nodes' extra offset (d(a): a's distance to the
+//   nearest obstacle; no free point is nearer than margin − d(a)), and at each radius 32
+//   directions at 11.25° steps, starting straight away from the nearest obstacle point and
+//   alternating counter-clockwise, clockwise. Beside one wall the first candidate is the nearest
+//   free point itself. At most 17 × 32 candidates (each an exact point check, and a segment check
+//   when free), so the work is bounded: a query from inside the margin takes ≈ 10 µs against
+//   5.6 µs from a free start, 16 µs when every candidate fails (aloft-microbench,
+//   BM_PathPlannerQueryFromInsideTheMargin*). The exit depends on a alone, not on b. No exit in
+//   reach, an `a` inside or on an obstacle, or outside the bounds: nothing, as before. A free `a`
+//   is planned exactly as it always was.
 // Every path stays inside the world bounds: all its points are, and the bounds are convex.
 #pragma once
 
@@ -72,7 +89,11 @@ class PathPlanner {
   // no_fly obstacle.
   bool is_free(const Vec2& p) const;
   // The shortest path from a to b found on the roadmap, every segment at least the margin from
-  // every no_fly obstacle and inside the bounds; nothing when a or b is not free or no path exists.
+  // every no_fly obstacle and inside the bounds; nothing when b is not free or no path exists.
+  // When a is inside the margin (not free, but in the bounds and outside every no_fly polygon), the
+  // path is a, then the exit a' described above, then the path from a': only its first segment
+  // lies partly inside the margin, and it is never nearer to an obstacle than a is. Nothing when a
+  // is otherwise not free or has no exit.
   std::optional<Path> plan(const Vec2& a, const Vec2& b) const;
 
   double safety_margin_m() const;

@@ -102,7 +102,9 @@ struct PointSelectionResult {
 // - reachability is the costly check (one path planned), so it is asked only of the climbs' end
 //   points: best first, until one is reachable. A round whose end points are all unreachable adds
 //   no point, so fewer than n_pg points come back only when that happens (or no free point is
-//   found). A start that is not free reaches nothing: the result is then empty.
+//   found). A start the flight space reaches nothing from gives an empty result; with the
+//   PathPlanner that is a start it cannot leave (a start inside the margin leaves it first,
+//   path_planner.hpp).
 // Deterministic given the Rng. Throws std::invalid_argument for a negative n_pg, fewer than one
 // restart, a non-finite start, bounds of no area, or particles/progress that
 // expected_point_utility refuses.
