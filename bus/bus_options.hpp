@@ -38,19 +38,26 @@ inline void add_bus_options(CLI::App& app, BusOptions& options, bool publishes) 
   }
 }
 
-// The key --bus-key names (nothing without the option). False, with a message on `err` naming
-// `program`, the option and the file, when the file is refused: the caller exits 2.
-inline bool load_key_option(const BusOptions& options, const std::string& program,
-                            std::optional<BusKey>& key, std::ostream& err) {
-  key.reset();
-  if (options.key_file.empty()) return true;
-  KeyLoad loaded = load_bus_key(options.key_file);
+// The key in `file` (a key option's, e.g. --mavlink-key's, which is given). False, with a message
+// on `err` naming `program`, the option and the file, when the file is refused: the caller exits 2.
+inline bool load_key_file(const std::string& file, const std::string& program,
+                          const std::string& option, std::optional<BusKey>& key,
+                          std::ostream& err) {
+  KeyLoad loaded = load_bus_key(file);
   if (!loaded.key) {
-    err << program << ": --bus-key " << loaded.error << '\n';
+    err << program << ": " << option << " " << loaded.error << '\n';
     return false;
   }
   key = std::move(loaded.key);
   return true;
+}
+
+// The key --bus-key names (nothing without the option), as load_key_file.
+inline bool load_key_option(const BusOptions& options, const std::string& program,
+                            std::optional<BusKey>& key, std::ostream& err) {
+  key.reset();
+  if (options.key_file.empty()) return true;
+  return load_key_file(options.key_file, program, "--bus-key", key, err);
 }
 
 }  // namespace aloft::bus

@@ -1,5 +1,6 @@
 #include "daemon.hpp"
 
+#include "bus_start.hpp"
 #include "core/handoff.hpp"
 #include "core/inputs.hpp"
 #include "core/loop_timing.hpp"
@@ -221,25 +222,13 @@ int run_daemon(const DaemonOptions& options, const std::shared_ptr<spdlog::logge
     log->critical("{}", refused);
     return 2;
   }
-  lcm::LCM lcm(options.lcm_url);
-  if (!lcm.good()) {
-    log->critical("cannot start LCM on '{}'", options.lcm_url);
-    return 1;
-  }
-  bus::SignedBus bus(lcm, options.bus_key, options.bus_link_id);
-  if (bus.signing()) {
-    log->info(
-        "bus signed (link id {}): unsigned, wrongly signed and replayed messages are "
-        "dropped and counted",
-        options.bus_link_id);
-  } else {
-    log->warn(
-        "NO --bus-key: the LCM bus is OPEN, anyone on it can steer or end the mission "
-        "(give --bus-key FILE to sign and verify; docs/bus-signing.md)");
-  }
+  const std::unique_ptr<lcm::LCM> lcm = bus::start_lcm(options.lcm_url, *log);
+  if (!lcm) return 1;
+  const std::unique_ptr<bus::SignedBus> bus = bus::open_signed_bus(
+      *lcm, options.bus_key, options.bus_link_id, *log, "steer or end the mission");
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
-  Runtime runtime(options, log, lcm, bus);
+  Runtime runtime(options, log, *lcm, *bus);
   runtime.start();
   log->info("aloftd up on LCM '{}' (time scale {}), {}", options.lcm_url, options.time_scale,
             options.mission ? "mission from file"

@@ -8,17 +8,14 @@
 #include "signed_bus.hpp"
 
 #include "command_line.hpp"
+#include "program_log.hpp"
 
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 #include <limits>
 #include <string>
 #include <vector>
-
-namespace {}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -28,15 +25,9 @@ int main(int argc, char** argv) {
   app.set_help_flag("-h,--help", "Print this help and exit");
   aloft::cli::add_version_flag(app, "aloftd");
   std::string config_file;
-  app.add_option("--config", config_file,
-                 "Configuration file (YAML, every key optional; default: the built-in defaults, "
-                 "which config/default.yaml documents)")
-      ->type_name("FILE");
   std::vector<std::string> sets;
-  app.add_option("--set", sets,
-                 "Override one config key, after --config (repeatable; full key or its tail: "
-                 "n_obs, planner_deadline_s, channels.command, ...)")
-      ->type_name("KEY=VALUE");
+  aloft::cli::add_config_options(app, config_file, sets, "config/default.yaml",
+                                 "n_obs, planner_deadline_s, channels.command");
   std::string lcm_url;
   app.add_option("--lcm-url", lcm_url,
                  "LCM URL (default: daemon.lcm_url, else $LCM_DEFAULT_URL, else " +
@@ -57,8 +48,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "Seed of the estimator's and the planner's random engines")
       ->type_name("N");
   std::string log_level = "info";
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
+  aloft::cli::add_log_level_option(app, log_level);
   double max_runtime_s = std::numeric_limits<double>::infinity();
   app.add_option("--max-runtime", max_runtime_s,
                  "Stop after this many seconds of daemon time (tests; default: run until "
@@ -79,23 +69,15 @@ int main(int argc, char** argv) {
   std::optional<aloft::bus::BusKey> bus_key;
   if (!aloft::bus::load_key_option(bus_options, "aloftd", bus_key, std::cerr)) return 2;
 
-  auto log = spdlog::stderr_color_mt("aloftd");
-  log->set_level(spdlog::level::from_str(log_level));
-  log->set_pattern("%Y-%m-%d %H:%M:%S.%e %^%l%$ %v");
+  const auto log = aloft::cli::stderr_logger("aloftd", log_level);
 
-  aloft::AloftConfig config;
-  if (!config_file.empty()) {
-    const aloft::ConfigResult loaded = aloft::load_config_file(config_file);
-    for (const aloft::ConfigError& error : loaded.errors) std::cerr << error.to_string() << '\n';
-    if (!loaded.config) return 2;
-    config = *loaded.config;
-  }
-  const aloft::ConfigResult overridden = aloft::apply_overrides(config, sets);
-  for (const aloft::ConfigError& error : overridden.errors) std::cerr << error.to_string() << '\n';
-  if (!overridden.config) return 2;
+  const std::optional<aloft::AloftConfig> config =
+      aloft::cli::read_config_options<aloft::AloftConfig>(
+          config_file, sets, aloft::load_config_file, aloft::apply_overrides, std::cerr);
+  if (!config) return 2;
 
   aloft::daemon::DaemonOptions options;
-  options.config = *overridden.config;
+  options.config = *config;
   options.time_scale = time_scale;
   options.seed = seed;
   options.bus_key = std::move(bus_key);

@@ -1,3 +1,3 @@
-# lib/config: AloftConfig, its YAML parser and overrides, and the options it gives the parts.
+# lib/config: AloftConfig, its YAML parser and overrides (core's keyed_config reads the YAML), and
+# the options it gives the parts.
 aloft_add_part(config)
-target_link_libraries(aloft_config PRIVATE yaml-cpp)

@@ -21,6 +21,18 @@ double wall_now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+std::string url_of(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
+
+std::unique_ptr<ChildProcess> start_aloftd(const std::string& program, int port, double scale,
+                                           int seed, const std::string& output_prefix,
+                                           const std::vector<std::string>& extra) {
+  std::vector<std::string> argv{
+      program,  "--lcm-url",         url_of(port), "--time-scale", std::to_string(scale),
+      "--seed", std::to_string(seed)};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return std::make_unique<ChildProcess>(argv, output_prefix);
+}
+
 bus::BusKey write_bus_key(const std::string& path, unsigned seed) {
   std::mt19937 engine(seed);
   std::array<std::uint8_t, bus::kKeySize_bytes> bytes{};
@@ -125,6 +137,9 @@ BusProbe::BusProbe(const std::string& url) : bus_(url) {
   bus_.subscribeFunction("ALOFT_COMMAND", &BusProbe::on_decoded<command_t, &BusProbe::on_command>,
                          this);
   bus_.subscribeFunction("ALOFT_PLAN", &BusProbe::on_decoded<plan_t, &BusProbe::on_plan>, this);
+  bus_.subscribeFunction("ALOFT_MAVLINK_STATUS",
+                         &BusProbe::on_decoded<mavlink_status_t, &BusProbe::on_mavlink_status>,
+                         this);
   bus_.subscribe("ALOFT_VEHICLE_STATE", &BusProbe::on_vehicle_bytes, this);
   thread_ = std::thread([this] {
     while (!stop_.load()) bus_.handleTimeout(20);
@@ -170,6 +185,11 @@ void BusProbe::on_plan(const plan_t& message) {
   plans_.push_back(plan);
 }
 
+void BusProbe::on_mavlink_status(const mavlink_status_t& message) {
+  const std::lock_guard lock(mutex_);
+  mavlink_status_ = message;
+}
+
 std::vector<TimedVehicle> BusProbe::vehicles() const {
   const std::lock_guard lock(mutex_);
   return vehicles_;
@@ -189,6 +209,11 @@ std::optional<TimedBelief> BusProbe::last_belief() const {
 std::optional<double> BusProbe::last_command_wall_s() const {
   const std::lock_guard lock(mutex_);
   return last_command_s_;
+}
+
+std::optional<mavlink_status_t> BusProbe::last_mavlink_status() const {
+  const std::lock_guard lock(mutex_);
+  return mavlink_status_;
 }
 
 void BusProbe::on_vehicle_bytes(const lcm::ReceiveBuffer* buffer, const std::string&) {

@@ -1,10 +1,12 @@
-// Helpers of the hardware-in-the-loop tests: real child processes (aloftd, aloft-sim, aloft-bench),
+// Helpers of the hardware-in-the-loop tests: real child processes (aloftd, aloft-sim, aloft-bench,
+// aloft-mavlink),
 // a probe on their LCM bus that records what they publish and can publish anything itself, key
 // files, and a watch on the machine's own scheduling stalls.
 #pragma once
 
 #include "aloft/belief_t.hpp"
 #include "aloft/command_t.hpp"
+#include "aloft/mavlink_status_t.hpp"
 #include "aloft/plan_t.hpp"
 #include "aloft/score_t.hpp"
 #include "aloft/status_t.hpp"
@@ -22,6 +24,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -81,6 +84,8 @@ class BusProbe {
   std::optional<TimedBelief> last_belief() const;
   std::optional<double> last_command_wall_s() const;
   std::vector<TimedPlan> plans() const;
+  // The last ALOFT_MAVLINK_STATUS (aloft-mavlink's health).
+  std::optional<mavlink_status_t> last_mavlink_status() const;
   // The bytes of the last ALOFT_VEHICLE_STATE as they came, a signature trailer included (to
   // replay them).
   std::optional<std::vector<std::uint8_t>> last_vehicle_bytes() const;
@@ -110,6 +115,7 @@ class BusProbe {
   void on_belief(const belief_t& message);
   void on_command(const command_t& message);
   void on_plan(const plan_t& message);
+  void on_mavlink_status(const mavlink_status_t& message);
   void on_vehicle_bytes(const lcm::ReceiveBuffer* buffer, const std::string&);
 
   lcm::LCM bus_;
@@ -121,6 +127,7 @@ class BusProbe {
   std::optional<TimedBelief> belief_;
   std::optional<double> last_command_s_;
   std::vector<TimedPlan> plans_;
+  std::optional<mavlink_status_t> mavlink_status_;
   std::optional<std::vector<std::uint8_t>> vehicle_bytes_;
   std::mutex publish_mutex_;
   bus::SenderClock sender_clock_;  // publish_mutex_
@@ -128,6 +135,16 @@ class BusProbe {
 };
 
 double wall_now_s();
+
+// A private LCM bus on `port`: udpm on loopback's multicast group, ttl=0.
+std::string url_of(int port);
+
+// aloftd (`program`) on url_of(port), its clock `scale` times the wall's, its engines seeded with
+// `seed`, its output in OUTPUT_PREFIX.out and .err; `extra`: more of its arguments, after these
+// (e.g. "--set", "filter.particles=1000").
+std::unique_ptr<ChildProcess> start_aloftd(const std::string& program, int port, double scale,
+                                           int seed, const std::string& output_prefix,
+                                           const std::vector<std::string>& extra = {});
 
 // A bus key (bus/bus_key.hpp) of 32 bytes drawn from a fixed seed, written to `path` (replacing
 // it) with mode 0600, as --bus-key and --mavlink-key want it.

@@ -39,19 +39,14 @@ namespace {
 const std::string kSource = ALOFT_SOURCE_DIR;
 const std::string kWork = HIL_WORK_DIR;
 
-std::string url_of(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
 std::string scenario(const std::string& name) {
   return kSource + "/config/scenarios/" + name + ".yaml";
 }
 
-// `extra`: more of aloftd's arguments, after these (e.g. "--set", "filter.particles=1000").
+// `extra`: more of aloftd's arguments (start_aloftd's).
 std::unique_ptr<ChildProcess> start_daemon(int port, double scale, int seed, const std::string& tag,
                                            const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> argv{ALOFTD_PATH,         "--lcm-url",           url_of(port),
-                                "--time-scale",      std::to_string(scale), "--seed",
-                                std::to_string(seed)};
-  argv.insert(argv.end(), extra.begin(), extra.end());
-  return std::make_unique<ChildProcess>(argv, kWork + "/" + tag + "-aloftd");
+  return start_aloftd(ALOFTD_PATH, port, scale, seed, kWork + "/" + tag + "-aloftd", extra);
 }
 
 std::unique_ptr<ChildProcess> start_sim(int port, double rate, const std::string& file,
@@ -87,7 +82,6 @@ TEST(Hil, AMissionFliesToItsEndAndTheDaemonAgreesWithTheBench) {
   // test on means failed on an outlier while the two bulks agreed.
   const std::vector<double> bench = bench_reference_values(kWork + "/bench-default.csv");
   ASSERT_EQ(bench.size(), 30u);
-  const auto [low, high] = std::minmax_element(bench.begin(), bench.end());
   std::vector<double> live;
   for (int run = 0; run < 8; ++run) {
     const int port = 7731;
@@ -100,19 +94,7 @@ TEST(Hil, AMissionFliesToItsEndAndTheDaemonAgreesWithTheBench) {
     ASSERT_TRUE(value) << sim->stdout_text();
     live.push_back(*value);
   }
-  const double z = rank_sum_z(live, bench);
-  std::vector<double> sorted = live;
-  std::sort(sorted.begin(), sorted.end());
-  const double live_median = 0.5 * (sorted[3] + sorted[4]);
-  std::cout << "live mean of 8 runs " << mean_of(live) << " (median " << live_median
-            << "), bench mean of 30 " << mean_of(bench) << " (range " << *low << " .. " << *high
-            << "), rank-sum z " << z << '\n';
-  RecordProperty("live_mean", std::to_string(mean_of(live)));
-  RecordProperty("bench_mean", std::to_string(mean_of(bench)));
-  RecordProperty("rank_sum_z", std::to_string(z));
-  EXPECT_LE(std::abs(z), kZ995);
-  EXPECT_GE(live_median, *low);
-  EXPECT_LE(live_median, *high);
+  expect_agreement(live, bench, "");
 }
 
 TEST(Hil, SimKilledMidFlightTheDaemonReportsWithinASecondAndResumesWithANewSim) {

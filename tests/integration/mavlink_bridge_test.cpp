@@ -46,8 +46,6 @@ const std::string kSource = ALOFT_SOURCE_DIR;
 const std::string kWork = MAVLINK_BRIDGE_WORK_DIR;
 constexpr double kPi = std::numbers::pi;
 
-std::string url_of(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
-
 std::uint64_t signature_now() { return bus::timestamp_of_unix_us(bus::system_unix_us()); }
 
 bus::BusKey key_of(std::uint8_t fill) {
@@ -259,43 +257,6 @@ class FakeAutopilot {
   std::thread thread_;
 };
 
-// ALOFT_MAVLINK_STATUS as it comes, in a thread of its own.
-class StatusListener {
- public:
-  explicit StatusListener(const std::string& url) : lcm_(url) {
-    if (!lcm_.good()) throw std::runtime_error("StatusListener: no LCM on " + url);
-    lcm_.subscribeFunction("ALOFT_MAVLINK_STATUS", &StatusListener::on_message, this);
-    thread_ = std::thread([this] {
-      while (!stop_.load()) lcm_.handleTimeout(20);
-    });
-  }
-  ~StatusListener() {
-    stop_.store(true);
-    thread_.join();
-  }
-  std::optional<mavlink_status_t> last() const {
-    const std::lock_guard lock(mutex_);
-    return last_;
-  }
-
- private:
-  static void on_message(const lcm::ReceiveBuffer* buffer, const std::string&,
-                         StatusListener* self) {
-    const auto* data = static_cast<const std::uint8_t*>(buffer->data);
-    const bus::DecodeResult<mavlink_status_t> decoded =
-        bus::decode<mavlink_status_t>(data, bus::payload_size_bytes({data, buffer->data_size}));
-    if (!decoded) return;
-    const std::lock_guard lock(self->mutex_);
-    self->last_ = *decoded.message;
-  }
-
-  lcm::LCM lcm_;
-  mutable std::mutex mutex_;
-  std::optional<mavlink_status_t> last_;
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
-};
-
 // aloftd's side of the bus: the mission every second and, while told to, one command every
 // 0.05 s (the same sequence id until the command is changed, as aloftd's executor does).
 class GroundSide {
@@ -445,7 +406,6 @@ TEST(MavlinkBridge, SetpointsStreamAtTheConfiguredRate) {
   const int lcm_port = 7762, mavlink_port = 14762;
   BusProbe probe(url_of(lcm_port));
   const Mission mission = default_mission();
-  StatusListener status(url_of(lcm_port));
   auto bridge = start_bridge(lcm_port, mavlink_port, "rate", {"--set", "setpoint_rate_hz=25"});
   FakeAutopilot autopilot(mavlink_port, std::nullopt);
   GroundSide ground(probe, mission);
@@ -469,7 +429,7 @@ TEST(MavlinkBridge, SetpointsStreamAtTheConfiguredRate) {
   EXPECT_LE(count, expected + 1) << bridge->stderr_text();
   EXPECT_GE(count, 0.9 * expected - 1) << bridge->stderr_text();
   // The status says the same, over its own 1 s period.
-  const std::optional<mavlink_status_t> last = status.last();
+  const std::optional<mavlink_status_t> last = probe.last_mavlink_status();
   ASSERT_TRUE(last.has_value());
   EXPECT_NEAR(last->setpoint_rate_hz, 25.0, 3.0);
   EXPECT_TRUE(last->vehicle_heard);
@@ -509,7 +469,6 @@ TEST(MavlinkBridge, CommandsStoppingMakeTheSetpointAHoldWithinTheCommandTimeout)
   const int lcm_port = 7763, mavlink_port = 14763;
   BusProbe probe(url_of(lcm_port));
   const Mission mission = default_mission();
-  StatusListener status(url_of(lcm_port));
   auto bridge = start_bridge(lcm_port, mavlink_port, "loss");
   FakeAutopilot autopilot(mavlink_port, std::nullopt);
   autopilot.set_mode(kOffboardMode);  // the pilot switched: the bridge is flying it
@@ -551,7 +510,7 @@ TEST(MavlinkBridge, CommandsStoppingMakeTheSetpointAHoldWithinTheCommandTimeout)
   EXPECT_NEAR(setpoints.back().setpoint.yaw, kPi / 2.0 - 0.3, 1e-5);
   EXPECT_GT(setpoints.back().wall_s, wall_now_s() - 0.2);
   EXPECT_TRUE(autopilot.set_modes().empty());  // well before handback_after_s (10 s)
-  const std::optional<mavlink_status_t> last = status.last();
+  const std::optional<mavlink_status_t> last = probe.last_mavlink_status();
   ASSERT_TRUE(last.has_value());
   EXPECT_EQ(last->bridge_state.rfind("holding: no command for", 0), 0u) << last->bridge_state;
   EXPECT_TRUE(last->offboard);
@@ -602,7 +561,6 @@ TEST(MavlinkBridge, ItAsksForOffboardOnlyWhenConfiguredOrSignalled) {
     // Configured: asked once, after 1 s of streaming; accepted, the bridge follows.
     const int lcm_port = 7765, mavlink_port = 14765;
     BusProbe probe(url_of(lcm_port));
-    StatusListener status(url_of(lcm_port));
     auto bridge = start_bridge(lcm_port, mavlink_port, "offboard-on",
                                {"--set", "vehicle.request_offboard=true"});
     FakeAutopilot autopilot(mavlink_port, std::nullopt);
@@ -617,7 +575,7 @@ TEST(MavlinkBridge, ItAsksForOffboardOnlyWhenConfiguredOrSignalled) {
     EXPECT_GE(asked.wall_s - setpoints.front().wall_s, 1.0 - 0.05);  // the stream came first
     ASSERT_TRUE(BusProbe::wait_for(
         [&] {
-          const std::optional<mavlink_status_t> last = status.last();
+          const std::optional<mavlink_status_t> last = probe.last_mavlink_status();
           return last && last->offboard && last->bridge_state == "following";
         },
         5.0))
@@ -703,7 +661,6 @@ TEST(MavlinkBridge, ItsFailsafesHandTheVehicleBackToHold) {
   const int lcm_port = 7768, mavlink_port = 14768;
   BusProbe probe(url_of(lcm_port));
   const Mission mission = default_mission();
-  StatusListener status(url_of(lcm_port));
   auto bridge = start_bridge(lcm_port, mavlink_port, "handback", {"--set", "handback_after_s=1.5"});
   FakeAutopilot autopilot(mavlink_port, std::nullopt);
   autopilot.set_mode(kOffboardMode);
@@ -724,8 +681,8 @@ TEST(MavlinkBridge, ItsFailsafesHandTheVehicleBackToHold) {
   const std::size_t streamed = autopilot.setpoints().size();
   std::this_thread::sleep_for(std::chrono::milliseconds(700));
   EXPECT_EQ(autopilot.setpoints().size(), streamed);
-  ASSERT_TRUE(status.last().has_value());
-  EXPECT_EQ(status.last()->bridge_state, "handed back: no command for 1.5 s");
+  ASSERT_TRUE(probe.last_mavlink_status().has_value());
+  EXPECT_EQ(probe.last_mavlink_status()->bridge_state, "handed back: no command for 1.5 s");
   // Commands back: the stream again, but OFFBOARD is not asked for.
   ground.command(fly_to(1, {50.0, 30.0}, 0.3));
   ASSERT_TRUE(
@@ -734,7 +691,11 @@ TEST(MavlinkBridge, ItsFailsafesHandTheVehicleBackToHold) {
   // The pilot puts it back in OFFBOARD; then the telemetry stops: HOLD again.
   autopilot.set_mode(kOffboardMode);
   ASSERT_TRUE(BusProbe::wait_for(
-      [&] { return status.last() && status.last()->bridge_state == "following"; }, 3.0));
+      [&] {
+        return probe.last_mavlink_status() &&
+               probe.last_mavlink_status()->bridge_state == "following";
+      },
+      3.0));
   autopilot.set_silent(true);
   const double silent_s = wall_now_s();
   ASSERT_TRUE(BusProbe::wait_for([&] { return autopilot.set_modes().size() >= 2; }, 4.0))
@@ -755,7 +716,6 @@ TEST(MavlinkBridge, GarbageAndWronglySignedFramesAreCountedAndTheLinkKeepsItsPee
   const int lcm_port = 7766, mavlink_port = 14766;
   BusProbe probe(url_of(lcm_port));
   const Mission mission = default_mission();
-  StatusListener status(url_of(lcm_port));
   const std::string key_file = write_key_file(kWork + "/mavlink.key", 7);
   auto bridge = start_bridge(lcm_port, mavlink_port, "garbage", {"--mavlink-key", key_file});
   FakeAutopilot autopilot(mavlink_port, key_of(7));
@@ -796,13 +756,13 @@ TEST(MavlinkBridge, GarbageAndWronglySignedFramesAreCountedAndTheLinkKeepsItsPee
 
   ASSERT_TRUE(BusProbe::wait_for(
       [&] {
-        const std::optional<mavlink_status_t> last = status.last();
+        const std::optional<mavlink_status_t> last = probe.last_mavlink_status();
         return last && last->garbage_bytes >= 400 && last->bad_signature >= 1 &&
                last->unsigned_refused >= 2 && last->bad_checksum >= 1;
       },
       5.0))
       << bridge->stderr_text();
-  const mavlink_status_t last = *status.last();
+  const mavlink_status_t last = *probe.last_mavlink_status();
   EXPECT_EQ(last.bad_signature, 1);
   EXPECT_EQ(last.unsigned_refused, 2);
   EXPECT_GE(last.bad_checksum, 1);

@@ -38,7 +38,6 @@ namespace {
 const std::string kSource = ALOFT_SOURCE_DIR;
 const std::string kWork = HIL_WORK_DIR;
 
-std::string url_of(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
 std::string scenario(const std::string& name) {
   return kSource + "/config/scenarios/" + name + ".yaml";
 }
@@ -52,11 +51,7 @@ struct MavlinkPath {
 std::unique_ptr<ChildProcess> start_daemon(int lcm_port, double scale, int seed,
                                            const std::string& tag,
                                            const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> argv{ALOFTD_PATH,         "--lcm-url",           url_of(lcm_port),
-                                "--time-scale",      std::to_string(scale), "--seed",
-                                std::to_string(seed)};
-  argv.insert(argv.end(), extra.begin(), extra.end());
-  return std::make_unique<ChildProcess>(argv, kWork + "/" + tag + "-aloftd");
+  return start_aloftd(ALOFTD_PATH, lcm_port, scale, seed, kWork + "/" + tag + "-aloftd", extra);
 }
 
 // The bridge as a test flies it: told to arm the sim and ask for OFFBOARD (never its default).
@@ -111,7 +106,6 @@ TEST(MavlinkHil, AMissionFlownThroughTheBridgeScoresAsTheLcmPathDoes) {
   // the order of c_t x 1 s = 0.2 points, far inside the bulk's spread of 40-69.
   const std::vector<double> bench = bench_reference_values(kWork + "/bench-default.csv");
   ASSERT_EQ(bench.size(), 30u);
-  const auto [low, high] = std::minmax_element(bench.begin(), bench.end());
   std::vector<double> live;
   for (int run = 0; run < 8; ++run) {
     const int lcm_port = 7741, mavlink_port = 14741;
@@ -128,56 +122,8 @@ TEST(MavlinkHil, AMissionFlownThroughTheBridgeScoresAsTheLcmPathDoes) {
     ASSERT_TRUE(value) << sim->stdout_text();
     live.push_back(*value);
   }
-  const double z = rank_sum_z(live, bench);
-  std::vector<double> sorted = live;
-  std::sort(sorted.begin(), sorted.end());
-  const double live_median = 0.5 * (sorted[3] + sorted[4]);
-  std::cout << "over MAVLink: live mean of 8 runs " << mean_of(live) << " (median " << live_median
-            << "), bench mean of 30 " << mean_of(bench) << " (range " << *low << " .. " << *high
-            << "), rank-sum z " << z << '\n';
-  RecordProperty("live_mean", std::to_string(mean_of(live)));
-  RecordProperty("bench_mean", std::to_string(mean_of(bench)));
-  RecordProperty("rank_sum_z", std::to_string(z));
-  EXPECT_LE(std::abs(z), kZ995);
-  EXPECT_GE(live_median, *low);
-  EXPECT_LE(live_median, *high);
+  expect_agreement(live, bench, "over MAVLink: ");
 }
-
-// Listens to ALOFT_MAVLINK_STATUS on its own LCM instance and thread.
-class StatusProbe {
- public:
-  explicit StatusProbe(const std::string& url) : bus_(url) {
-    if (!bus_.good()) throw std::runtime_error("StatusProbe: LCM did not start on " + url);
-    bus_.subscribe("ALOFT_MAVLINK_STATUS", &StatusProbe::on_status, this);
-    thread_ = std::thread([this] {
-      while (!stop_.load()) bus_.handleTimeout(20);
-    });
-  }
-  ~StatusProbe() {
-    stop_.store(true);
-    thread_.join();
-  }
-  std::optional<mavlink_status_t> last() const {
-    const std::lock_guard lock(mutex_);
-    return last_;
-  }
-
- private:
-  void on_status(const lcm::ReceiveBuffer* buffer, const std::string&) {
-    const auto* data = static_cast<const std::uint8_t*>(buffer->data);
-    const auto decoded =
-        bus::decode<mavlink_status_t>(data, bus::payload_size_bytes({data, buffer->data_size}));
-    if (!decoded) return;
-    const std::lock_guard lock(mutex_);
-    last_ = *decoded.message;
-  }
-
-  lcm::LCM bus_;
-  std::atomic<bool> stop_{false};
-  mutable std::mutex mutex_;
-  std::optional<mavlink_status_t> last_;
-  std::thread thread_;
-};
 
 TEST(MavlinkHil, SignedLinksCountForgedFramesAndTheBridgeHoldsWithinHalfASecondOfAloftdsDeath) {
   // Both buses signed (LCM with the bus key, MAVLink with its own). Mid-flight, a stranger on
@@ -193,7 +139,6 @@ TEST(MavlinkHil, SignedLinksCountForgedFramesAndTheBridgeHoldsWithinHalfASecondO
   write_bus_key(bus_key, 1);
   write_bus_key(mavlink_key, 2);
   BusProbe probe(url_of(lcm_port));
-  StatusProbe status(url_of(lcm_port));
   auto daemon = start_daemon(lcm_port, scale, 3, "mavlink-signed", {"--bus-key", bus_key});
   auto bridge = start_bridge(lcm_port, mavlink_port, scale, "mavlink-signed",
                              {"--bus-key", bus_key, "--mavlink-key", mavlink_key});
@@ -233,7 +178,7 @@ TEST(MavlinkHil, SignedLinksCountForgedFramesAndTheBridgeHoldsWithinHalfASecondO
   for (int i = 0; i < kUnsigned; ++i)
     stranger.link->send(plain.write(fake, bus::system_signature_timestamp()));
   const auto counted = [&] {
-    const auto s = status.last();
+    const auto s = probe.last_mavlink_status();
     return s && s->bad_signature >= kForged && s->unsigned_refused >= kUnsigned &&
            s->garbage_bytes > 0;
   };
@@ -279,11 +224,11 @@ TEST(MavlinkHil, SignedLinksCountForgedFramesAndTheBridgeHoldsWithinHalfASecondO
   const double killed = wall_now_s();
   ASSERT_TRUE(BusProbe::wait_for(
       [&] {
-        const auto s = status.last();
+        const auto s = probe.last_mavlink_status();
         return s && s->utime > 0 && wall_now_s() > killed + 2.0 / scale;
       },
       5.0));
-  const auto last_status = status.last();
+  const auto last_status = probe.last_mavlink_status();
   ASSERT_TRUE(last_status);
   EXPECT_TRUE(last_status->offboard)
       << last_status->vehicle_mode << ", " << last_status->bridge_state;

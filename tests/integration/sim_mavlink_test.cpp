@@ -59,8 +59,6 @@ constexpr std::uint32_t kOffboardMode = mav::px4_custom_mode(6);
 // Wall seconds of `sim_s` sim seconds.
 double wall(double sim_s) { return sim_s / kRate; }
 
-std::string url_of(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
-
 struct Heard {
   double wall_s = 0.0;
   mav::ReceivedFrame frame;

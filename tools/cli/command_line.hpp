@@ -15,7 +15,9 @@
 #include <cstdlib>
 #include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
+#include <vector>
 
 namespace aloft::cli {
 
@@ -82,6 +84,50 @@ inline constexpr const char* kBuiltInLcmUrl = "udpm://239.255.76.67:7667?ttl=0";
 inline std::string default_lcm_url() {
   const char* url = std::getenv("LCM_DEFAULT_URL");
   return url != nullptr && *url != '\0' ? url : kBuiltInLcmUrl;
+}
+
+// --config FILE and --set KEY=VALUE, as the programs with a configuration of keys take them
+// (aloftd's config/config.hpp, aloft-mavlink's bridge_config.hpp): `defaults_file` documents the
+// built-in defaults, `example_keys` are a few keys for --set's help ("n_obs, planner_deadline_s").
+inline void add_config_options(CLI::App& app, std::string& config_file,
+                               std::vector<std::string>& sets, const std::string& defaults_file,
+                               const std::string& example_keys) {
+  app.add_option("--config", config_file,
+                 "Configuration file (YAML, every key optional; default: the built-in defaults, "
+                 "which " +
+                     defaults_file + " documents)")
+      ->type_name("FILE");
+  app.add_option("--set", sets,
+                 "Override one config key, after --config (repeatable; full key or its tail: " +
+                     example_keys + ", ...)")
+      ->type_name("KEY=VALUE");
+}
+
+// The configuration add_config_options asks for: `Config{}`, the file read over it when there is
+// one, then the overrides. Each problem is printed to `err` on a line of its own (its
+// to_string()); nothing when there was any: the caller exits kExitBadInput. `load_file(path)` and
+// `apply_overrides(config, sets)` return a result with `config` (set when all is well) and
+// `errors`.
+template <typename Config, typename LoadFile, typename ApplyOverrides>
+std::optional<Config> read_config_options(const std::string& config_file,
+                                          const std::vector<std::string>& sets, LoadFile load_file,
+                                          ApplyOverrides apply_overrides, std::ostream& err) {
+  Config config;
+  if (!config_file.empty()) {
+    const auto loaded = load_file(config_file);
+    for (const auto& error : loaded.errors) err << error.to_string() << '\n';
+    if (!loaded.config) return std::nullopt;
+    config = *loaded.config;
+  }
+  const auto overridden = apply_overrides(config, sets);
+  for (const auto& error : overridden.errors) err << error.to_string() << '\n';
+  return overridden.config;
+}
+
+// --log-level, into `log_level` (spdlog's names; log_level's value is the default).
+inline void add_log_level_option(CLI::App& app, std::string& log_level) {
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
 }
 
 // Parses the command line. On --help or --version (printed) it returns 0, on a usage error (printed

@@ -1,10 +1,10 @@
 // BridgeConfig: every setting of aloft-mavlink (config/aloft-mavlink.yaml documents each key),
-// with its YAML reader and the `--set KEY=VALUE` overrides, in the manner of aloftd's
-// (aloft/config/config.hpp): every problem reported as `FILE:LINE: key.path: reason` (an
-// override's as `--set KEY=VALUE: key.path: reason`), unknown keys with a suggestion, numbers
-// that are not finite or out of range refused, and a result with any error carries no config.
-// Pure functions of their arguments (load_bridge_config_file reads the one file it is given);
-// any thread.
+// with its YAML reader and the `--set KEY=VALUE` overrides, by aloftd's machinery
+// (aloft/core/keyed_config.hpp, which aloft/config/config.hpp uses too): every problem reported as
+// `FILE:LINE: key.path: reason` (an override's as `--set KEY=VALUE: key.path: reason`), unknown
+// keys with a suggestion, numbers that are not finite or out of range refused, and a result with
+// any error carries no config. Pure functions of their arguments (load_bridge_config_file reads
+// the one file it is given); any thread.
 #pragma once
 
 #include "autopilot_modes.hpp"

@@ -8,9 +8,8 @@
 #include "signed_bus.hpp"
 
 #include "command_line.hpp"
+#include "program_log.hpp"
 
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -28,15 +27,9 @@ int main(int argc, char** argv) {
   app.set_help_flag("-h,--help", "Print this help and exit");
   aloft::cli::add_version_flag(app, "aloft-mavlink");
   std::string config_file;
-  app.add_option("--config", config_file,
-                 "Configuration file (YAML, every key optional; default: the built-in defaults, "
-                 "which config/aloft-mavlink.yaml documents)")
-      ->type_name("FILE");
   std::vector<std::string> sets;
-  app.add_option("--set", sets,
-                 "Override one config key, after --config (repeatable; full key or its tail: "
-                 "vehicle.altitude_m, request_offboard, frame.origin, ...)")
-      ->type_name("KEY=VALUE");
+  aloft::cli::add_config_options(app, config_file, sets, "config/aloft-mavlink.yaml",
+                                 "vehicle.altitude_m, request_offboard, frame.origin");
   std::string link_spec;
   app.add_option("--link", link_spec,
                  "The MAVLink link, overriding mavlink.link: udp:BIND_HOST:PORT (listen, answer "
@@ -61,8 +54,7 @@ int main(int argc, char** argv) {
       ->type_name("R")
       ->check(aloft::cli::finite_in(0.01, 1000.0));
   std::string log_level = "info";
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
+  aloft::cli::add_log_level_option(app, log_level);
   aloft::bus::BusOptions bus_options{"", aloft::bus::kLinkAloftMavlink};
   aloft::bus::add_bus_options(app, bus_options, true);
   app.footer(
@@ -80,41 +72,28 @@ int main(int argc, char** argv) {
   std::optional<aloft::bus::BusKey> bus_key;
   if (!aloft::bus::load_key_option(bus_options, "aloft-mavlink", bus_key, std::cerr)) return 2;
   std::optional<aloft::bus::BusKey> mavlink_key;
-  if (!mavlink_key_file.empty()) {
-    aloft::bus::KeyLoad loaded = aloft::bus::load_bus_key(mavlink_key_file);
-    if (!loaded.key) {
-      std::cerr << "aloft-mavlink: --mavlink-key " << loaded.error << '\n';
-      return 2;
-    }
-    mavlink_key = std::move(loaded.key);
-  }
+  if (!mavlink_key_file.empty() &&
+      !aloft::bus::load_key_file(mavlink_key_file, "aloft-mavlink", "--mavlink-key", mavlink_key,
+                                 std::cerr))
+    return 2;
 
   using namespace aloft::mavlink_bridge;
-  BridgeConfig config;
-  if (!config_file.empty()) {
-    const BridgeConfigResult loaded = load_bridge_config_file(config_file);
-    for (const BridgeConfigError& error : loaded.errors) std::cerr << error.to_string() << '\n';
-    if (!loaded.config) return 2;
-    config = *loaded.config;
-  }
-  const BridgeConfigResult overridden = apply_bridge_overrides(config, sets);
-  for (const BridgeConfigError& error : overridden.errors) std::cerr << error.to_string() << '\n';
-  if (!overridden.config) return 2;
-  config = *overridden.config;
+  std::optional<BridgeConfig> config = aloft::cli::read_config_options<BridgeConfig>(
+      config_file, sets, [](const std::string& path) { return load_bridge_config_file(path); },
+      apply_bridge_overrides, std::cerr);
+  if (!config) return 2;
   if (!link_spec.empty()) {
     if (const std::string why = link_spec_problem(link_spec); !why.empty()) {
       std::cerr << "--link: " << why << '\n';
       return 2;
     }
-    config.mavlink.link = link_spec;
+    config->mavlink.link = link_spec;
   }
 
-  auto log = spdlog::stderr_color_mt("aloft-mavlink");
-  log->set_level(spdlog::level::from_str(log_level));
-  log->set_pattern("%Y-%m-%d %H:%M:%S.%e %^%l%$ %v");
+  const auto log = aloft::cli::stderr_logger("aloft-mavlink", log_level);
 
   BridgeOptions options;
-  options.config = config;
+  options.config = *config;
   options.lcm_url = !lcm_url.empty() ? lcm_url : aloft::cli::default_lcm_url();
   options.bus_key = std::move(bus_key);
   options.bus_link_id = static_cast<std::uint8_t>(bus_options.link_id);

@@ -5,6 +5,7 @@
 #include "aloft/vehicle_state_t.hpp"
 #include "bridge/command_intake.hpp"
 #include "bridge/sim_messages.hpp"
+#include "bus_start.hpp"
 #include "frame.hpp"
 #include "link.hpp"
 #include "local_frame.hpp"
@@ -640,27 +641,15 @@ class Runtime {
 }  // namespace
 
 int run_bridge(const BridgeOptions& options, const std::shared_ptr<spdlog::logger>& log) {
-  lcm::LCM lcm(options.lcm_url);
-  if (!lcm.good()) {
-    log->critical("cannot start LCM on '{}'", options.lcm_url);
-    return 1;
-  }
+  const std::unique_ptr<lcm::LCM> lcm = bus::start_lcm(options.lcm_url, *log);
+  if (!lcm) return 1;
   mavlink::LinkOpening opened = mavlink::open_link(options.config.mavlink.link);
   if (!opened.link) {
     log->critical("cannot open the MAVLink link {}", opened.error);
     return 1;
   }
-  bus::SignedBus bus(lcm, options.bus_key, options.bus_link_id);
-  if (bus.signing()) {
-    log->info(
-        "bus signed (link id {}): unsigned, wrongly signed and replayed messages are "
-        "dropped and counted",
-        options.bus_link_id);
-  } else {
-    log->warn(
-        "NO --bus-key: the LCM bus is OPEN, anyone on it can command the vehicle "
-        "(give --bus-key FILE to sign and verify; docs/bus-signing.md)");
-  }
+  const std::unique_ptr<bus::SignedBus> bus =
+      bus::open_signed_bus(*lcm, options.bus_key, options.bus_link_id, *log, "command the vehicle");
   if (options.mavlink_key) {
     log->info(
         "MAVLink signed: every frame is signed, and only frames signed with the key are "
@@ -673,7 +662,7 @@ int run_bridge(const BridgeOptions& options, const std::shared_ptr<spdlog::logge
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   std::signal(SIGUSR1, on_offboard_signal);
-  Runtime runtime(options, log, lcm, bus, *opened.link);
+  Runtime runtime(options, log, *lcm, *bus, *opened.link);
   log->info(
       "aloft-mavlink up: LCM '{}', MAVLink {} (system {}, component {}; autopilot {}/{}, "
       "{}), time scale {}",

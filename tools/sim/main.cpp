@@ -130,13 +130,9 @@ int main(int argc, char** argv) {
   live.bus_link_id = static_cast<std::uint8_t>(bus_options.link_id);
   if (mavlink.link.empty()) return aloft::sim_tool::run_live(live, std::cout, std::cerr);
   mavlink.system_id = static_cast<std::uint8_t>(mavlink_system_id);
-  if (!mavlink_key_file.empty()) {
-    aloft::bus::KeyLoad loaded = aloft::bus::load_bus_key(mavlink_key_file);
-    if (!loaded.key) {
-      std::cerr << "aloft-sim: --mavlink-key " << loaded.error << '\n';
-      return 2;
-    }
-    mavlink.key = std::move(loaded.key);
-  }
+  if (!mavlink_key_file.empty() &&
+      !aloft::bus::load_key_file(mavlink_key_file, "aloft-sim", "--mavlink-key", mavlink.key,
+                                 std::cerr))
+    return 2;
   return aloft::sim_tool::run_mavlink_live(live, mavlink, std::cout, std::cerr);
 }

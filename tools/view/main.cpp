@@ -10,10 +10,10 @@
 
 #include "bus_options.hpp"
 #include "command_line.hpp"
+#include "program_log.hpp"
 #include "signed_bus.hpp"
 
 #include <httplib.h>
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
@@ -249,8 +249,7 @@ int main(int argc, char** argv) {
       ->type_name("S")
       ->check(aloft::cli::finite_positive());
   std::string log_level = "info";
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
+  aloft::cli::add_log_level_option(app, log_level);
   aloft::bus::BusOptions bus_options{"", aloft::bus::kLinkAloftView};
   aloft::bus::add_bus_options(app, bus_options, false);
   app.footer(
@@ -263,9 +262,7 @@ int main(int argc, char** argv) {
       "          curl -sN http://127.0.0.1:8080/events");
   if (const std::optional<int> status = aloft::cli::parse(app, argc, argv)) return *status;
 
-  auto log = spdlog::stderr_color_mt("aloft-view");
-  log->set_level(spdlog::level::from_str(log_level));
-  log->set_pattern("%Y-%m-%d %H:%M:%S.%e %^%l%$ %v");
+  const auto log = aloft::cli::stderr_logger("aloft-view", log_level);
 
   std::optional<aloft::bus::BusKey> bus_key;
   if (!aloft::bus::load_key_option(bus_options, "aloft-view", bus_key, std::cerr)) {
