@@ -575,7 +575,7 @@ TEST(MavlinkFrame, RefusalsAndGarbageTogetherAreCountedByReason) {
   append(stream, raw_v2(245, {1, 2}, 130, 0x80));  // unsupported flags
   append(stream, writer.write(Heartbeat{}));
   Bytes cut = writer.write(Attitude{});
-  cut.resize(cut.size() - 1);  // the datagram ends before its frame does
+  cut.pop_back();  // the datagram ends before its frame does
   append(stream, cut);
   FrameParser parser;
   EXPECT_EQ(parse_datagram(parser, stream).size(), 2u);
