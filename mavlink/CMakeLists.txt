@@ -12,7 +12,8 @@ target_include_directories(aloft_mavlink PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aloft_mavlink PUBLIC aloft_bus PRIVATE PkgConfig::SODIUM aloft_options)
 target_compile_features(aloft_mavlink PUBLIC cxx_std_20)
 
-add_library(aloft_mavlink_link STATIC link.cpp)
+# link_reading.cpp: one read from a link into a parser, with the datagram and peer rules.
+add_library(aloft_mavlink_link STATIC link.cpp link_reading.cpp)
 target_include_directories(aloft_mavlink_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(aloft_mavlink_link PRIVATE aloft_options)
+target_link_libraries(aloft_mavlink_link PUBLIC aloft_mavlink PRIVATE aloft_options)
 target_compile_features(aloft_mavlink_link PUBLIC cxx_std_20)

@@ -8,6 +8,7 @@
 #include "bus_start.hpp"
 #include "frame.hpp"
 #include "link.hpp"
+#include "link_reading.hpp"
 #include "local_frame.hpp"
 #include "mission_intake.hpp"
 #include "offboard_handshake.hpp"
@@ -170,34 +171,29 @@ class Runtime {
   // Everything the link has now, datagram by datagram (or what a tty holds).
   bool read_link() {
     for (int reads = 0; reads < 64; ++reads) {
-      const long got = link_.receive(buffer_, 0);
-      if (got < 0) {
+      const double now = clock_.now_s();
+      bool from_the_autopilot = false;
+      const mavlink::ReadOutcome outcome =
+          mavlink::read_once(link_, parser_, buffer_, bus::timestamp_of_unix_us(utime_now()),
+                             [this, now, &from_the_autopilot](const mavlink::ReceivedFrame& frame) {
+                               on_frame(now, frame);
+                               // Only the autopilot's ids make the sender the peer: another
+                               // system's frames from elsewhere cannot turn the link.
+                               const bool autopilot = from_target(frame.header);
+                               from_the_autopilot = from_the_autopilot || autopilot;
+                               return autopilot;
+                             });
+      if (outcome == mavlink::ReadOutcome::link_failed) {
         log_->critical("the MAVLink link failed: {}", link_.error());
         return false;
       }
-      if (got == 0) {
+      if (outcome == mavlink::ReadOutcome::nothing) {
         report_transient_errors();
         return true;
       }
-      const double now = clock_.now_s();
-      bool from_the_autopilot = false;
-      parser_.feed(std::span<const std::uint8_t>(buffer_.data(), static_cast<std::size_t>(got)),
-                   bus::timestamp_of_unix_us(utime_now()),
-                   [this, now, &from_the_autopilot](const mavlink::ReceivedFrame& frame) {
-                     from_the_autopilot = from_the_autopilot || from_target(frame.header);
-                     on_frame(now, frame);
-                   });
-      // A datagram holds whole frames: what is left of one cannot be completed by the next
-      // datagram (a stranger's few bytes would otherwise swallow the autopilot's next frames).
-      if (link_.datagrams()) parser_.end_datagram();
-      // Only a frame the parser took, and from the autopilot's ids, makes its sender the peer
-      // (udp:): garbage, or another system's frames, from elsewhere cannot turn the link.
-      if (from_the_autopilot) {
-        link_.confirm_last_sender();
-        if (!peer_logged_) {
-          log_->info("MAVLink link: {}", link_.describe());
-          peer_logged_ = true;
-        }
+      if (from_the_autopilot && !peer_logged_) {
+        log_->info("MAVLink link: {}", link_.describe());
+        peer_logged_ = true;
       }
     }
     return true;

@@ -5,6 +5,7 @@
 
 #include "frame.hpp"
 #include "link.hpp"
+#include "link_reading.hpp"
 #include "signature.hpp"
 #include "signed_bus.hpp"
 
@@ -72,8 +73,18 @@ class MavlinkVehicle {
   // Reads what has come, each frame stamped now_s, and sends the answers at once.
   void receive(double now_s) {
     for (int k = 0; k < kMaxDatagramsPerWake && !failed_; ++k) {
-      const long size = link_->receive(buffer_, 0);
-      if (size < 0) {
+      const mav::ReadOutcome outcome = mav::read_once(
+          *link_, parser_, buffer_, bus::system_signature_timestamp(),
+          [&](const mav::ReceivedFrame& frame) {
+            if (!heard_) {
+              err_ << "aloft-sim: heard MAVLink system " << int{frame.header.system_id} << '/'
+                   << int{frame.header.component_id} << " at " << now_s << " s\n";
+              heard_ = true;
+            }
+            px4_.receive(frame.header, frame.message, now_s);
+            return true;  // any frame taken may be the offboard computer's
+          });
+      if (outcome == mav::ReadOutcome::link_failed) {
         err_ << "aloft-sim: the MAVLink link failed at " << now_s << " s: " << link_->error()
              << '\n';
         failed_ = true;
@@ -83,21 +94,7 @@ class MavlinkVehicle {
         err_ << "aloft-sim: MAVLink link at " << now_s << " s: " << link_->error() << '\n';
         transient_errors_seen_ = link_->transient_errors();
       }
-      if (size == 0) break;
-      bool took = false;
-      parser_.feed(std::span<const std::uint8_t>(buffer_.data(), static_cast<std::size_t>(size)),
-                   bus::system_signature_timestamp(), [&](const mav::ReceivedFrame& frame) {
-                     took = true;
-                     if (!heard_) {
-                       err_ << "aloft-sim: heard MAVLink system " << int{frame.header.system_id}
-                            << '/' << int{frame.header.component_id} << " at " << now_s << " s\n";
-                       heard_ = true;
-                     }
-                     px4_.receive(frame.header, frame.message, now_s);
-                   });
-      if (link_->datagrams()) parser_.end_datagram();  // a frame cut short cannot eat the next
-      // Only a datagram with a frame the parser took may become the peer (udp: links).
-      if (took) link_->confirm_last_sender();
+      if (outcome == mav::ReadOutcome::nothing) break;
     }
     send_outgoing();
   }
